@@ -1,0 +1,182 @@
+// Copyright (c) 2026 The Mesh_backtracking project.
+// All rights reserved.
+//
+// This file is part of the Mesh_backtracking package for CGAL.
+//
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// Author(s)     : The Mesh_backtracking developers
+
+#ifndef CGAL_MESH_BACKTRACKING_STATISTICS_H
+#define CGAL_MESH_BACKTRACKING_STATISTICS_H
+
+#include <cstddef>
+#include <ostream>
+
+namespace CGAL {
+namespace Mesh_backtracking {
+
+/// \ingroup PkgMeshBacktrackingRef
+/// Why a region was left as it was.
+enum class Refusal_reason
+{
+  /// the cavity did not become star-shaped within the step cap
+  STEP_CAP_REACHED,
+  /// every element that could make the cavity star-shaped lies behind a constraint (a
+  /// constrained facet or edge, a constrained vertex, another subdomain or outside the domain)
+  BLOCKED_BY_CONSTRAINTS,
+  /// the star-shaped cavity is not a topological ball (disk in 2D)
+  NOT_A_BALL,
+  /// some new element would not be strictly better than the worst element it replaces
+  NOT_BETTER
+};
+
+/// \ingroup PkgMeshBacktrackingRef
+/// A short name for a `Refusal_reason`.
+inline const char* to_string(Refusal_reason r)
+{
+  switch(r) {
+  case Refusal_reason::STEP_CAP_REACHED: return "step cap";
+  case Refusal_reason::BLOCKED_BY_CONSTRAINTS: return "blocked by constraints";
+  case Refusal_reason::NOT_A_BALL: return "not a ball";
+  case Refusal_reason::NOT_BETTER: return "not better";
+  }
+  return "unknown";
+}
+
+/*!
+\ingroup PkgMeshBacktrackingRef
+
+What a run of the back-tracking optimizer did. Pass a pointer to one with the named parameter
+`statistics(&s)`; the run fills every field (the previous content is overwritten).
+
+Invariants: `number_of_regions_tried == number_of_regions_remeshed + number_of_regions_refused()`;
+the number of elements after the run is the number before plus `number_of_elements_created`
+minus `number_of_elements_deleted`, and likewise for vertices.
+*/
+struct Backtracking_statistics
+{
+  /// elements whose quality was computed in the initial scan
+  std::size_t number_of_elements_scanned = 0;
+  /// ill-shaped elements found in the initial scan (below the threshold)
+  std::size_t number_of_ill_shaped_elements = 0;
+  /// ill-shaped elements left after the run
+  std::size_t number_of_ill_shaped_elements_after = 0;
+  /// ill-shaped elements skipped because an earlier region had already removed them
+  std::size_t number_of_elements_already_removed = 0;
+  /// regions grown around an ill-shaped element
+  std::size_t number_of_regions_tried = 0;
+  /// regions replaced by a better star
+  std::size_t number_of_regions_remeshed = 0;
+  /// of which re-meshed from an existing boundary vertex (no new vertex)
+  std::size_t number_of_regions_remeshed_without_new_vertex = 0;
+  /// regions left as they were, by reason
+  std::size_t number_of_regions_refused_step_cap = 0;
+  std::size_t number_of_regions_refused_constraints = 0;
+  std::size_t number_of_regions_refused_not_a_ball = 0;
+  std::size_t number_of_regions_refused_not_better = 0;
+  /// elements deleted (the sum of the accepted cavities' sizes) and created
+  std::size_t number_of_elements_deleted = 0;
+  std::size_t number_of_elements_created = 0;
+  /// vertices created (one per region re-meshed with a new vertex) and removed (free interior
+  /// vertices swallowed by an accepted cavity)
+  std::size_t number_of_vertices_created = 0;
+  std::size_t number_of_vertices_removed = 0;
+  /// passes over the queue of ill-shaped elements
+  std::size_t number_of_passes = 0;
+  /// the largest accepted cavity (elements)
+  std::size_t largest_cavity = 0;
+  /// worst quality of the elements that may be changed, before and after the run
+  double worst_quality_before = 0.;
+  double worst_quality_after = 0.;
+  /// wall-clock time of the run, in seconds, and of its initial scan alone
+  double time = 0.;
+  double scan_time = 0.;
+
+  std::size_t number_of_regions_refused() const
+  {
+    return number_of_regions_refused_step_cap + number_of_regions_refused_constraints +
+           number_of_regions_refused_not_a_ball + number_of_regions_refused_not_better;
+  }
+
+  void count_refusal(Refusal_reason r)
+  {
+    switch(r) {
+    case Refusal_reason::STEP_CAP_REACHED: ++number_of_regions_refused_step_cap; break;
+    case Refusal_reason::BLOCKED_BY_CONSTRAINTS: ++number_of_regions_refused_constraints; break;
+    case Refusal_reason::NOT_A_BALL: ++number_of_regions_refused_not_a_ball; break;
+    case Refusal_reason::NOT_BETTER: ++number_of_regions_refused_not_better; break;
+    }
+  }
+
+  /// Prints the statistics, one figure a line.
+  void print(std::ostream& os) const
+  {
+    os << "elements scanned          " << number_of_elements_scanned << "\n"
+       << "ill-shaped before/after   " << number_of_ill_shaped_elements << " / "
+       << number_of_ill_shaped_elements_after << "\n"
+       << "already removed           " << number_of_elements_already_removed << "\n"
+       << "regions tried             " << number_of_regions_tried << "\n"
+       << "regions re-meshed         " << number_of_regions_remeshed << " ("
+       << number_of_regions_remeshed_without_new_vertex << " without a new vertex)\n"
+       << "regions refused           " << number_of_regions_refused()
+       << " (step cap " << number_of_regions_refused_step_cap
+       << ", constraints " << number_of_regions_refused_constraints
+       << ", not a ball " << number_of_regions_refused_not_a_ball
+       << ", not better " << number_of_regions_refused_not_better << ")\n"
+       << "elements deleted/created  " << number_of_elements_deleted << " / "
+       << number_of_elements_created << "\n"
+       << "vertices created/removed  " << number_of_vertices_created << " / "
+       << number_of_vertices_removed << "\n"
+       << "passes                    " << number_of_passes << "\n"
+       << "largest cavity            " << largest_cavity << "\n"
+       << "worst quality before/after " << worst_quality_before << " / " << worst_quality_after << "\n"
+       << "time (s)                  " << time << " (scan " << scan_time << ")\n";
+  }
+};
+
+/*!
+\ingroup PkgMeshBacktrackingRef
+
+What a visitor is told about a region.
+*/
+struct Region_info
+{
+  /// the quality of the ill-shaped element the region was grown from
+  double seed_quality = 0.;
+  /// the worst quality among the elements of the region
+  double worst_old_quality = 0.;
+  /// the worst quality among the new elements (meaningful when a candidate was built)
+  double worst_new_quality = 0.;
+  /// the number of elements of the region (the cavity)
+  std::size_t size = 0;
+  /// expansions performed
+  std::size_t expansions = 0;
+  /// the pass the region belongs to (0 for the first)
+  std::size_t pass = 0;
+};
+
+/*!
+\ingroup PkgMeshBacktrackingRef
+
+The default visitor: does nothing and never stops the run. A visitor models the concept
+`BacktrackingVisitor`: the four member functions below; `region_attempted()`,
+`region_accepted()` and `region_refused()` return `false` to stop the run (the mesh is then
+valid, with every region already accepted kept). Pass a visitor with state through `std::ref`.
+*/
+struct Default_visitor
+{
+  /// called before a region is grown around an ill-shaped element
+  bool region_attempted(const Region_info&) { return true; }
+  /// called after a region was re-meshed
+  bool region_accepted(const Region_info&) { return true; }
+  /// called after a region was left as it was
+  bool region_refused(const Region_info&, Refusal_reason) { return true; }
+  /// called after each pass with the number of regions re-meshed in it
+  bool pass_done(std::size_t /*pass*/, std::size_t /*remeshed*/) { return true; }
+};
+
+} // namespace Mesh_backtracking
+} // namespace CGAL
+
+#endif // CGAL_MESH_BACKTRACKING_STATISTICS_H

@@ -1,0 +1,660 @@
+// Copyright (c) 2026 The Mesh_backtracking project.
+// All rights reserved.
+//
+// This file is part of the Mesh_backtracking package for CGAL.
+//
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// Author(s)     : The Mesh_backtracking developers
+
+#ifndef CGAL_MESH_BACKTRACKING_INTERNAL_CAVITY_3_H
+#define CGAL_MESH_BACKTRACKING_INTERNAL_CAVITY_3_H
+
+#include <CGAL/Mesh_backtracking/Statistics.h>
+#include <CGAL/Mesh_backtracking/parameters.h>
+#include <CGAL/assertions.h>
+#include <CGAL/enum.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <limits>
+#include <utility>
+#include <vector>
+
+namespace CGAL {
+namespace Mesh_backtracking {
+namespace internal {
+
+struct Cavity_options
+{
+  std::size_t maximum_number_of_expansions = 10;
+  Initial_region initial_region = Initial_region::FACET_AND_EDGE_NEIGHBORS;
+  Vertex_placement vertex_placement = Vertex_placement::CENTROID;
+  bool remesh_from_boundary_vertex = false;
+  double threshold = 0.;
+};
+
+/*
+  The cavity machinery for tetrahedra, on any CGAL `Triangulation_3` (the triangulation of a
+  C3T3 or a plain one). Everything that depends on what the cells mean (domain, subdomains,
+  constraints, bookkeeping) is asked of the `Adaptor`:
+
+    typedef Triangulation; typedef Region_index;
+    Triangulation& triangulation();
+    bool is_changeable(Cell_handle) const;           // finite, inside the domain, selected
+    Region_index region(Cell_handle) const;
+    bool is_facet_constrained(Cell_handle, int) const;
+    bool has_edge_constraints() const;
+    bool is_edge_constrained(Vertex_handle, Vertex_handle) const;
+    bool has_vertex_constraints() const;
+    bool is_vertex_removable(Vertex_handle) const;   // may disappear inside a cavity
+    void before_remove(const std::vector<Cell_handle>& cavity);
+    void after_insert(Vertex_handle new_vertex_or_null, const std::vector<Cell_handle>& cells,
+                      const std::vector<Facet>& facets_on_boundary, const Region_index&);
+        // `facets_on_boundary` are the facets of the new cells shared with cells outside the
+        // cavity: they keep their meaning, which the adaptor copies from the outside side
+
+  Nothing is modified before the decision to accept a region: the cavity is a set of marked
+  cells (the TDS's own conflict flag) that is cleared on refusal.
+*/
+template <class Adaptor, class QualityMeasure>
+class Cavity_engine_3
+{
+public:
+  typedef typename Adaptor::Triangulation Tr;
+  typedef typename Adaptor::Region_index Region_index;
+  typedef typename Tr::Cell_handle Cell_handle;
+  typedef Cell_handle Element_handle;
+  typedef typename Tr::Vertex_handle Vertex_handle;
+  typedef typename Tr::Facet Facet;
+  typedef typename Tr::Geom_traits GT;
+  typedef typename GT::Point_3 Bare_point;
+  typedef typename Tr::Point Tr_point;
+
+  Cavity_engine_3(Adaptor& adaptor, const QualityMeasure& measure, const Cavity_options& options)
+    : m_ad(adaptor), m_tr(adaptor.triangulation()), m_q(measure), m_opt(options)
+  {}
+
+  // ------------------------------------------------------------------ driver interface
+  template <class F>
+  void for_each_element(F f)
+  {
+    for(auto cit = m_tr.finite_cells_begin(), end = m_tr.finite_cells_end(); cit != end; ++cit) {
+      Cell_handle c = cit;
+      if(!m_ad.is_changeable(c)) continue;
+      f(c, quality(c));
+    }
+  }
+
+  double quality(Cell_handle c) const
+  {
+    return m_q(point(c->vertex(0)), point(c->vertex(1)), point(c->vertex(2)), point(c->vertex(3)));
+  }
+
+  std::size_t number_of_elements_deleted() const { return m_cells_deleted; }
+  std::size_t number_of_elements_created() const { return m_cells_created; }
+  std::size_t number_of_vertices_created() const { return m_vertices_created; }
+  std::size_t number_of_vertices_removed() const { return m_vertices_removed; }
+  std::size_t number_of_regions_without_new_vertex() const { return m_regions_without_new_vertex; }
+
+  template <class OnRemoved, class OnCreated>
+  std::pair<bool, Refusal_reason> try_region(Cell_handle seed, Region_info& info,
+                                             OnRemoved on_removed, OnCreated on_created)
+  {
+    std::pair<bool, Refusal_reason> res = grow_and_decide(seed, info);
+    if(!res.first) {
+      clear_marks();
+      return res;
+    }
+    for(Cell_handle c : m_cells) on_removed(c);
+    commit(info);
+    for(Cell_handle c : m_new_cells) on_created(c, quality(c));
+    return res;
+  }
+
+  // ------------------------------------------------------------------ geometry helpers
+  Bare_point point(Vertex_handle v) const
+  {
+    return m_tr.geom_traits().construct_point_3_object()(v->point());
+  }
+
+  // Orientation of the tetrahedron made of `c`'s vertices with vertex `i` replaced by `p`.
+  CGAL::Orientation orientation_with(Cell_handle c, int i, const Bare_point& p) const
+  {
+    std::array<Bare_point, 4> pts;
+    for(int k = 0; k < 4; ++k) pts[k] = (k == i) ? p : point(c->vertex(k));
+    return m_tr.geom_traits().orientation_3_object()(pts[0], pts[1], pts[2], pts[3]);
+  }
+
+  double quality_with(Cell_handle c, int i, const Bare_point& p) const
+  {
+    std::array<Bare_point, 4> pts;
+    for(int k = 0; k < 4; ++k) pts[k] = (k == i) ? p : point(c->vertex(k));
+    return m_q(pts[0], pts[1], pts[2], pts[3]);
+  }
+
+  // Exposed for tests: the cavity of the last refused or accepted region.
+  const std::vector<Cell_handle>& cavity() const { return m_cells; }
+
+private:
+  bool in_cavity(Cell_handle c) const { return c->tds_data().is_in_conflict(); }
+
+  void add(Cell_handle c)
+  {
+    c->tds_data().mark_in_conflict();
+    m_cells.push_back(c);
+  }
+
+  void clear_marks()
+  {
+    for(Cell_handle c : m_cells) c->tds_data().clear();
+  }
+
+  // Would `v` become interior if `n` joined the cavity (every cell around `v` in the cavity)?
+  bool would_swallow_vertex(Vertex_handle v, Cell_handle n)
+  {
+    // Breadth-first walk over the cells around `v`, stopped at the first cell outside.
+    m_walk.clear();
+    m_walk.push_back(n);
+    for(std::size_t k = 0; k < m_walk.size(); ++k) {
+      Cell_handle c = m_walk[k];
+      const int iv = c->index(v);
+      for(int j = 0; j < 4; ++j) {
+        if(j == iv) continue;
+        Cell_handle m = c->neighbor(j);
+        if(m != n && !in_cavity(m)) return false;
+        if(std::find(m_walk.begin(), m_walk.end(), m) == m_walk.end()) m_walk.push_back(m);
+      }
+    }
+    return true;
+  }
+
+  bool would_swallow_edge(Cell_handle n, int i, int j) const
+  {
+    auto start = m_tr.incident_cells(n, i, j);
+    auto cc = start;
+    do {
+      Cell_handle c = cc;
+      if(c != n && !in_cavity(c)) return false;
+      ++cc;
+    } while(cc != start);
+    return true;
+  }
+
+  bool is_addable(Cell_handle n, const Region_index& r)
+  {
+    if(m_tr.is_infinite(n) || in_cavity(n)) return false;
+    if(!m_ad.is_changeable(n) || !(m_ad.region(n) == r)) return false;
+    for(int i = 0; i < 4; ++i)
+      if(in_cavity(n->neighbor(i)) && m_ad.is_facet_constrained(n, i)) return false;
+    if(m_ad.has_vertex_constraints())
+      for(int i = 0; i < 4; ++i)
+        if(!m_ad.is_vertex_removable(n->vertex(i)) && would_swallow_vertex(n->vertex(i), n))
+          return false;
+    if(m_ad.has_edge_constraints())
+      for(int i = 0; i < 3; ++i)
+        for(int j = i + 1; j < 4; ++j)
+          if(m_ad.is_edge_constrained(n->vertex(i), n->vertex(j)) && would_swallow_edge(n, i, j))
+            return false;
+    return true;
+  }
+
+  void initial_region(Cell_handle seed, const Region_index& r)
+  {
+    add(seed);
+    if(m_opt.initial_region == Initial_region::ELEMENT_ONLY) return;
+    for(int i = 0; i < 4; ++i) {
+      Cell_handle n = seed->neighbor(i);
+      if(is_addable(n, r)) add(n);
+    }
+    if(m_opt.initial_region != Initial_region::FACET_AND_EDGE_NEIGHBORS) return;
+    // Cells around each edge of the seed, walked from the seed both ways through facets, so the
+    // region stays connected through facets and never crosses a constraint.
+    for(int i = 0; i < 3; ++i)
+      for(int j = i + 1; j < 4; ++j) {
+        auto start = m_tr.incident_cells(seed, i, j);
+        for(int dir = 0; dir < 2; ++dir) {
+          auto cc = start;
+          for(;;) {
+            if(dir == 0) ++cc; else --cc;
+            Cell_handle c = cc;
+            if(c == seed) break;
+            if(in_cavity(c)) continue;
+            if(!is_addable(c, r)) break;
+            add(c);
+          }
+        }
+      }
+  }
+
+  void compute_boundary()
+  {
+    m_boundary.clear();
+    for(Cell_handle c : m_cells)
+      for(int i = 0; i < 4; ++i)
+        if(!in_cavity(c->neighbor(i))) m_boundary.push_back(Facet(c, i));
+  }
+
+  // Volume centroid of the cavity (vertex average if the cavity has no volume).
+  Bare_point centroid() const
+  {
+    double sx = 0, sy = 0, sz = 0, sv = 0;
+    for(Cell_handle c : m_cells) {
+      std::array<Bare_point, 4> p;
+      for(int k = 0; k < 4; ++k) p[k] = point(c->vertex(k));
+      const double v = std::abs(CGAL::to_double(m_tr.geom_traits().compute_volume_3_object()(p[0], p[1], p[2], p[3])));
+      double cx = 0, cy = 0, cz = 0;
+      for(int k = 0; k < 4; ++k) {
+        cx += CGAL::to_double(p[k].x());
+        cy += CGAL::to_double(p[k].y());
+        cz += CGAL::to_double(p[k].z());
+      }
+      sx += v * cx / 4; sy += v * cy / 4; sz += v * cz / 4; sv += v;
+    }
+    if(sv > 0 && std::isfinite(sx / sv) && std::isfinite(sy / sv) && std::isfinite(sz / sv))
+      return Bare_point(sx / sv, sy / sv, sz / sv);
+    // Degenerate cavity: average of the vertices of the boundary.
+    double n = 0;
+    sx = sy = sz = 0;
+    for(const Facet& f : m_boundary)
+      for(int k = 0; k < 4; ++k)
+        if(k != f.second) {
+          const Bare_point p = point(f.first->vertex(k));
+          sx += CGAL::to_double(p.x()); sy += CGAL::to_double(p.y()); sz += CGAL::to_double(p.z());
+          n += 1;
+        }
+    return Bare_point(sx / n, sy / n, sz / n);
+  }
+
+  // Every boundary facet strictly visible from `p` (positive orientation of the new cell).
+  bool sees_all(const Bare_point& p)
+  {
+    for(const Facet& f : m_boundary)
+      if(orientation_with(f.first, f.second, p) != CGAL::POSITIVE) return false;
+    return true;
+  }
+
+  double worst_new_quality(const Bare_point& p) const
+  {
+    double w = (std::numeric_limits<double>::max)();
+    for(const Facet& f : m_boundary) w = (std::min)(w, quality_with(f.first, f.second, p));
+    return w;
+  }
+
+  std::size_t count_ill_new(const Bare_point& p) const
+  {
+    std::size_t n = 0;
+    for(const Facet& f : m_boundary)
+      if(quality_with(f.first, f.second, p) < m_opt.threshold) ++n;
+    return n;
+  }
+
+  // Local search for a point of the kernel that maximizes the worst new cell, starting from `p`
+  // (which sees every boundary facet). Every accepted move is checked with exact predicates.
+  Bare_point optimize_point(const Bare_point& p0, double& best)
+  {
+    Bare_point p = p0;
+    best = worst_new_quality(p);
+    // Initial step: a fraction of the smallest distance from p to a boundary vertex.
+    double h = (std::numeric_limits<double>::max)();
+    for(const Facet& f : m_boundary)
+      for(int k = 0; k < 4; ++k)
+        if(k != f.second)
+          h = (std::min)(h, std::sqrt(CGAL::to_double(CGAL::squared_distance(p, point(f.first->vertex(k))))));
+    h *= 0.25;
+    static const double dirs[14][3] = {{1, 0, 0}, {-1, 0, 0}, {0, 1, 0}, {0, -1, 0}, {0, 0, 1},
+                                       {0, 0, -1}, {0.577, 0.577, 0.577}, {-0.577, -0.577, -0.577},
+                                       {0.577, -0.577, 0.577}, {-0.577, 0.577, -0.577},
+                                       {0.577, 0.577, -0.577}, {-0.577, -0.577, 0.577},
+                                       {-0.577, 0.577, 0.577}, {0.577, -0.577, -0.577}};
+    for(int iter = 0; iter < 60 && h > 0; ++iter) {
+      bool improved = false;
+      for(int d = 0; d < 14; ++d) {
+        const Bare_point c(CGAL::to_double(p.x()) + h * dirs[d][0], CGAL::to_double(p.y()) + h * dirs[d][1],
+                           CGAL::to_double(p.z()) + h * dirs[d][2]);
+        const double w = worst_new_quality(c);
+        if(w > best && sees_all(c)) {
+          best = w;
+          p = c;
+          improved = true;
+          break;
+        }
+      }
+      if(!improved) {
+        h *= 0.5;
+        if(iter > 40) break;
+      }
+    }
+    return p;
+  }
+
+  // The boundary of the cavity is a closed, connected 2-manifold of Euler characteristic 2.
+  bool is_ball()
+  {
+    // Local indices of the boundary vertices.
+    m_bverts.clear();
+    for(const Facet& f : m_boundary)
+      for(int k = 0; k < 4; ++k)
+        if(k != f.second) m_bverts.push_back(f.first->vertex(k));
+    std::sort(m_bverts.begin(), m_bverts.end());
+    m_bverts.erase(std::unique(m_bverts.begin(), m_bverts.end()), m_bverts.end());
+    auto vid = [&](Vertex_handle v) {
+      return static_cast<int>(std::lower_bound(m_bverts.begin(), m_bverts.end(), v) - m_bverts.begin());
+    };
+    const int F = static_cast<int>(m_boundary.size());
+    const int V = static_cast<int>(m_bverts.size());
+    m_tris.resize(F);
+    for(int t = 0; t < F; ++t) {
+      // Consistently oriented triples, so that vertex links can be walked.
+      const Facet& f = m_boundary[t];
+      for(int j = 0; j < 3; ++j) m_tris[t][j] = vid(f.first->vertex(Tr::vertex_triple_index(f.second, j)));
+    }
+    // Edges: each must be shared by exactly two facets.
+    m_edges.clear();
+    for(int t = 0; t < F; ++t)
+      for(int a = 0; a < 3; ++a) {
+        int u = m_tris[t][a], w = m_tris[t][(a + 1) % 3];
+        if(u > w) std::swap(u, w);
+        m_edges.push_back({u, w, t});
+      }
+    std::sort(m_edges.begin(), m_edges.end());
+    const int E2 = static_cast<int>(m_edges.size());
+    if(E2 % 2 != 0) return false;
+    for(int k = 0; k < E2; k += 2) {
+      if(m_edges[k][0] != m_edges[k + 1][0] || m_edges[k][1] != m_edges[k + 1][1]) return false;
+      if(k + 2 < E2 && m_edges[k + 2][0] == m_edges[k][0] && m_edges[k + 2][1] == m_edges[k][1]) return false;
+    }
+    const int E = E2 / 2;
+    if(V - E + F != 2) return false;
+    // Connected: union-find over facets through their edges.
+    m_uf.resize(F);
+    for(int t = 0; t < F; ++t) m_uf[t] = t;
+    auto find = [&](int x) {
+      while(m_uf[x] != x) { m_uf[x] = m_uf[m_uf[x]]; x = m_uf[x]; }
+      return x;
+    };
+    int components = F;
+    for(int k = 0; k < E2; k += 2) {
+      const int a = find(m_edges[k][2]), b = find(m_edges[k + 1][2]);
+      if(a != b) { m_uf[a] = b; --components; }
+    }
+    if(components != 1) return false;
+    // Vertex links are single cycles: around each vertex, count the facets (= link edges) and
+    // walk the link; a pinched vertex has a link made of several cycles.
+    m_vdeg.assign(V, 0);
+    for(int t = 0; t < F; ++t)
+      for(int a = 0; a < 3; ++a) ++m_vdeg[m_tris[t][a]];
+    for(int v = 0; v < V; ++v) {
+      m_link.clear();
+      for(int t = 0; t < F; ++t)
+        for(int a = 0; a < 3; ++a)
+          if(m_tris[t][a] == v) m_link.push_back({m_tris[t][(a + 1) % 3], m_tris[t][(a + 2) % 3]});
+      // Walk: the link is oriented (consistent orientation), follow next = entry starting at end.
+      int start = m_link[0].first, cur = m_link[0].second, steps = 1;
+      while(cur != start && steps <= static_cast<int>(m_link.size())) {
+        bool found = false;
+        for(const auto& e : m_link)
+          if(e.first == cur) { cur = e.second; found = true; break; }
+        if(!found) return false;
+        ++steps;
+      }
+      if(cur != start || steps != static_cast<int>(m_link.size())) return false;
+    }
+    return true;
+  }
+
+  std::pair<bool, Refusal_reason> grow_and_decide(Cell_handle seed, Region_info& info)
+  {
+    m_cells.clear();
+    const Region_index r = m_ad.region(seed);
+    initial_region(seed, r);
+    std::size_t expansions = 0;
+    for(;;) {
+      compute_boundary();
+      info.size = m_cells.size();
+      info.expansions = expansions;
+      const Bare_point c = centroid();
+      m_failing.clear();
+      for(const Facet& f : m_boundary)
+        if(orientation_with(f.first, f.second, c) != CGAL::POSITIVE) m_failing.push_back(f);
+
+      if(m_failing.empty()) {
+        if(!is_ball()) return std::make_pair(false, Refusal_reason::NOT_A_BALL);
+        return decide(c, info);
+      }
+      if(expansions >= m_opt.maximum_number_of_expansions)
+        return std::make_pair(false, Refusal_reason::STEP_CAP_REACHED);
+
+      // The cells behind the failing facets, the one behind most failing facets first.
+      m_behind.clear();
+      for(const Facet& f : m_failing) {
+        Cell_handle n = f.first->neighbor(f.second);
+        auto it = std::find_if(m_behind.begin(), m_behind.end(), [&](const auto& e) { return e.first == n; });
+        if(it == m_behind.end()) m_behind.emplace_back(n, 1);
+        else ++it->second;
+      }
+      std::stable_sort(m_behind.begin(), m_behind.end(),
+                       [](const auto& a, const auto& b) { return a.second > b.second; });
+      Cell_handle next;
+      for(const auto& e : m_behind)
+        if(is_addable(e.first, r)) { next = e.first; break; }
+      if(next == Cell_handle()) {
+        // Internal alternative elements: the cells behind the other facets of the cavity cells
+        // that own a failing facet, which move the centre away from the blocking facet.
+        for(const Facet& f : m_failing) {
+          for(int j = 0; j < 4 && next == Cell_handle(); ++j) {
+            if(j == f.second) continue;
+            Cell_handle n = f.first->neighbor(j);
+            if(is_addable(n, r)) next = n;
+          }
+          if(next != Cell_handle()) break;
+        }
+      }
+      if(next == Cell_handle()) return std::make_pair(false, Refusal_reason::BLOCKED_BY_CONSTRAINTS);
+      add(next);
+      ++expansions;
+    }
+  }
+
+  std::pair<bool, Refusal_reason> decide(const Bare_point& c, Region_info& info)
+  {
+    double worst_old = (std::numeric_limits<double>::max)();
+    std::size_t ill_old = 0;
+    for(Cell_handle cell : m_cells) {
+      const double q = quality(cell);
+      worst_old = (std::min)(worst_old, q);
+      if(q < m_opt.threshold) ++ill_old;
+    }
+    info.worst_old_quality = worst_old;
+
+    Bare_point p = c;
+    double worst_new = worst_new_quality(p);
+    if(m_opt.vertex_placement == Vertex_placement::OPTIMIZED) p = optimize_point(c, worst_new);
+    m_apex = Vertex_handle();
+    m_point = p;
+    bool ok = worst_new > worst_old && count_ill_new(p) <= ill_old;
+
+    if(m_opt.remesh_from_boundary_vertex) {
+      // A star from an existing boundary vertex that sees every facet not incident to it.
+      Vertex_handle best_v;
+      double best_w = ok ? worst_new : worst_old;
+      for(Vertex_handle v : m_bverts) {
+        const Bare_point pv = point(v);
+        double w = (std::numeric_limits<double>::max)();
+        std::size_t ill = 0;
+        bool valid = true;
+        for(const Facet& f : m_boundary) {
+          if(f.first->has_vertex(v) && f.first->index(v) != f.second) continue; // incident facet
+          if(orientation_with(f.first, f.second, pv) != CGAL::POSITIVE) { valid = false; break; }
+          const double q = quality_with(f.first, f.second, pv);
+          if(q < m_opt.threshold) ++ill;
+          w = (std::min)(w, q);
+          if(w <= best_w) { valid = false; break; }
+        }
+        if(valid && w > best_w && ill <= ill_old) { best_w = w; best_v = v; }
+      }
+      if(best_v != Vertex_handle()) {
+        m_apex = best_v;
+        worst_new = best_w;
+        ok = true;
+      }
+    }
+    info.worst_new_quality = worst_new;
+    if(!ok) return std::make_pair(false, Refusal_reason::NOT_BETTER);
+    return std::make_pair(true, Refusal_reason::NOT_BETTER);
+  }
+
+  // Replaces the cavity by the star of the apex (the new point, or an existing boundary vertex).
+  void commit(Region_info& /*info*/)
+  {
+    auto& tds = m_tr.tds();
+    const Region_index r = m_ad.region(m_cells.front());
+
+    // Interior vertices of the cavity: vertices of cavity cells not on a boundary facet.
+    m_bverts.clear();
+    for(const Facet& f : m_boundary)
+      for(int k = 0; k < 4; ++k)
+        if(k != f.second) m_bverts.push_back(f.first->vertex(k));
+    std::sort(m_bverts.begin(), m_bverts.end());
+    m_bverts.erase(std::unique(m_bverts.begin(), m_bverts.end()), m_bverts.end());
+    m_interior.clear();
+    for(Cell_handle c : m_cells)
+      for(int k = 0; k < 4; ++k) {
+        Vertex_handle v = c->vertex(k);
+        if(!std::binary_search(m_bverts.begin(), m_bverts.end(), v) &&
+           std::find(m_interior.begin(), m_interior.end(), v) == m_interior.end())
+          m_interior.push_back(v);
+      }
+
+    // The outside side of every boundary facet, read before anything is deleted.
+    m_outside.clear();
+    for(const Facet& f : m_boundary) {
+      Cell_handle n = f.first->neighbor(f.second);
+      m_outside.emplace_back(n, n->index(f.first));
+    }
+
+    m_ad.before_remove(m_cells);
+
+    const bool new_vertex = (m_apex == Vertex_handle());
+    Vertex_handle apex = m_apex;
+    if(new_vertex) {
+      apex = tds.create_vertex();
+      apex->set_point(Tr_point(m_point));
+      ++m_vertices_created;
+    } else {
+      ++m_regions_without_new_vertex;
+    }
+
+    // Create the new cells: one per boundary facet not incident to the apex.
+    m_new_cells.clear();
+    m_faces.clear();
+    m_new_outside.clear();
+    m_outside_faces.clear();
+    for(std::size_t b = 0; b < m_boundary.size(); ++b) {
+      const Facet& f = m_boundary[b];
+      const Cell_handle c = f.first;
+      const int i = f.second;
+      if(!new_vertex && c->has_vertex(apex) && c->index(apex) != i) {
+        // A facet incident to the apex stays on the boundary: it will be matched by the faces of
+        // the new cells that contain it.
+        register_face(m_outside[b].first, m_outside[b].second, c, i);
+        m_outside_faces.push_back(Facet(m_outside[b].first, m_outside[b].second));
+        continue;
+      }
+      std::array<Vertex_handle, 4> vs;
+      for(int k = 0; k < 4; ++k) vs[k] = (k == i) ? apex : c->vertex(k);
+      Cell_handle nc = tds.create_cell(vs[0], vs[1], vs[2], vs[3]);
+      m_new_cells.push_back(nc);
+      tds.set_adjacency(nc, i, m_outside[b].first, m_outside[b].second);
+      m_new_outside.push_back(Facet(nc, i));
+      for(int k = 0; k < 4; ++k)
+        if(k != i) register_new_face(nc, k);
+    }
+    // Match the faces that contain the apex.
+    std::sort(m_faces.begin(), m_faces.end(),
+              [](const Face_entry& a, const Face_entry& b) { return a.key < b.key; });
+    CGAL_assertion(m_faces.size() % 2 == 0);
+    for(std::size_t k = 0; k + 1 < m_faces.size(); k += 2) {
+      CGAL_assertion(m_faces[k].key == m_faces[k + 1].key);
+      tds.set_adjacency(m_faces[k].cell, m_faces[k].index, m_faces[k + 1].cell, m_faces[k + 1].index);
+    }
+    for(Cell_handle nc : m_new_cells)
+      for(int k = 0; k < 4; ++k) nc->vertex(k)->set_cell(nc);
+    // The faces of new cells matched with an outside cell (boundary facets incident to the apex).
+    for(const Facet& of : m_outside_faces) {
+      Cell_handle nc = of.first->neighbor(of.second);
+      m_new_outside.push_back(Facet(nc, nc->index(of.first)));
+    }
+
+    m_cells_deleted += m_cells.size();
+    m_cells_created += m_new_cells.size();
+    for(Cell_handle c : m_cells) {
+      c->tds_data().clear();
+      tds.delete_cell(c);
+    }
+    for(Vertex_handle v : m_interior) {
+      tds.delete_vertex(v);
+      ++m_vertices_removed;
+    }
+    m_ad.after_insert(new_vertex ? apex : Vertex_handle(), m_new_cells, m_new_outside, r);
+  }
+
+  struct Face_entry
+  {
+    std::array<const void*, 3> key;
+    Cell_handle cell;
+    int index;
+  };
+
+  void register_new_face(Cell_handle nc, int k)
+  {
+    Face_entry e;
+    int idx = 0;
+    for(int j = 0; j < 4; ++j)
+      if(j != k) e.key[idx++] = static_cast<const void*>(&*nc->vertex(j));
+    std::sort(e.key.begin(), e.key.end());
+    e.cell = nc;
+    e.index = k;
+    m_faces.push_back(e);
+  }
+
+  // The outside cell `n` (facet `j`) of a boundary facet (c, i) incident to the apex.
+  void register_face(Cell_handle n, int j, Cell_handle c, int i)
+  {
+    Face_entry e;
+    int idx = 0;
+    for(int k = 0; k < 4; ++k)
+      if(k != i) e.key[idx++] = static_cast<const void*>(&*c->vertex(k));
+    std::sort(e.key.begin(), e.key.end());
+    e.cell = n;
+    e.index = j;
+    m_faces.push_back(e);
+  }
+
+  Adaptor& m_ad;
+  Tr& m_tr;
+  QualityMeasure m_q;
+  Cavity_options m_opt;
+
+  // Buffers reused from one region to the next (no allocation in the steady state).
+  std::vector<Cell_handle> m_cells, m_walk, m_new_cells;
+  std::vector<Facet> m_boundary, m_failing, m_new_outside, m_outside_faces;
+  std::vector<std::pair<Cell_handle, int>> m_behind, m_outside;
+  std::vector<Vertex_handle> m_bverts, m_interior;
+  std::vector<std::array<int, 3>> m_tris, m_edges;
+  std::vector<int> m_uf, m_vdeg;
+  std::vector<std::pair<int, int>> m_link;
+  std::vector<Face_entry> m_faces;
+  Vertex_handle m_apex;
+  Bare_point m_point;
+
+  std::size_t m_cells_deleted = 0, m_cells_created = 0, m_vertices_created = 0, m_vertices_removed = 0,
+              m_regions_without_new_vertex = 0;
+};
+
+} // namespace internal
+} // namespace Mesh_backtracking
+} // namespace CGAL
+
+#endif // CGAL_MESH_BACKTRACKING_INTERNAL_CAVITY_3_H

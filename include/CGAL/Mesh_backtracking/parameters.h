@@ -1,0 +1,184 @@
+// Copyright (c) 2026 The Mesh_backtracking project.
+// All rights reserved.
+//
+// This file is part of the Mesh_backtracking package for CGAL.
+//
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// Author(s)     : The Mesh_backtracking developers
+
+#ifndef CGAL_MESH_BACKTRACKING_PARAMETERS_H
+#define CGAL_MESH_BACKTRACKING_PARAMETERS_H
+
+#include <CGAL/Named_function_parameters.h>
+
+#include <type_traits>
+
+namespace CGAL {
+namespace Mesh_backtracking {
+
+/// \ingroup PkgMeshBacktrackingRef
+/// The initial region grown around an ill-shaped element (section 2.1 of the paper).
+enum class Initial_region
+{
+  /// the element alone
+  ELEMENT_ONLY,
+  /// the element and the elements that share a facet (an edge in 2D) with it
+  FACET_NEIGHBORS,
+  /// the element and the elements that share a facet or an edge (a vertex in 2D) with it
+  /// (the paper's choice, the default)
+  FACET_AND_EDGE_NEIGHBORS
+};
+
+/// \ingroup PkgMeshBacktrackingRef
+/// Where the new vertex of a star-shaped cavity is placed.
+enum class Vertex_placement
+{
+  /// the volume (area) centroid of the cavity, as in the paper
+  CENTROID,
+  /// a point of the cavity's kernel that maximizes the worst new element (the default): the
+  /// search starts from the centroid and the centroid of the kernel's vertices and keeps the best
+  /// valid candidate, each candidate being checked with exact orientation predicates
+  OPTIMIZED
+};
+
+namespace internal_np {
+
+// The package's own parameter tags. They live in the package's namespace, so they can never
+// clash with a tag that a later CGAL release adds.
+enum quality_measure_t { quality_measure };
+enum quality_threshold_t { quality_threshold };
+enum maximum_number_of_expansions_t { maximum_number_of_expansions };
+enum initial_region_t { initial_region };
+enum vertex_placement_t { vertex_placement };
+enum statistics_t { statistics };
+enum do_requeue_new_elements_t { do_requeue_new_elements };
+enum do_remesh_from_boundary_vertex_t { do_remesh_from_boundary_vertex };
+
+} // namespace internal_np
+
+/*!
+\ingroup PkgMeshBacktrackingRef
+
+A named-parameter pack that accepts the package's own parameters and CGAL's, chained in any order.
+It derives from `CGAL::Named_function_parameters`, so any CGAL function that takes named
+parameters also accepts it.
+*/
+template <typename T, typename Tag, typename Base = CGAL::internal_np::No_property>
+struct Named_function_parameters : CGAL::Named_function_parameters<T, Tag, Base>
+{
+  typedef CGAL::Named_function_parameters<T, Tag, Base> Cgal_parameters;
+  typedef Named_function_parameters<T, Tag, Base> self;
+
+  Named_function_parameters() : Cgal_parameters() {}
+  Named_function_parameters(const T& v) : Cgal_parameters(v) {}
+  Named_function_parameters(const T& v, const Base& b) : Cgal_parameters(v, b) {}
+
+#define CGAL_MESH_BACKTRACKING_NP_MEMBER(TAG, NAME)                                               \
+  template <typename K>                                                                          \
+  Named_function_parameters<K, TAG, self> NAME(const K& k) const                                 \
+  {                                                                                              \
+    return Named_function_parameters<K, TAG, self>(k, *this);                                    \
+  }
+
+  // The package's own names.
+  CGAL_MESH_BACKTRACKING_NP_MEMBER(internal_np::quality_measure_t, quality_measure)
+  CGAL_MESH_BACKTRACKING_NP_MEMBER(internal_np::quality_threshold_t, quality_threshold)
+  CGAL_MESH_BACKTRACKING_NP_MEMBER(internal_np::maximum_number_of_expansions_t, maximum_number_of_expansions)
+  CGAL_MESH_BACKTRACKING_NP_MEMBER(internal_np::initial_region_t, initial_region)
+  CGAL_MESH_BACKTRACKING_NP_MEMBER(internal_np::vertex_placement_t, vertex_placement)
+  CGAL_MESH_BACKTRACKING_NP_MEMBER(internal_np::statistics_t, statistics)
+  CGAL_MESH_BACKTRACKING_NP_MEMBER(internal_np::do_requeue_new_elements_t, do_requeue_new_elements)
+  CGAL_MESH_BACKTRACKING_NP_MEMBER(internal_np::do_remesh_from_boundary_vertex_t, do_remesh_from_boundary_vertex)
+  // CGAL's names that the package reads, so that a chain started with the package's
+  // parameters stays a chain of this type.
+  CGAL_MESH_BACKTRACKING_NP_MEMBER(CGAL::internal_np::number_of_iterations_t, number_of_iterations)
+  CGAL_MESH_BACKTRACKING_NP_MEMBER(CGAL::internal_np::maximum_running_time_t, maximum_running_time)
+  CGAL_MESH_BACKTRACKING_NP_MEMBER(CGAL::internal_np::visitor_t, visitor)
+  CGAL_MESH_BACKTRACKING_NP_MEMBER(CGAL::internal_np::verbose_t, verbose)
+  CGAL_MESH_BACKTRACKING_NP_MEMBER(CGAL::internal_np::geom_traits_t, geom_traits)
+  CGAL_MESH_BACKTRACKING_NP_MEMBER(CGAL::internal_np::random_seed_t, random_seed)
+  CGAL_MESH_BACKTRACKING_NP_MEMBER(CGAL::internal_np::cell_selector_t, cell_is_selected_map)
+  CGAL_MESH_BACKTRACKING_NP_MEMBER(CGAL::internal_np::facet_is_constrained_t, facet_is_constrained_map)
+  CGAL_MESH_BACKTRACKING_NP_MEMBER(CGAL::internal_np::edge_is_constrained_t, edge_is_constrained_map)
+  CGAL_MESH_BACKTRACKING_NP_MEMBER(CGAL::internal_np::vertex_is_constrained_t, vertex_is_constrained_map)
+  CGAL_MESH_BACKTRACKING_NP_MEMBER(CGAL::internal_np::face_patch_t, face_patch_map)
+  CGAL_MESH_BACKTRACKING_NP_MEMBER(CGAL::internal_np::vertex_point_t, vertex_point_map)
+#undef CGAL_MESH_BACKTRACKING_NP_MEMBER
+};
+
+/// \ingroup PkgMeshBacktrackingRef
+/// The package's named-parameter functions: every CGAL name the package reads and the package's
+/// own, each starting a chain of `CGAL::Mesh_backtracking::Named_function_parameters`.
+namespace parameters {
+
+typedef Named_function_parameters<bool, CGAL::internal_np::all_default_t> Default_named_parameters;
+
+/// The empty pack.
+inline Default_named_parameters default_values() { return Default_named_parameters(); }
+
+/// Lifts a pack started with `CGAL::parameters` so that the package's names can follow it,
+/// e.g. `extend(CGAL::parameters::verbose(true)).quality_threshold(0.2)`.
+template <typename T, typename Tag, typename Base>
+Named_function_parameters<bool, CGAL::internal_np::all_default_t, CGAL::Named_function_parameters<T, Tag, Base>>
+extend(const CGAL::Named_function_parameters<T, Tag, Base>& np)
+{
+  return Named_function_parameters<bool, CGAL::internal_np::all_default_t,
+                                   CGAL::Named_function_parameters<T, Tag, Base>>(true, np);
+}
+
+#define CGAL_MESH_BACKTRACKING_NP_FREE(TAG, NAME)                                                 \
+  template <typename K>                                                                          \
+  Named_function_parameters<K, TAG> NAME(const K& k)                                             \
+  {                                                                                              \
+    return Named_function_parameters<K, TAG>(k);                                                 \
+  }
+
+CGAL_MESH_BACKTRACKING_NP_FREE(internal_np::quality_measure_t, quality_measure)
+CGAL_MESH_BACKTRACKING_NP_FREE(internal_np::quality_threshold_t, quality_threshold)
+CGAL_MESH_BACKTRACKING_NP_FREE(internal_np::maximum_number_of_expansions_t, maximum_number_of_expansions)
+CGAL_MESH_BACKTRACKING_NP_FREE(internal_np::initial_region_t, initial_region)
+CGAL_MESH_BACKTRACKING_NP_FREE(internal_np::vertex_placement_t, vertex_placement)
+CGAL_MESH_BACKTRACKING_NP_FREE(internal_np::statistics_t, statistics)
+CGAL_MESH_BACKTRACKING_NP_FREE(internal_np::do_requeue_new_elements_t, do_requeue_new_elements)
+CGAL_MESH_BACKTRACKING_NP_FREE(internal_np::do_remesh_from_boundary_vertex_t, do_remesh_from_boundary_vertex)
+CGAL_MESH_BACKTRACKING_NP_FREE(CGAL::internal_np::number_of_iterations_t, number_of_iterations)
+CGAL_MESH_BACKTRACKING_NP_FREE(CGAL::internal_np::maximum_running_time_t, maximum_running_time)
+CGAL_MESH_BACKTRACKING_NP_FREE(CGAL::internal_np::visitor_t, visitor)
+CGAL_MESH_BACKTRACKING_NP_FREE(CGAL::internal_np::verbose_t, verbose)
+CGAL_MESH_BACKTRACKING_NP_FREE(CGAL::internal_np::geom_traits_t, geom_traits)
+CGAL_MESH_BACKTRACKING_NP_FREE(CGAL::internal_np::random_seed_t, random_seed)
+CGAL_MESH_BACKTRACKING_NP_FREE(CGAL::internal_np::cell_selector_t, cell_is_selected_map)
+CGAL_MESH_BACKTRACKING_NP_FREE(CGAL::internal_np::facet_is_constrained_t, facet_is_constrained_map)
+CGAL_MESH_BACKTRACKING_NP_FREE(CGAL::internal_np::edge_is_constrained_t, edge_is_constrained_map)
+CGAL_MESH_BACKTRACKING_NP_FREE(CGAL::internal_np::vertex_is_constrained_t, vertex_is_constrained_map)
+CGAL_MESH_BACKTRACKING_NP_FREE(CGAL::internal_np::face_patch_t, face_patch_map)
+CGAL_MESH_BACKTRACKING_NP_FREE(CGAL::internal_np::vertex_point_t, vertex_point_map)
+#undef CGAL_MESH_BACKTRACKING_NP_FREE
+
+} // namespace parameters
+
+namespace internal {
+
+// True for any CGAL named-parameter pack (and so for the package's own, which derive from it).
+template <typename T, typename Tag, typename Base>
+std::true_type is_np_test(const CGAL::Named_function_parameters<T, Tag, Base>*);
+std::false_type is_np_test(...);
+
+template <typename T>
+struct Is_named_parameters : decltype(is_np_test(static_cast<const T*>(nullptr))) {};
+
+// Unwraps a parameter passed through std::ref.
+template <typename T>
+T& unwrap(T& t) { return t; }
+template <typename T>
+T& unwrap(std::reference_wrapper<T>& t) { return t.get(); }
+template <typename T>
+T& unwrap(const std::reference_wrapper<T>& t) { return t.get(); }
+
+} // namespace internal
+
+} // namespace Mesh_backtracking
+} // namespace CGAL
+
+#endif // CGAL_MESH_BACKTRACKING_PARAMETERS_H

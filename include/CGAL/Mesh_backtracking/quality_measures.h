@@ -1,0 +1,456 @@
+// Copyright (c) 2026 The Mesh_backtracking project.
+// All rights reserved.
+//
+// This file is part of the Mesh_backtracking package for CGAL.
+//
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// Author(s)     : The Mesh_backtracking developers
+
+#ifndef CGAL_MESH_BACKTRACKING_QUALITY_MEASURES_H
+#define CGAL_MESH_BACKTRACKING_QUALITY_MEASURES_H
+
+#include <CGAL/Kernel_traits.h>
+#include <CGAL/number_utils.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <limits>
+#include <type_traits>
+#include <utility>
+
+namespace CGAL {
+namespace Mesh_backtracking {
+
+/// \ingroup PkgMeshBacktrackingQuality
+/// Dihedral angle of the regular tetrahedron, `acos(1/3)`, in degrees.
+constexpr double regular_tetrahedron_dihedral_angle = 70.528779365509308630754000660038;
+
+namespace internal {
+
+struct Vec3 { double x, y, z; };
+
+inline Vec3 sub(const Vec3& a, const Vec3& b) { return {a.x - b.x, a.y - b.y, a.z - b.z}; }
+inline double dot(const Vec3& a, const Vec3& b) { return a.x * b.x + a.y * b.y + a.z * b.z; }
+inline Vec3 cross(const Vec3& a, const Vec3& b)
+{
+  return {a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x};
+}
+inline double norm(const Vec3& a) { return std::sqrt(dot(a, a)); }
+
+template <class Point_3>
+Vec3 to_vec3(const Point_3& p)
+{
+  return {CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z())};
+}
+
+// Returns `v` if it is finite, 0 otherwise: measures must never return NaN or inf.
+inline double finite_or_zero(double v) { return std::isfinite(v) ? v : 0.; }
+
+// Multiplies the `n` points by the power of two that brings their largest absolute coordinate
+// into [0.5, 1). Every measure is scale invariant, and this keeps the products of the formulas
+// (volumes, cross products, products of edge lengths) away from overflow and underflow, even
+// at the ends of the range of `double`. Multiplying by a power of two is exact, so the results
+// do not change for coordinates of moderate size. Non-finite coordinates make all points 0,
+// that is, a flat element.
+inline void normalize_scale(Vec3* v, int n)
+{
+  double m = 0.;
+  for(int i = 0; i < n; ++i) {
+    const double c[3] = {v[i].x, v[i].y, v[i].z};
+    for(double x : c) {
+      if(!std::isfinite(x)) {
+        for(int j = 0; j < n; ++j) v[j] = Vec3{0., 0., 0.};
+        return;
+      }
+      m = (std::max)(m, std::abs(x));
+    }
+  }
+  if(m == 0.) return;
+  int e = 0;
+  std::frexp(m, &e);
+  for(int i = 0; i < n; ++i)
+    v[i] = Vec3{std::ldexp(v[i].x, -e), std::ldexp(v[i].y, -e), std::ldexp(v[i].z, -e)};
+}
+
+// The four points as `Vec3`, scaled by `normalize_scale()`.
+template <class Point_3>
+std::array<Vec3, 4> normalized_tetrahedron(const Point_3& p, const Point_3& q, const Point_3& r,
+                                           const Point_3& s)
+{
+  std::array<Vec3, 4> v = {to_vec3(p), to_vec3(q), to_vec3(r), to_vec3(s)};
+  normalize_scale(v.data(), 4);
+  return v;
+}
+
+// Signed volume (positive for a tetrahedron with CGAL's positive orientation).
+inline double signed_volume(const Vec3& p, const Vec3& q, const Vec3& r, const Vec3& s)
+{
+  return dot(sub(q, p), cross(sub(r, p), sub(s, p))) / 6.;
+}
+
+inline double sum_squared_edge_lengths(const Vec3& p, const Vec3& q, const Vec3& r, const Vec3& s)
+{
+  auto d = [](const Vec3& a, const Vec3& b) { Vec3 e = sub(a, b); return dot(e, e); };
+  return d(p, q) + d(p, r) + d(p, s) + d(q, r) + d(q, s) + d(r, s);
+}
+
+// Unsigned minimum dihedral angle of the tetrahedron, in degrees.
+inline double min_dihedral_angle_degrees(const Vec3& p, const Vec3& q, const Vec3& r, const Vec3& s)
+{
+  const std::array<Vec3, 4> v = {p, q, r, s};
+  // Normal of the face opposite to vertex k, oriented away from vertex k.
+  std::array<Vec3, 4> n;
+  for(int k = 0; k < 4; ++k) {
+    const Vec3& a = v[(k + 1) % 4];
+    const Vec3& b = v[(k + 2) % 4];
+    const Vec3& c = v[(k + 3) % 4];
+    Vec3 nk = cross(sub(b, a), sub(c, a));
+    if(dot(nk, sub(v[k], a)) > 0) nk = {-nk.x, -nk.y, -nk.z};
+    n[k] = nk;
+  }
+  double min_angle = 180.;
+  for(int k = 0; k < 4; ++k)
+    for(int l = k + 1; l < 4; ++l) {
+      const double den = norm(n[k]) * norm(n[l]);
+      if(!(den > 0)) return 0.;
+      double c = -dot(n[k], n[l]) / den;
+      c = (std::max)(-1., (std::min)(1., c));
+      min_angle = (std::min)(min_angle, std::acos(c) * 180. / CGAL_PI);
+    }
+  return min_angle;
+}
+
+// Unsigned maximum dihedral angle of the tetrahedron, in degrees.
+inline double max_dihedral_angle_degrees(const Vec3& p, const Vec3& q, const Vec3& r, const Vec3& s)
+{
+  const std::array<Vec3, 4> v = {p, q, r, s};
+  std::array<Vec3, 4> n;
+  for(int k = 0; k < 4; ++k) {
+    const Vec3& a = v[(k + 1) % 4];
+    const Vec3& b = v[(k + 2) % 4];
+    const Vec3& c = v[(k + 3) % 4];
+    Vec3 nk = cross(sub(b, a), sub(c, a));
+    if(dot(nk, sub(v[k], a)) > 0) nk = {-nk.x, -nk.y, -nk.z};
+    n[k] = nk;
+  }
+  double max_angle = 0.;
+  for(int k = 0; k < 4; ++k)
+    for(int l = k + 1; l < 4; ++l) {
+      const double den = norm(n[k]) * norm(n[l]);
+      if(!(den > 0)) return 180.;
+      double c = -dot(n[k], n[l]) / den;
+      c = (std::max)(-1., (std::min)(1., c));
+      max_angle = (std::max)(max_angle, std::acos(c) * 180. / CGAL_PI);
+    }
+  return max_angle;
+}
+
+inline double sign_of(double v) { return v > 0 ? 1. : (v < 0 ? -1. : 0.); }
+
+} // namespace internal
+
+/*!
+\ingroup PkgMeshBacktrackingQuality
+
+The normalized gamma measure of a tetrahedron: `6*sqrt(2)*V / S_rms^3`, where `V` is the signed
+volume and `S_rms` the root mean square of the six edge lengths (equations 1 and 2 of Pirzadeh's
+and Ito's back-tracking paper use the inverse, `gamma = S_rms^3 / V`).
+
+It is 1 for the regular tetrahedron, 0 for a flat one and negative for an inverted one
+(orientation `NEGATIVE`). The paper's raw gamma is `to_paper_gamma(q) = 6*sqrt(2) / q`
+(about 8.49 for the regular tetrahedron); the paper calls an element ill-shaped when its gamma
+exceeds `8.5 * 30`, that is, when the normalized value is below `6*sqrt(2)/(8.5*30)`, about
+`1/30` (see `default_gamma_threshold`).
+
+\cgalModels `TetrahedronQualityMeasure_3`
+*/
+struct Normalized_gamma_3
+{
+  template <class Point_3>
+  double operator()(const Point_3& p, const Point_3& q, const Point_3& r, const Point_3& s) const
+  {
+    const std::array<internal::Vec3, 4> pts = internal::normalized_tetrahedron(p, q, r, s);
+    const internal::Vec3 &a = pts[0], &b = pts[1], &c = pts[2], &d = pts[3];
+    const double v = internal::signed_volume(a, b, c, d);
+    const double srms2 = internal::sum_squared_edge_lengths(a, b, c, d) / 6.;
+    if(!(srms2 > 0)) return 0.;
+    const double srms3 = srms2 * std::sqrt(srms2);
+    return (std::max)(-1., (std::min)(1., internal::finite_or_zero(6. * std::sqrt(2.) * v / srms3)));
+  }
+
+  /// Converts a normalized value to the paper's raw gamma (`S_rms^3/V`); infinite for `q <= 0`.
+  static double to_paper_gamma(double q)
+  {
+    return q > 0 ? 6. * std::sqrt(2.) / q : std::numeric_limits<double>::infinity();
+  }
+  /// Converts the paper's raw gamma to a normalized value.
+  static double from_paper_gamma(double gamma) { return gamma > 0 ? 6. * std::sqrt(2.) / gamma : 0.; }
+};
+
+/// \ingroup PkgMeshBacktrackingQuality
+/// The paper's threshold `8.5*30` on raw gamma, as a normalized gamma (about 0.0333).
+inline double default_gamma_threshold() { return Normalized_gamma_3::from_paper_gamma(8.5 * 30.); }
+
+/*!
+\ingroup PkgMeshBacktrackingQuality
+
+The radius ratio `alpha = 3 * R_i / R_c` of a tetrahedron (equation 3 of the paper), where `R_i`
+and `R_c` are the radii of the inscribed and circumscribed spheres. 1 for the regular
+tetrahedron, 0 for a flat one, negative (the value of the mirrored tetrahedron, negated) for an
+inverted one. Slivers have values below 0.1.
+
+\cgalModels `TetrahedronQualityMeasure_3`
+*/
+struct Radius_ratio_3
+{
+  template <class Point_3>
+  double operator()(const Point_3& p, const Point_3& q, const Point_3& r, const Point_3& s) const
+  {
+    using namespace internal;
+    const std::array<Vec3, 4> pts = normalized_tetrahedron(p, q, r, s);
+    const Vec3 &a = pts[0], &b = pts[1], &c = pts[2], &d = pts[3];
+    const double v = signed_volume(a, b, c, d);
+    if(v == 0.) return 0.;
+    const double area = 0.5 * (norm(cross(sub(b, a), sub(c, a))) + norm(cross(sub(b, a), sub(d, a))) +
+                               norm(cross(sub(c, a), sub(d, a))) + norm(cross(sub(c, b), sub(d, b))));
+    const double av = std::abs(v);
+    const double ri = 3. * av / area;
+    // Circumradius from the products of opposite edge lengths.
+    const double e1 = norm(sub(a, b)) * norm(sub(c, d));
+    const double e2 = norm(sub(a, c)) * norm(sub(b, d));
+    const double e3 = norm(sub(a, d)) * norm(sub(b, c));
+    const double prod = (e1 + e2 + e3) * (e1 + e2 - e3) * (e1 - e2 + e3) * (-e1 + e2 + e3);
+    const double rc = std::sqrt((std::max)(0., prod)) / (24. * av);
+    if(!(rc > 0)) return 0.;
+    return sign_of(v) * (std::min)(1., finite_or_zero(3. * ri / rc));
+  }
+};
+
+/*!
+\ingroup PkgMeshBacktrackingQuality
+
+The minimum dihedral angle of a tetrahedron divided by the dihedral angle of the regular
+tetrahedron (`acos(1/3)`, about 70.53 degrees): 1 for the regular tetrahedron, 0 for a flat one,
+negative for an inverted one. `degrees()` gives the angle itself.
+
+\cgalModels `TetrahedronQualityMeasure_3`
+*/
+struct Minimum_dihedral_angle_3
+{
+  template <class Point_3>
+  double operator()(const Point_3& p, const Point_3& q, const Point_3& r, const Point_3& s) const
+  {
+    using namespace internal;
+    const std::array<Vec3, 4> pts = normalized_tetrahedron(p, q, r, s);
+    const Vec3 &a = pts[0], &b = pts[1], &c = pts[2], &d = pts[3];
+    const double v = signed_volume(a, b, c, d);
+    if(v == 0.) return 0.;
+    return sign_of(v) * (std::min)(1., min_dihedral_angle_degrees(a, b, c, d) /
+                                           regular_tetrahedron_dihedral_angle);
+  }
+
+  /// The unsigned minimum dihedral angle, in degrees.
+  template <class Point_3>
+  static double degrees(const Point_3& p, const Point_3& q, const Point_3& r, const Point_3& s)
+  {
+    using namespace internal;
+    const std::array<Vec3, 4> v = normalized_tetrahedron(p, q, r, s);
+    return min_dihedral_angle_degrees(v[0], v[1], v[2], v[3]);
+  }
+};
+
+/// \ingroup PkgMeshBacktrackingQuality
+/// The unsigned maximum dihedral angle of a tetrahedron, in degrees.
+template <class Point_3>
+double maximum_dihedral_angle_degrees(const Point_3& p, const Point_3& q, const Point_3& r, const Point_3& s)
+{
+  using namespace internal;
+  const std::array<Vec3, 4> v = normalized_tetrahedron(p, q, r, s);
+  return max_dihedral_angle_degrees(v[0], v[1], v[2], v[3]);
+}
+
+/*!
+\ingroup PkgMeshBacktrackingQuality
+
+The mean ratio of a tetrahedron, `12 * (3V)^(2/3) / sum of squared edge lengths`: 1 for the
+regular tetrahedron, 0 for a flat one, negative for an inverted one.
+
+\cgalModels `TetrahedronQualityMeasure_3`
+*/
+struct Mean_ratio_3
+{
+  template <class Point_3>
+  double operator()(const Point_3& p, const Point_3& q, const Point_3& r, const Point_3& s) const
+  {
+    using namespace internal;
+    const std::array<Vec3, 4> pts = normalized_tetrahedron(p, q, r, s);
+    const Vec3 &a = pts[0], &b = pts[1], &c = pts[2], &d = pts[3];
+    const double v = signed_volume(a, b, c, d);
+    const double l2 = sum_squared_edge_lengths(a, b, c, d);
+    if(v == 0. || !(l2 > 0)) return 0.;
+    return sign_of(v) * (std::min)(1., finite_or_zero(12. * std::cbrt(9. * v * v) / l2));
+  }
+};
+
+// ---------------------------------------------------------------------------------------------
+// Triangles
+// ---------------------------------------------------------------------------------------------
+
+namespace internal {
+
+template <class P>
+auto to_vec3_any(const P& p) -> decltype(p.z(), Vec3())
+{
+  return to_vec3(p);
+}
+template <class P, class = void>
+struct Is_2d : std::true_type {};
+template <class P>
+struct Is_2d<P, std::void_t<decltype(std::declval<const P&>().z())>> : std::false_type {};
+
+template <class P>
+Vec3 lift(const P& p)
+{
+  if constexpr(Is_2d<P>::value)
+    return {CGAL::to_double(p.x()), CGAL::to_double(p.y()), 0.};
+  else
+    return to_vec3(p);
+}
+
+// Signed area for 2D points (positive counter-clockwise), unsigned area for 3D points.
+template <class P>
+double triangle_area(const Vec3& a, const Vec3& b, const Vec3& c)
+{
+  const Vec3 n = cross(sub(b, a), sub(c, a));
+  if constexpr(Is_2d<P>::value)
+    return 0.5 * n.z;
+  else
+    return 0.5 * norm(n);
+}
+
+template <class P>
+double triangle_area(const P& p, const P& q, const P& r)
+{
+  return triangle_area<P>(lift(p), lift(q), lift(r));
+}
+
+// The three points as `Vec3` (z = 0 for 2D points), scaled by `normalize_scale()`.
+template <class P>
+std::array<Vec3, 3> normalized_triangle(const P& p, const P& q, const P& r)
+{
+  std::array<Vec3, 3> v = {lift(p), lift(q), lift(r)};
+  normalize_scale(v.data(), 3);
+  return v;
+}
+
+} // namespace internal
+
+/*!
+\ingroup PkgMeshBacktrackingQuality
+
+The radius ratio `2*r/R` of a triangle (inscribed over circumscribed radius): 1 for the
+equilateral triangle, 0 for a degenerate one. For 2D points it is negative for a clockwise
+triangle; for 3D points it is never negative.
+
+\cgalModels `TriangleQualityMeasure`
+*/
+struct Triangle_radius_ratio
+{
+  template <class Point>
+  double operator()(const Point& p, const Point& q, const Point& r) const
+  {
+    using namespace internal;
+    const std::array<Vec3, 3> v = normalized_triangle(p, q, r);
+    const Vec3 &a = v[0], &b = v[1], &c = v[2];
+    const double area = triangle_area<Point>(a, b, c);
+    if(area == 0.) return 0.;
+    const double la = norm(sub(b, c)), lb = norm(sub(a, c)), lc = norm(sub(a, b));
+    const double s = 0.5 * (la + lb + lc);
+    const double A = std::abs(area);
+    // r = A/s, R = la*lb*lc/(4A): 2r/R = 8 A^2 / (s la lb lc)
+    return sign_of(area) * (std::min)(1., finite_or_zero(8. * A * A / (s * la * lb * lc)));
+  }
+};
+
+/*!
+\ingroup PkgMeshBacktrackingQuality
+
+The minimum angle of a triangle divided by 60 degrees (negative for a clockwise 2D triangle).
+`degrees()` gives the angle itself.
+
+\cgalModels `TriangleQualityMeasure`
+*/
+struct Triangle_minimum_angle
+{
+  template <class Point>
+  static double degrees(const Point& p, const Point& q, const Point& r)
+  {
+    using namespace internal;
+    const std::array<Vec3, 3> v = normalized_triangle(p, q, r);
+    double m = 180.;
+    for(int i = 0; i < 3; ++i) {
+      const Vec3 e1 = sub(v[(i + 1) % 3], v[i]), e2 = sub(v[(i + 2) % 3], v[i]);
+      const double den = norm(e1) * norm(e2);
+      if(!(den > 0)) return 0.;
+      const double c = (std::max)(-1., (std::min)(1., dot(e1, e2) / den));
+      m = (std::min)(m, std::acos(c) * 180. / CGAL_PI);
+    }
+    return m;
+  }
+  template <class Point>
+  double operator()(const Point& p, const Point& q, const Point& r) const
+  {
+    const std::array<internal::Vec3, 3> v = internal::normalized_triangle(p, q, r);
+    const double area = internal::triangle_area<Point>(v[0], v[1], v[2]);
+    if(area == 0.) return 0.;
+    return internal::sign_of(area) * (std::min)(1., degrees(p, q, r) / 60.);
+  }
+};
+
+/// \ingroup PkgMeshBacktrackingQuality
+/// The unsigned maximum angle of a triangle, in degrees.
+template <class Point>
+double triangle_maximum_angle_degrees(const Point& p, const Point& q, const Point& r)
+{
+  using namespace internal;
+  const std::array<Vec3, 3> v = normalized_triangle(p, q, r);
+  double m = 0.;
+  for(int i = 0; i < 3; ++i) {
+    const Vec3 e1 = sub(v[(i + 1) % 3], v[i]), e2 = sub(v[(i + 2) % 3], v[i]);
+    const double den = norm(e1) * norm(e2);
+    if(!(den > 0)) return 180.;
+    const double c = (std::max)(-1., (std::min)(1., dot(e1, e2) / den));
+    m = (std::max)(m, std::acos(c) * 180. / CGAL_PI);
+  }
+  return m;
+}
+
+/*!
+\ingroup PkgMeshBacktrackingQuality
+
+The mean ratio of a triangle, `4*sqrt(3)*A / (a^2+b^2+c^2)`: 1 for the equilateral triangle,
+0 for a degenerate one (negative for a clockwise 2D triangle).
+
+\cgalModels `TriangleQualityMeasure`
+*/
+struct Triangle_mean_ratio
+{
+  template <class Point>
+  double operator()(const Point& p, const Point& q, const Point& r) const
+  {
+    using namespace internal;
+    const std::array<Vec3, 3> v = normalized_triangle(p, q, r);
+    const Vec3 &a = v[0], &b = v[1], &c = v[2];
+    const double area = triangle_area<Point>(a, b, c);
+    const double l2 = dot(sub(a, b), sub(a, b)) + dot(sub(b, c), sub(b, c)) + dot(sub(a, c), sub(a, c));
+    if(area == 0. || !(l2 > 0)) return 0.;
+    return (std::max)(-1., (std::min)(1., finite_or_zero(4. * std::sqrt(3.) * area / l2)));
+  }
+};
+
+} // namespace Mesh_backtracking
+} // namespace CGAL
+
+#endif // CGAL_MESH_BACKTRACKING_QUALITY_MEASURES_H

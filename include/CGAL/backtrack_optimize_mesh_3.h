@@ -1,0 +1,313 @@
+// Copyright (c) 2026 The Mesh_backtracking project.
+// All rights reserved.
+//
+// This file is part of the Mesh_backtracking package for CGAL.
+//
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// Author(s)     : The Mesh_backtracking developers
+
+#ifndef CGAL_BACKTRACK_OPTIMIZE_MESH_3_H
+#define CGAL_BACKTRACK_OPTIMIZE_MESH_3_H
+
+#include <CGAL/Mesh_backtracking/Statistics.h>
+#include <CGAL/Mesh_backtracking/internal/Adaptors_3.h>
+#include <CGAL/Mesh_backtracking/internal/Cavity_3.h>
+#include <CGAL/Mesh_backtracking/internal/Driver.h>
+#include <CGAL/Mesh_backtracking/parameters.h>
+#include <CGAL/Mesh_backtracking/quality_measures.h>
+#include <CGAL/Mesh_optimization_return_code.h>
+#include <CGAL/Named_function_parameters.h>
+#include <CGAL/property_map.h>
+
+#include <memory>
+#include <type_traits>
+#include <utility>
+
+namespace CGAL {
+namespace Mesh_backtracking {
+namespace internal {
+
+template <class T, class = void>
+struct Is_c3t3 : std::false_type {};
+template <class T>
+struct Is_c3t3<T, std::void_t<typename T::Subdomain_index, typename T::Triangulation,
+                              decltype(std::declval<T&>().cells_in_complex_begin())>> : std::true_type {};
+
+template <class T, class = void>
+struct Is_triangulation_3 : std::false_type {};
+template <class T>
+struct Is_triangulation_3<T, std::void_t<typename T::Triangulation_data_structure, typename T::Cell_handle,
+                                         decltype(std::declval<T&>().finite_cells_begin()),
+                                         decltype(std::declval<T&>().tds())>>
+  : std::bool_constant<!Is_c3t3<T>::value> {};
+
+// Reads the options shared by every mesh kind, then runs the engine with the driver.
+template <class Engine_factory, class NamedParameters>
+Mesh_optimization_return_code run_backtracking(Engine_factory make_engine, const NamedParameters& np)
+{
+  using CGAL::parameters::choose_parameter;
+  using CGAL::parameters::get_parameter;
+  namespace cnp = CGAL::internal_np;
+  namespace mnp = CGAL::Mesh_backtracking::internal_np;
+
+  typedef typename CGAL::internal_np::Lookup_named_param_def<mnp::quality_measure_t, NamedParameters,
+                                                             typename Engine_factory::Default_measure>::type Measure;
+  const Measure measure = choose_parameter<typename Engine_factory::Default_measure>(get_parameter(np, mnp::quality_measure));
+
+  Driver_options dopt;
+  dopt.threshold = choose_parameter(get_parameter(np, mnp::quality_threshold), default_gamma_threshold());
+  dopt.maximum_number_of_passes = choose_parameter(get_parameter(np, cnp::number_of_iterations), 1);
+  dopt.maximum_running_time = choose_parameter(get_parameter(np, cnp::maximum_running_time), 0.);
+  dopt.requeue_new_elements = choose_parameter(get_parameter(np, mnp::do_requeue_new_elements), false);
+  dopt.verbose = choose_parameter(get_parameter(np, cnp::verbose), false);
+
+  Cavity_options copt;
+  copt.threshold = dopt.threshold;
+  copt.maximum_number_of_expansions = choose_parameter(get_parameter(np, mnp::maximum_number_of_expansions), 10);
+  copt.initial_region = choose_parameter(get_parameter(np, mnp::initial_region), Initial_region::FACET_AND_EDGE_NEIGHBORS);
+  copt.vertex_placement = choose_parameter(get_parameter(np, mnp::vertex_placement), Vertex_placement::CENTROID);
+  copt.remesh_from_boundary_vertex = choose_parameter(get_parameter(np, mnp::do_remesh_from_boundary_vertex), false);
+
+  typedef typename CGAL::internal_np::Lookup_named_param_def<cnp::visitor_t, NamedParameters, Default_visitor>::type Visitor_param;
+  Visitor_param visitor_param = choose_parameter<Default_visitor>(get_parameter(np, cnp::visitor));
+  auto& visitor = unwrap(visitor_param);
+
+  Backtracking_statistics* stats_out =
+    choose_parameter<Backtracking_statistics*>(get_parameter(np, mnp::statistics));
+
+  auto engine = make_engine(measure, copt);
+  Driver<std::remove_reference_t<decltype(*engine)>, std::remove_reference_t<decltype(visitor)>> driver(*engine, visitor, dopt);
+  Backtracking_statistics stats;
+  const Mesh_optimization_return_code code = driver.run(stats);
+  if(stats_out != nullptr) *stats_out = stats;
+  return code;
+}
+
+template <class Adaptor>
+struct Engine_factory_3
+{
+  typedef Normalized_gamma_3 Default_measure;
+  Adaptor* adaptor;
+  template <class Measure>
+  std::unique_ptr<Cavity_engine_3<Adaptor, Measure>> operator()(const Measure& m, const Cavity_options& o) const
+  {
+    return std::make_unique<Cavity_engine_3<Adaptor, Measure>>(*adaptor, m, o);
+  }
+};
+
+template <class C3T3, class NamedParameters>
+Mesh_optimization_return_code backtrack_c3t3(C3T3& c3t3, const NamedParameters& np)
+{
+  using CGAL::parameters::choose_parameter;
+  using CGAL::parameters::get_parameter;
+  typedef typename C3T3::Triangulation::Cell_handle Cell_handle;
+  typedef CGAL::Constant_property_map<Cell_handle, bool> Default_selector;
+  auto selector = choose_parameter(get_parameter(np, CGAL::internal_np::cell_selector), Default_selector(true));
+  typedef C3T3_adaptor<C3T3, decltype(selector)> Adaptor;
+  Adaptor adaptor(c3t3, selector);
+  return run_backtracking(Engine_factory_3<Adaptor>{&adaptor}, np);
+}
+
+template <class Tr, class NamedParameters>
+Mesh_optimization_return_code backtrack_triangulation_3(Tr& tr, const NamedParameters& np)
+{
+  using CGAL::parameters::choose_parameter;
+  using CGAL::parameters::get_parameter;
+  using CGAL::parameters::is_default_parameter;
+  namespace cnp = CGAL::internal_np;
+  typedef typename Tr::Cell_handle Cell_handle;
+  typedef typename Tr::Vertex_handle Vertex_handle;
+  typedef typename Tr::Facet Facet;
+
+  auto selector = choose_parameter(get_parameter(np, cnp::cell_selector),
+                                   CGAL::Constant_property_map<Cell_handle, bool>(true));
+  auto edges = choose_parameter(get_parameter(np, cnp::edge_is_constrained),
+                                CGAL::Constant_property_map<std::pair<Vertex_handle, Vertex_handle>, bool>(false));
+  auto vertices = choose_parameter(get_parameter(np, cnp::vertex_is_constrained),
+                                   CGAL::Constant_property_map<Vertex_handle, bool>(false));
+  auto facets = choose_parameter(get_parameter(np, cnp::facet_is_constrained),
+                                 CGAL::Constant_property_map<Facet, bool>(false));
+  const bool has_facets = !is_default_parameter<NamedParameters, cnp::facet_is_constrained_t>::value;
+  const bool has_edges = !is_default_parameter<NamedParameters, cnp::edge_is_constrained_t>::value;
+  const bool has_vertices = !is_default_parameter<NamedParameters, cnp::vertex_is_constrained_t>::value;
+
+  typedef Triangulation_3_adaptor<Tr, decltype(selector), decltype(edges), decltype(vertices)> Adaptor;
+  Adaptor adaptor(tr, selector, has_facets ? &facets : nullptr, edges, vertices, has_edges, has_vertices);
+  return run_backtracking(Engine_factory_3<Adaptor>{&adaptor}, np);
+}
+
+} // namespace internal
+} // namespace Mesh_backtracking
+
+/*!
+\ingroup PkgMeshBacktrackingRef
+
+Improves the quality of a tetrahedral mesh by back-tracking (Pirzadeh's and Ito's procedure):
+every ill-shaped cell is deleted with its neighbours, the cavity is grown until its centre sees
+every boundary facet (a star-shaped region, tested with exact orientation predicates on the very
+coordinates of the new vertex), and the cavity is re-meshed by connecting the centre to its
+boundary. A change is kept only if every new cell is strictly better than the worst cell it
+replaces (and the new cells have no more ill-shaped cells than the old ones); otherwise the
+region is left exactly as it was (nothing is modified before that decision).
+
+The ill-shaped cells found by an initial scan are examined worst first, each once; cells removed
+by an earlier region are skipped.
+
+`Mesh` may be
+- a `CGAL::Mesh_complex_3_in_triangulation_3` as produced by `CGAL::make_mesh_3`: the cells in
+  the complex are optimized; facets in the complex (boundary, interfaces, internal surfaces),
+  edges in the complex (features) and corners are never crossed or removed; a cavity never spans
+  two subdomains; only free vertices of dimension 3 may disappear. The C3T3 bookkeeping (cells
+  and subdomain indices, facets and surface patch indices, the new vertex's dimension and index)
+  is kept.
+- a `CGAL::Triangulation_3` whose cell type has `subdomain_index()` and `set_subdomain_index()`
+  (e.g. `CGAL::Tetrahedral_remeshing::Remeshing_cell_base_3`): cells of index 0 are outside the
+  domain; facets between different subdomains and on the convex hull are always constrained.
+
+\warning After the run the triangulation is a valid `Triangulation_3` (combinatorially, every
+finite cell positively oriented) but in general no longer a Delaunay or regular triangulation.
+Writing it (`CGAL::IO::output_to_medit()`, `CGAL::IO::write_MEDIT()`, `output_to_vtu()`),
+iterating over it, computing statistics, and calling this function again are fine. Operations that
+rely on the empty-sphere property (`insert()`, `remove()`, `move()`, `nearest_power_vertex()`,
+`Regular_triangulation_3::is_valid()`, which tests regularity, and therefore `refine_mesh_3()`,
+`perturb_mesh_3()`, `exude_mesh_3()`, `lloyd_optimize_mesh_3()` and `odt_optimize_mesh_3()`) must
+not be called afterwards: run those optimizers before back-tracking.
+
+@tparam Mesh a C3T3 or a `Triangulation_3`, as above
+@tparam NamedParameters a sequence of \ref bgl_namedparameters "Named Parameters"
+
+@param mesh the mesh, modified in place
+@param np an optional sequence of named parameters among the ones listed below; the package's own
+          names are in `CGAL::Mesh_backtracking::parameters`, which also holds CGAL's names so that a
+          chain can mix both in any order
+
+\cgalNamedParamsBegin
+  \cgalParamNBegin{quality_measure}
+    \cgalParamDescription{the element quality measure, larger is better}
+    \cgalParamType{a model of `TetrahedronQualityMeasure_3`}
+    \cgalParamDefault{`CGAL::Mesh_backtracking::Normalized_gamma_3()`}
+  \cgalParamNEnd
+  \cgalParamNBegin{quality_threshold}
+    \cgalParamDescription{a cell is ill-shaped when its quality is below this value}
+    \cgalParamType{`double`}
+    \cgalParamDefault{`CGAL::Mesh_backtracking::default_gamma_threshold()`, about 0.0333: the paper's
+                      gamma above 8.5*30}
+  \cgalParamNEnd
+  \cgalParamNBegin{maximum_number_of_expansions}
+    \cgalParamDescription{the step cap: the maximum number of cells added to a cavity after the
+                          initial region before the region is given up}
+    \cgalParamType{`std::size_t`}
+    \cgalParamDefault{10, as in the paper}
+  \cgalParamNEnd
+  \cgalParamNBegin{initial_region}
+    \cgalParamDescription{the initial region around an ill-shaped cell}
+    \cgalParamType{`CGAL::Mesh_backtracking::Initial_region`}
+    \cgalParamDefault{`Initial_region::FACET_AND_EDGE_NEIGHBORS`, as in the paper}
+  \cgalParamNEnd
+  \cgalParamNBegin{vertex_placement}
+    \cgalParamDescription{where the new vertex goes inside the star-shaped cavity}
+    \cgalParamType{`CGAL::Mesh_backtracking::Vertex_placement`}
+    \cgalParamDefault{`Vertex_placement::CENTROID`, as in the paper}
+  \cgalParamNEnd
+  \cgalParamNBegin{do_remesh_from_boundary_vertex}
+    \cgalParamDescription{also try to re-mesh each star-shaped cavity from one of its boundary
+                          vertices (no new vertex), keeping the better star}
+    \cgalParamType{`bool`}
+    \cgalParamDefault{`false`}
+  \cgalParamNEnd
+  \cgalParamNBegin{number_of_iterations}
+    \cgalParamDescription{the maximum number of passes; after the first, every cell still
+                          ill-shaped is queued again, as long as the previous pass changed something}
+    \cgalParamType{`std::size_t`}
+    \cgalParamDefault{1, as in the paper}
+  \cgalParamNEnd
+  \cgalParamNBegin{do_requeue_new_elements}
+    \cgalParamDescription{queue again, within the same pass, the new cells that are still ill-shaped}
+    \cgalParamType{`bool`}
+    \cgalParamDefault{`false`, as in the paper}
+  \cgalParamNEnd
+  \cgalParamNBegin{maximum_running_time}
+    \cgalParamDescription{a time limit in seconds; 0 means none}
+    \cgalParamType{`double`}
+    \cgalParamDefault{0}
+  \cgalParamNEnd
+  \cgalParamNBegin{visitor}
+    \cgalParamDescription{told of every attempted, accepted and refused region; can stop the run}
+    \cgalParamType{a model of `BacktrackingVisitor`, possibly through `std::ref`}
+    \cgalParamDefault{`CGAL::Mesh_backtracking::Default_visitor()`}
+  \cgalParamNEnd
+  \cgalParamNBegin{statistics}
+    \cgalParamDescription{where the run's statistics are written}
+    \cgalParamType{`CGAL::Mesh_backtracking::Backtracking_statistics*`}
+    \cgalParamDefault{`nullptr` (none written)}
+  \cgalParamNEnd
+  \cgalParamNBegin{verbose}
+    \cgalParamDescription{print progress and statistics to `std::cerr`}
+    \cgalParamType{`bool`}
+    \cgalParamDefault{`false`}
+  \cgalParamNEnd
+  \cgalParamNBegin{cell_is_selected_map}
+    \cgalParamDescription{the cells that may be changed (others are constraints)}
+    \cgalParamType{a model of `ReadablePropertyMap` with `Cell_handle` as key and `bool` as value}
+    \cgalParamDefault{every cell of the domain}
+  \cgalParamNEnd
+  \cgalParamNBegin{facet_is_constrained_map}
+    \cgalParamDescription{(`Triangulation_3` only) additional constrained facets, read once before the run}
+    \cgalParamType{a model of `ReadablePropertyMap` with `Facet` as key and `bool` as value}
+    \cgalParamDefault{none besides the facets between subdomains and on the hull}
+  \cgalParamNEnd
+  \cgalParamNBegin{edge_is_constrained_map}
+    \cgalParamDescription{(`Triangulation_3` only) constrained edges, never made interior to a cavity}
+    \cgalParamType{a model of `ReadablePropertyMap` with `std::pair<Vertex_handle, Vertex_handle>` as key and `bool` as value}
+    \cgalParamDefault{none}
+  \cgalParamNEnd
+  \cgalParamNBegin{vertex_is_constrained_map}
+    \cgalParamDescription{(`Triangulation_3` only) vertices that must not be removed}
+    \cgalParamType{a model of `ReadablePropertyMap` with `Vertex_handle` as key and `bool` as value}
+    \cgalParamDefault{none}
+  \cgalParamNEnd
+\cgalNamedParamsEnd
+
+\return `CGAL::BOUND_REACHED` if no cell is left below the threshold;
+        `CGAL::TIME_LIMIT_REACHED` if the time limit was reached or the visitor stopped the run;
+        `CGAL::MAX_ITERATION_NUMBER_REACHED` if ill-shaped cells are left after `number_of_iterations`
+        (greater than 1) passes; `CGAL::CANT_IMPROVE_ANYMORE` if ill-shaped cells are left and a
+        pass could not change any more of them.
+
+\sa `CGAL::perturb_mesh_3()`, `CGAL::exude_mesh_3()`, `CGAL::odt_optimize_mesh_3()`
+*/
+template <class Mesh, class NamedParameters = Mesh_backtracking::parameters::Default_named_parameters>
+std::enable_if_t<Mesh_backtracking::internal::Is_c3t3<Mesh>::value ||
+                   Mesh_backtracking::internal::Is_triangulation_3<Mesh>::value,
+                 Mesh_optimization_return_code>
+backtrack_optimize_mesh_3(Mesh& mesh,
+                          const NamedParameters& np = Mesh_backtracking::parameters::default_values())
+{
+  if constexpr(Mesh_backtracking::internal::Is_c3t3<Mesh>::value)
+    return Mesh_backtracking::internal::backtrack_c3t3(mesh, np);
+  else
+    return Mesh_backtracking::internal::backtrack_triangulation_3(mesh, np);
+}
+
+/*!
+\ingroup PkgMeshBacktrackingRef
+
+The same as `backtrack_optimize_mesh_3(c3t3, np)`, with the signature of `CGAL::perturb_mesh_3()`
+and `CGAL::exude_mesh_3()`. The domain is not needed by the procedure (constraints are read from
+the complex); it is accepted so that the optimizers can be swapped in a pipeline.
+*/
+template <class C3T3, class MeshDomain,
+          class NamedParameters = Mesh_backtracking::parameters::Default_named_parameters>
+std::enable_if_t<Mesh_backtracking::internal::Is_c3t3<C3T3>::value &&
+                   !Mesh_backtracking::internal::Is_named_parameters<MeshDomain>::value,
+                 Mesh_optimization_return_code>
+backtrack_optimize_mesh_3(C3T3& c3t3, const MeshDomain& /*domain*/,
+                          const NamedParameters& np = Mesh_backtracking::parameters::default_values())
+{
+  return Mesh_backtracking::internal::backtrack_c3t3(c3t3, np);
+}
+
+} // namespace CGAL
+
+#endif // CGAL_BACKTRACK_OPTIMIZE_MESH_3_H

@@ -1,0 +1,230 @@
+// Back-tracking on CGAL Mesh_3 output of implicit domains: the sphere and a two-subdomain domain.
+// Checks every invariant (validity, orientation, complex facets/edges/corners, surface vertices,
+// per-subdomain volumes, worst quality, statistics), the named-parameter chaining with CGAL's own
+// names, a run where every region must be refused (mesh identical, cell for cell), a visitor that
+// stops the run, the time limit, and a hand-made cavity whose centroid lies exactly on the plane of
+// a boundary facet.
+#include "c3t3_invariants.h"
+#include "mesh_makers.h"
+#include "test_check.h"
+
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Labeled_mesh_domain_3.h>
+#include <CGAL/Mesh_complex_3_in_triangulation_3.h>
+#include <CGAL/Mesh_criteria_3.h>
+#include <CGAL/Mesh_triangulation_3.h>
+#include <CGAL/make_mesh_3.h>
+#include <CGAL/Random.h>
+
+#include <CGAL/backtrack_optimize_mesh_3.h>
+
+#include <CGAL/Triangulation_3.h>
+#include <CGAL/Tetrahedral_remeshing/Remeshing_cell_base_3.h>
+#include <CGAL/Tetrahedral_remeshing/Remeshing_vertex_base_3.h>
+
+#include <functional>
+#include <iostream>
+#include <sstream>
+
+typedef CGAL::Exact_predicates_inexact_constructions_kernel K;
+typedef K::FT FT;
+typedef K::Point_3 Point;
+typedef CGAL::Labeled_mesh_domain_3<K> Mesh_domain;
+typedef CGAL::Mesh_triangulation_3<Mesh_domain>::type Tr;
+typedef CGAL::Mesh_complex_3_in_triangulation_3<Tr> C3t3;
+typedef CGAL::Mesh_criteria_3<Tr> Mesh_criteria;
+
+namespace MB = CGAL::Mesh_backtracking;
+namespace params = CGAL::Mesh_backtracking::parameters;
+
+FT sphere_function(const Point& p) { return CGAL::squared_distance(p, Point(CGAL::ORIGIN)) - 1; }
+
+// Two subdomains: the inner ball (label 1) and the shell (label 2).
+int two_balls_label(const Point& p)
+{
+  const FT d = CGAL::squared_distance(p, Point(CGAL::ORIGIN));
+  if(d < 0.36) return 1;
+  if(d < 1.) return 2;
+  return 0;
+}
+
+C3t3 mesh_sphere(double size)
+{
+  CGAL::get_default_random() = CGAL::Random(0);
+  Mesh_domain domain = Mesh_domain::create_implicit_mesh_domain(
+    std::function<FT(const Point&)>(sphere_function), K::Sphere_3(CGAL::ORIGIN, 4.));
+  return mb_test::make_raw_mesh<C3t3>(domain, mb_test::make_criteria<Mesh_criteria>(25, size, size / 4, 3, size));
+}
+
+C3t3 mesh_two_balls(double size)
+{
+  CGAL::get_default_random() = CGAL::Random(0);
+  Mesh_domain domain(std::function<int(const Point&)>(two_balls_label), K::Sphere_3(CGAL::ORIGIN, 4.), 1e-5);
+  return mb_test::make_raw_mesh<C3t3>(domain, mb_test::make_criteria<Mesh_criteria>(25, size, size / 4, 3, size));
+}
+
+template <class Measure, class NP>
+MB::Backtracking_statistics run_and_check(C3t3& c3t3, const Measure& m, double threshold, const NP& np,
+                                          const char* name)
+{
+  mb_test::C3T3_snapshot<C3t3, Measure> before(c3t3, m, threshold);
+  MB::Backtracking_statistics st;
+  const CGAL::Mesh_optimization_return_code code =
+    CGAL::backtrack_optimize_mesh_3(c3t3, params::extend(np).statistics(&st));
+  mb_test::check_after(c3t3, before, m, threshold, st);
+  MB_CHECK(code == CGAL::BOUND_REACHED || code == CGAL::CANT_IMPROVE_ANYMORE ||
+           code == CGAL::MAX_ITERATION_NUMBER_REACHED);
+  MB_CHECK((code == CGAL::BOUND_REACHED) == (st.number_of_ill_shaped_elements_after == 0));
+  std::cout << name << ": " << before.cells << " cells, ill " << st.number_of_ill_shaped_elements << " -> "
+            << st.number_of_ill_shaped_elements_after << ", worst " << st.worst_quality_before << " -> "
+            << st.worst_quality_after << ", regions " << st.number_of_regions_tried << " tried / "
+            << st.number_of_regions_remeshed << " re-meshed, " << st.time << " s" << std::endl;
+  st.print(std::cout);
+  return st;
+}
+
+// Under a constant measure no star can be strictly better: the C3T3 must stay identical.
+struct Constant_measure
+{
+  template <class P>
+  double operator()(const P&, const P&, const P&, const P&) const { return 0.; }
+};
+
+std::string dump(const C3t3& c3t3)
+{
+  std::ostringstream os;
+  os.precision(17);
+  c3t3.output_to_medit(os);
+  return os.str();
+}
+
+// Stops after k regions.
+struct Stopping_visitor : MB::Default_visitor
+{
+  std::size_t k, attempted = 0, accepted = 0, refused = 0;
+  explicit Stopping_visitor(std::size_t k) : k(k) {}
+  bool region_attempted(const MB::Region_info&) { return ++attempted < k; }
+  bool region_accepted(const MB::Region_info&) { ++accepted; return true; }
+  bool region_refused(const MB::Region_info&, MB::Refusal_reason) { ++refused; return true; }
+};
+
+// Compile-time chaining: the package's names after CGAL's and CGAL's after the package's.
+void chaining_compiles(C3t3& c3t3)
+{
+  MB::Backtracking_statistics st;
+  CGAL::backtrack_optimize_mesh_3(c3t3, params::number_of_iterations(2).quality_measure(MB::Radius_ratio_3())
+                                          .quality_threshold(0.1).verbose(false).maximum_number_of_expansions(8)
+                                          .maximum_running_time(100.).statistics(&st));
+  CGAL::backtrack_optimize_mesh_3(c3t3, params::quality_threshold(0.05).number_of_iterations(1)
+                                          .initial_region(MB::Initial_region::FACET_NEIGHBORS)
+                                          .cell_is_selected_map(CGAL::Constant_property_map<Tr::Cell_handle, bool>(true))
+                                          .visitor(MB::Default_visitor()).random_seed(3));
+  CGAL::backtrack_optimize_mesh_3(c3t3, params::extend(CGAL::parameters::verbose(false).number_of_iterations(1))
+                                          .quality_threshold(0.02));
+  CGAL::backtrack_optimize_mesh_3(c3t3, CGAL::parameters::number_of_iterations(1));
+  CGAL::backtrack_optimize_mesh_3(c3t3);
+}
+
+// A hand-made cavity: the seed is a flat-ish cell whose region's centroid is exactly on the plane
+// of a boundary facet. The cavity must be expanded (or refused), never re-meshed into a flat cell.
+void centroid_on_facet_plane()
+{
+  typedef CGAL::Tetrahedral_remeshing::Remeshing_vertex_base_3<K> Vb;
+  typedef CGAL::Tetrahedral_remeshing::Remeshing_cell_base_3<K> Cb;
+  typedef CGAL::Triangulation_data_structure_3<Vb, Cb> Tds;
+  typedef CGAL::Triangulation_3<K, Tds> T3;
+  // Points on a grid: many coplanar quadruples; the region centroids fall on grid planes.
+  T3 t3;
+  for(int x = 0; x <= 4; ++x)
+    for(int y = 0; y <= 4; ++y)
+      for(int z = 0; z <= 4; ++z) t3.insert(Point(x, y, z));
+  for(auto c = t3.finite_cells_begin(); c != t3.finite_cells_end(); ++c) c->set_subdomain_index(1);
+  mb_test::check_triangulation(t3);
+  // Every region is either re-meshed with positive cells or left alone.
+  MB::Backtracking_statistics st;
+  CGAL::backtrack_optimize_mesh_3(t3, params::quality_threshold(1.01).initial_region(MB::Initial_region::ELEMENT_ONLY)
+                                        .statistics(&st));
+  mb_test::check_triangulation(t3);
+  MB_CHECK(st.number_of_regions_tried > 0);
+  std::cout << "grid: " << st.number_of_regions_tried << " tried, " << st.number_of_regions_remeshed << " re-meshed"
+            << std::endl;
+
+  // The exact configuration: a single cell cavity whose centroid lies on the plane of one of its
+  // facets cannot exist for a non-flat cell, so build a two-cell cavity of the octahedron around
+  // the segment (0,0,-1)-(0,0,1): the centroid of the two cells (0,0,±1),(1,0,0),(0,1,0) and
+  // (1,0,0),(0,1,0),(-1,-1,0)... is on z=0 and on the plane of no facet; the visibility of facets
+  // through the centroid is decided exactly.
+  T3 oct;
+  const Point pts[] = {Point(0, 0, -1), Point(0, 0, 1), Point(2, 0, 0), Point(0, 2, 0), Point(-2, 0, 0),
+                       Point(0, -2, 0), Point(1, 1, 0)};
+  for(const Point& p : pts) oct.insert(p);
+  for(auto c = oct.finite_cells_begin(); c != oct.finite_cells_end(); ++c) c->set_subdomain_index(1);
+  const std::size_t n0 = oct.number_of_finite_cells();
+  CGAL::backtrack_optimize_mesh_3(oct, params::quality_threshold(1.01).statistics(&st));
+  mb_test::check_triangulation(oct);
+  for(auto c = oct.finite_cells_begin(); c != oct.finite_cells_end(); ++c)
+    MB_CHECK(CGAL::orientation(c->vertex(0)->point(), c->vertex(1)->point(), c->vertex(2)->point(),
+                               c->vertex(3)->point()) == CGAL::POSITIVE);
+  std::cout << "octahedron: " << n0 << " -> " << oct.number_of_finite_cells() << " cells" << std::endl;
+}
+
+int main()
+{
+  std::cout << "seed " << CGAL::get_default_random().get_seed() << std::endl;
+  const double thr = MB::default_gamma_threshold();
+  {
+    C3t3 c3t3 = mesh_sphere(0.12);
+    MB::Backtracking_statistics st =
+      run_and_check(c3t3, MB::Normalized_gamma_3(), thr, params::default_values(), "sphere (paper defaults)");
+    MB_CHECK(st.number_of_ill_shaped_elements > 0);
+    MB_CHECK(st.number_of_regions_remeshed > 0);
+    // A second run with alpha and a higher threshold, more passes and the optimized centre.
+    run_and_check(c3t3, MB::Radius_ratio_3(), 0.2,
+                  params::quality_measure(MB::Radius_ratio_3()).quality_threshold(0.2).number_of_iterations(3)
+                    .vertex_placement(MB::Vertex_placement::OPTIMIZED).do_remesh_from_boundary_vertex(true)
+                    .do_requeue_new_elements(true),
+                  "sphere (alpha 0.2, optimized)");
+    chaining_compiles(c3t3);
+    mb_test::check_triangulation(c3t3.triangulation());
+  }
+  {
+    C3t3 c3t3 = mesh_two_balls(0.12);
+    MB_CHECK(c3t3.number_of_cells_in_complex() > 0);
+    run_and_check(c3t3, MB::Normalized_gamma_3(), thr, params::default_values(), "two subdomains");
+    run_and_check(c3t3, MB::Minimum_dihedral_angle_3(), 0.25,
+                  params::quality_measure(MB::Minimum_dihedral_angle_3()).quality_threshold(0.25)
+                    .number_of_iterations(3).vertex_placement(MB::Vertex_placement::OPTIMIZED),
+                  "two subdomains (dihedral)");
+  }
+  {
+    // Every region refused: identical output.
+    C3t3 c3t3 = mesh_sphere(0.15);
+    const std::string before = dump(c3t3);
+    MB::Backtracking_statistics st;
+    CGAL::backtrack_optimize_mesh_3(c3t3, params::quality_measure(Constant_measure()).quality_threshold(0.5)
+                                            .statistics(&st));
+    MB_CHECK(st.number_of_regions_tried > 0);
+    MB_CHECK(st.number_of_regions_remeshed == 0);
+    MB_CHECK(st.number_of_regions_refused() == st.number_of_regions_tried);
+    MB_CHECK_MSG(dump(c3t3) == before, "a run with every region refused changed the mesh");
+  }
+  {
+    // A visitor that stops after k regions leaves a valid mesh; the time limit too.
+    C3t3 c3t3 = mesh_sphere(0.12);
+    Stopping_visitor vis(5);
+    mb_test::C3T3_snapshot<C3t3, MB::Normalized_gamma_3> before(c3t3, MB::Normalized_gamma_3(), thr);
+    MB::Backtracking_statistics st;
+    const auto code = CGAL::backtrack_optimize_mesh_3(c3t3, params::visitor(std::ref(vis)).statistics(&st));
+    MB_CHECK(code == CGAL::TIME_LIMIT_REACHED);
+    MB_CHECK(vis.attempted == 5);
+    MB_CHECK(st.number_of_regions_tried == 4);
+    MB_CHECK(vis.accepted + vis.refused == 4);
+    mb_test::check_after(c3t3, before, MB::Normalized_gamma_3(), thr, st, false);
+    const auto code2 = CGAL::backtrack_optimize_mesh_3(c3t3, params::maximum_running_time(1e-9));
+    MB_CHECK(code2 == CGAL::TIME_LIMIT_REACHED || code2 == CGAL::BOUND_REACHED);
+    mb_test::check_triangulation(c3t3.triangulation());
+  }
+  centroid_on_facet_plane();
+  std::cout << "done" << std::endl;
+  return EXIT_SUCCESS;
+}
