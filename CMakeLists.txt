@@ -1,0 +1,115 @@
+# Copyright (c) 2026 The Mesh_backtracking project.
+# SPDX-License-Identifier: GPL-3.0-or-later
+#
+# Top-level build of the header-only Mesh_backtracking package for CGAL.
+# It defines the INTERFACE target `CGAL::Mesh_backtracking`, installs the headers with a CMake
+# package configuration, and adds the tests, examples and benchmarks.
+
+cmake_minimum_required(VERSION 3.18)
+
+project(CGAL_Mesh_backtracking
+  VERSION 0.1.0
+  DESCRIPTION "Mesh quality improvement by back-tracking for CGAL"
+  LANGUAGES CXX)
+
+if(CMAKE_SOURCE_DIR STREQUAL PROJECT_SOURCE_DIR)
+  set(MESH_BACKTRACKING_IS_TOP_LEVEL ON)
+else()
+  set(MESH_BACKTRACKING_IS_TOP_LEVEL OFF)
+endif()
+
+# Release by default (single-configuration generators only).
+get_property(_mb_multi_config GLOBAL PROPERTY GENERATOR_IS_MULTI_CONFIG)
+if(MESH_BACKTRACKING_IS_TOP_LEVEL AND NOT _mb_multi_config AND NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING
+      "Build type: Release, Debug, RelWithDebInfo or MinSizeRel" FORCE)
+endif()
+
+if(NOT CMAKE_CXX_STANDARD)
+  set(CMAKE_CXX_STANDARD 17)
+endif()
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+
+option(MESH_BACKTRACKING_BUILD_TESTS "Build the tests of Mesh_backtracking" ${MESH_BACKTRACKING_IS_TOP_LEVEL})
+option(MESH_BACKTRACKING_BUILD_EXAMPLES "Build the examples of Mesh_backtracking" ${MESH_BACKTRACKING_IS_TOP_LEVEL})
+option(MESH_BACKTRACKING_BUILD_BENCHMARK "Build the benchmarks of Mesh_backtracking" OFF)
+
+# CGAL 5.5 (Debian 12) or 6.x; GMP, MPFR and Boost come from the system.
+find_package(CGAL REQUIRED)
+message(STATUS "Mesh_backtracking: CGAL ${CGAL_VERSION} from ${CGAL_DIR}")
+
+# Eigen is optional; when found, `CGAL::Eigen3_support` is available to tests and examples.
+find_package(Eigen3 3.1.0 QUIET)
+if(Eigen3_FOUND OR EIGEN3_FOUND)
+  include(CGAL_Eigen3_support)
+endif()
+
+# ----------------------------------------------------------------------------------------------
+# The package target
+# ----------------------------------------------------------------------------------------------
+include(GNUInstallDirs)
+
+add_library(Mesh_backtracking INTERFACE)
+add_library(CGAL::Mesh_backtracking ALIAS Mesh_backtracking)
+target_include_directories(Mesh_backtracking INTERFACE
+  $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_link_libraries(Mesh_backtracking INTERFACE CGAL::CGAL)
+target_compile_features(Mesh_backtracking INTERFACE cxx_std_17)
+
+# ----------------------------------------------------------------------------------------------
+# Installation: headers and a CMake package configuration, so that an outside project can call
+# `find_package(CGAL_Mesh_backtracking)` and link `CGAL::Mesh_backtracking`.
+# ----------------------------------------------------------------------------------------------
+include(CMakePackageConfigHelpers)
+
+set(MESH_BACKTRACKING_INSTALL_CMAKEDIR "${CMAKE_INSTALL_DATADIR}/cmake/CGAL_Mesh_backtracking"
+    CACHE STRING "Where the CMake package configuration of Mesh_backtracking is installed")
+
+install(DIRECTORY "${PROJECT_SOURCE_DIR}/include/"
+        DESTINATION "${CMAKE_INSTALL_INCLUDEDIR}"
+        FILES_MATCHING PATTERN "*.h")
+
+install(TARGETS Mesh_backtracking EXPORT CGAL_Mesh_backtrackingTargets)
+install(EXPORT CGAL_Mesh_backtrackingTargets
+        FILE CGAL_Mesh_backtrackingTargets.cmake
+        NAMESPACE CGAL::
+        DESTINATION "${MESH_BACKTRACKING_INSTALL_CMAKEDIR}")
+
+configure_package_config_file(
+  "${PROJECT_SOURCE_DIR}/cmake/CGAL_Mesh_backtrackingConfig.cmake.in"
+  "${PROJECT_BINARY_DIR}/CGAL_Mesh_backtrackingConfig.cmake"
+  INSTALL_DESTINATION "${MESH_BACKTRACKING_INSTALL_CMAKEDIR}"
+  PATH_VARS CMAKE_INSTALL_INCLUDEDIR)
+write_basic_package_version_file(
+  "${PROJECT_BINARY_DIR}/CGAL_Mesh_backtrackingConfigVersion.cmake"
+  VERSION ${PROJECT_VERSION}
+  COMPATIBILITY SameMajorVersion
+  ARCH_INDEPENDENT)
+install(FILES
+          "${PROJECT_BINARY_DIR}/CGAL_Mesh_backtrackingConfig.cmake"
+          "${PROJECT_BINARY_DIR}/CGAL_Mesh_backtrackingConfigVersion.cmake"
+        DESTINATION "${MESH_BACKTRACKING_INSTALL_CMAKEDIR}")
+
+# ----------------------------------------------------------------------------------------------
+# Data (CGAL's data files shipped by Debian's libcgal-demo), tests, examples, benchmarks
+# ----------------------------------------------------------------------------------------------
+include(${PROJECT_SOURCE_DIR}/cmake/MeshBacktrackingData.cmake)
+
+if(MESH_BACKTRACKING_IS_TOP_LEVEL)
+  include(CTest) # calls enable_testing() when BUILD_TESTING is ON (the default)
+  enable_testing()
+endif()
+
+if(MESH_BACKTRACKING_BUILD_TESTS AND EXISTS "${PROJECT_SOURCE_DIR}/test/Mesh_backtracking/CMakeLists.txt")
+  add_subdirectory(test/Mesh_backtracking)
+endif()
+
+if(MESH_BACKTRACKING_BUILD_EXAMPLES AND EXISTS "${PROJECT_SOURCE_DIR}/examples/Mesh_backtracking/CMakeLists.txt")
+  add_subdirectory(examples/Mesh_backtracking)
+endif()
+
+if(MESH_BACKTRACKING_BUILD_BENCHMARK AND EXISTS "${PROJECT_SOURCE_DIR}/benchmark/Mesh_backtracking/CMakeLists.txt")
+  add_subdirectory(benchmark/Mesh_backtracking)
+endif()

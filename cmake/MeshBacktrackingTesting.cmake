@@ -1,0 +1,73 @@
+# Copyright (c) 2026 The Mesh_backtracking project.
+# SPDX-License-Identifier: GPL-3.0-or-later
+#
+# Helper that registers a test program of the Mesh_backtracking package.
+#
+#   mesh_backtracking_add_test(<name> [<source>...]
+#                              [SOURCES <source>...]      # default: <name>.cpp
+#                              [ARGS <arg>...]            # command-line arguments of the test
+#                              [TIMEOUT <seconds>]        # default: MESH_BACKTRACKING_TEST_TIMEOUT
+#                              [LABELS <label>...]        # added to the label `Mesh_backtracking`
+#                              [ENVIRONMENT <VAR=value>...]
+#                              [LIBRARIES <target>...]    # linked besides CGAL::Mesh_backtracking
+#                              [DEFINITIONS <macro>...]   # extra compile definitions
+#                              [WORKING_DIRECTORY <dir>]  # default: the current build folder
+#                              [NEEDS_DATA]               # skip the test when no data is found
+#                              [WILL_FAIL])               # the test passes when the program fails
+#
+# Every test is compiled with `-O2 -g` and without `NDEBUG`, whatever the build type, so that
+# `assert`, `CGAL_assertion` and `CGAL_precondition` stay active. The test gets the data folder
+# both as the compile definition `MESH_BACKTRACKING_DATA_DIR="..."` and as the environment
+# variable `MESH_BACKTRACKING_DATA_DIR`; it runs in the build folder of its CMakeLists.txt.
+# The target `<name>` is created, so more properties can be set after the call.
+
+set(MESH_BACKTRACKING_TEST_TIMEOUT 300 CACHE STRING
+    "Default timeout, in seconds, of a Mesh_backtracking test")
+
+function(mesh_backtracking_add_test name)
+  cmake_parse_arguments(PARSE_ARGV 1 MBT
+    "NEEDS_DATA;WILL_FAIL"
+    "TIMEOUT;WORKING_DIRECTORY"
+    "SOURCES;ARGS;LABELS;ENVIRONMENT;LIBRARIES;DEFINITIONS")
+
+  set(sources ${MBT_UNPARSED_ARGUMENTS} ${MBT_SOURCES})
+  if(NOT sources)
+    set(sources "${name}.cpp")
+  endif()
+  if(MBT_NEEDS_DATA AND NOT MESH_BACKTRACKING_DATA_DIR)
+    message(STATUS "Mesh_backtracking: test ${name} skipped (no data files)")
+    return()
+  endif()
+  if(NOT MBT_TIMEOUT)
+    set(MBT_TIMEOUT ${MESH_BACKTRACKING_TEST_TIMEOUT})
+  endif()
+  if(NOT MBT_WORKING_DIRECTORY)
+    set(MBT_WORKING_DIRECTORY "${CMAKE_CURRENT_BINARY_DIR}")
+  endif()
+
+  add_executable(${name} ${sources})
+  target_link_libraries(${name} PRIVATE CGAL::Mesh_backtracking ${MBT_LIBRARIES})
+  if(MESH_BACKTRACKING_TEST_INCLUDE_DIR)
+    target_include_directories(${name} PRIVATE "${MESH_BACKTRACKING_TEST_INCLUDE_DIR}")
+  endif()
+  # These options come after CMAKE_CXX_FLAGS_<CONFIG> on the command line: `-UNDEBUG` cancels
+  # the `-DNDEBUG` of Release builds and `-O2` replaces `-O3`.
+  if(MSVC)
+    target_compile_options(${name} PRIVATE /O2 /Zi /UNDEBUG)
+  else()
+    target_compile_options(${name} PRIVATE -O2 -g -UNDEBUG)
+  endif()
+  target_compile_definitions(${name} PRIVATE
+    "MESH_BACKTRACKING_DATA_DIR=\"${MESH_BACKTRACKING_DATA_DIR}\"" ${MBT_DEFINITIONS})
+
+  set(labels Mesh_backtracking ${MBT_LABELS})
+  set(environment "MESH_BACKTRACKING_DATA_DIR=${MESH_BACKTRACKING_DATA_DIR}" ${MBT_ENVIRONMENT})
+  add_test(NAME ${name} COMMAND ${name} ${MBT_ARGS} WORKING_DIRECTORY "${MBT_WORKING_DIRECTORY}")
+  set_tests_properties(${name} PROPERTIES
+    TIMEOUT ${MBT_TIMEOUT}
+    LABELS "${labels}"
+    ENVIRONMENT "${environment}")
+  if(MBT_WILL_FAIL)
+    set_tests_properties(${name} PROPERTIES WILL_FAIL TRUE)
+  endif()
+endfunction()

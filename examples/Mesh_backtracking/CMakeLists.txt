@@ -1,0 +1,41 @@
+# Copyright (c) 2026 The Mesh_backtracking project.
+# SPDX-License-Identifier: GPL-3.0-or-later
+#
+# Examples and command-line programs of the Mesh_backtracking package. Normally added by the
+# top-level CMakeLists.txt; it can also be configured on its own.
+
+if(CMAKE_SOURCE_DIR STREQUAL CMAKE_CURRENT_SOURCE_DIR)
+  cmake_minimum_required(VERSION 3.18)
+  project(Mesh_backtracking_Examples LANGUAGES CXX)
+  if(NOT CMAKE_BUILD_TYPE)
+    set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+  endif()
+  set(CMAKE_CXX_STANDARD 17)
+  set(CMAKE_CXX_STANDARD_REQUIRED ON)
+  find_package(CGAL REQUIRED)
+  get_filename_component(_mb_root "${CMAKE_CURRENT_SOURCE_DIR}/../.." ABSOLUTE)
+  add_library(Mesh_backtracking INTERFACE)
+  add_library(CGAL::Mesh_backtracking ALIAS Mesh_backtracking)
+  target_include_directories(Mesh_backtracking INTERFACE "${_mb_root}/include")
+  target_link_libraries(Mesh_backtracking INTERFACE CGAL::CGAL)
+  include("${_mb_root}/cmake/MeshBacktrackingData.cmake")
+endif()
+
+# mesh_backtracking_add_example(<name> [<source>] [LIBRARIES <target>...])
+# Builds the program <name> from <source> (default: <name>.cpp), linked with
+# CGAL::Mesh_backtracking, with the data folder as the compile definition
+# MESH_BACKTRACKING_DATA_DIR="...". Examples are built with the flags of the build type
+# (Release by default).
+function(mesh_backtracking_add_example name)
+  cmake_parse_arguments(PARSE_ARGV 1 MBE "" "" "LIBRARIES")
+  set(sources ${MBE_UNPARSED_ARGUMENTS})
+  if(NOT sources)
+    set(sources "${name}.cpp")
+  endif()
+  add_executable(${name} ${sources})
+  target_link_libraries(${name} PRIVATE CGAL::Mesh_backtracking ${MBE_LIBRARIES})
+  target_compile_definitions(${name} PRIVATE
+    "MESH_BACKTRACKING_DATA_DIR=\"${MESH_BACKTRACKING_DATA_DIR}\"")
+endfunction()
+
+mesh_backtracking_add_example(mesh_quality_report mesh_quality_report.cpp)

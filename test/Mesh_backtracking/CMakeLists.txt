@@ -1,0 +1,75 @@
+# Copyright (c) 2026 The Mesh_backtracking project.
+# SPDX-License-Identifier: GPL-3.0-or-later
+#
+# Tests of the Mesh_backtracking package. Normally added by the top-level CMakeLists.txt; it can
+# also be configured on its own (`cmake -S test/Mesh_backtracking -B build-test`).
+
+if(CMAKE_SOURCE_DIR STREQUAL CMAKE_CURRENT_SOURCE_DIR)
+  cmake_minimum_required(VERSION 3.18)
+  project(Mesh_backtracking_Tests LANGUAGES CXX)
+  if(NOT CMAKE_BUILD_TYPE)
+    set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+  endif()
+  set(CMAKE_CXX_STANDARD 17)
+  set(CMAKE_CXX_STANDARD_REQUIRED ON)
+  find_package(CGAL REQUIRED)
+  get_filename_component(_mb_root "${CMAKE_CURRENT_SOURCE_DIR}/../.." ABSOLUTE)
+  add_library(Mesh_backtracking INTERFACE)
+  add_library(CGAL::Mesh_backtracking ALIAS Mesh_backtracking)
+  target_include_directories(Mesh_backtracking INTERFACE "${_mb_root}/include")
+  target_link_libraries(Mesh_backtracking INTERFACE CGAL::CGAL)
+  include("${_mb_root}/cmake/MeshBacktrackingData.cmake")
+  set(MESH_BACKTRACKING_STANDALONE_TESTS ON)
+  enable_testing()
+else()
+  get_filename_component(_mb_root "${CMAKE_CURRENT_SOURCE_DIR}/../.." ABSOLUTE)
+  set(MESH_BACKTRACKING_STANDALONE_TESTS OFF)
+endif()
+
+# `mesh_backtracking_add_test(...)`: see cmake/MeshBacktrackingTesting.cmake.
+set(MESH_BACKTRACKING_TEST_INCLUDE_DIR "${CMAKE_CURRENT_SOURCE_DIR}/include")
+include("${_mb_root}/cmake/MeshBacktrackingTesting.cmake")
+
+# --- The check macros themselves: a failing check must fail the test program ---
+mesh_backtracking_add_test(test_check SOURCES test_check_fails.cpp ARGS pass LABELS check)
+foreach(mode check msg close close_nan equal)
+  if(mode STREQUAL "check")
+    set(_name test_check_fails)
+  else()
+    set(_name test_check_fails_${mode})
+  endif()
+  add_test(NAME ${_name} COMMAND test_check ${mode})
+  set_tests_properties(${_name} PROPERTIES WILL_FAIL TRUE TIMEOUT 30 LABELS "Mesh_backtracking;check")
+endforeach()
+# The failure message names the file, the line and the expression.
+add_test(NAME test_check_fails_message COMMAND test_check check)
+set_tests_properties(test_check_fails_message PROPERTIES
+  PASS_REGULAR_EXPRESSION "test_check_fails\\.cpp:[0-9]+: check failed: false"
+  TIMEOUT 30 LABELS "Mesh_backtracking;check")
+
+# --- Quality measures and quality reports ---
+mesh_backtracking_add_test(test_quality_measures LABELS quality)
+mesh_backtracking_add_test(test_quality_report LABELS quality TIMEOUT 600)
+
+# --- Installation: install the package into a prefix in the build tree, then configure, build
+#     and run an outside project that uses find_package(CGAL_Mesh_backtracking) ---
+if(NOT MESH_BACKTRACKING_STANDALONE_TESTS)
+  add_test(NAME test_install_consumer
+    COMMAND "${CMAKE_COMMAND}"
+      "-DMB_PACKAGE_BINARY_DIR=${CGAL_Mesh_backtracking_BINARY_DIR}"
+      "-DMB_PREFIX=${CMAKE_CURRENT_BINARY_DIR}/install_test/prefix"
+      "-DMB_CONSUMER_SOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/install_consumer"
+      "-DMB_CONSUMER_BINARY_DIR=${CMAKE_CURRENT_BINARY_DIR}/install_test/build"
+      "-DMB_GENERATOR=${CMAKE_GENERATOR}"
+      "-DMB_CXX_COMPILER=${CMAKE_CXX_COMPILER}"
+      "-DMB_CGAL_DIR=${CGAL_DIR}"
+      -P "${CMAKE_CURRENT_SOURCE_DIR}/run_install_test.cmake")
+  set_tests_properties(test_install_consumer PROPERTIES
+    TIMEOUT 600 LABELS "Mesh_backtracking;install"
+    RESOURCE_LOCK install_prefix)
+endif()
+
+# --- optimizer tests ---
+# The tests of the optimizer are registered in optimizer_tests.cmake (same folder), with
+# mesh_backtracking_add_test(...).
+include("${CMAKE_CURRENT_SOURCE_DIR}/optimizer_tests.cmake" OPTIONAL)
