@@ -35,6 +35,11 @@ option(MESH_BACKTRACKING_BUILD_TESTS "Build the tests of Mesh_backtracking" ${ME
 option(MESH_BACKTRACKING_BUILD_EXAMPLES "Build the examples of Mesh_backtracking" ${MESH_BACKTRACKING_IS_TOP_LEVEL})
 option(MESH_BACKTRACKING_BUILD_BENCHMARK "Build the benchmarks of Mesh_backtracking" OFF)
 
+# CTest before CGAL: CGAL's CMake files would otherwise default BUILD_TESTING to OFF.
+if(MESH_BACKTRACKING_IS_TOP_LEVEL)
+  include(CTest) # BUILD_TESTING (default ON) and enable_testing()
+endif()
+
 # CGAL 5.5 (Debian 12) or 6.x; GMP, MPFR and Boost come from the system.
 find_package(CGAL REQUIRED)
 message(STATUS "Mesh_backtracking: CGAL ${CGAL_VERSION} from ${CGAL_DIR}")
@@ -97,12 +102,8 @@ install(FILES
 # ----------------------------------------------------------------------------------------------
 include(${PROJECT_SOURCE_DIR}/cmake/MeshBacktrackingData.cmake)
 
-if(MESH_BACKTRACKING_IS_TOP_LEVEL)
-  include(CTest) # calls enable_testing() when BUILD_TESTING is ON (the default)
-  enable_testing()
-endif()
-
-if(MESH_BACKTRACKING_BUILD_TESTS AND EXISTS "${PROJECT_SOURCE_DIR}/test/Mesh_backtracking/CMakeLists.txt")
+if(MESH_BACKTRACKING_BUILD_TESTS AND BUILD_TESTING
+   AND EXISTS "${PROJECT_SOURCE_DIR}/test/Mesh_backtracking/CMakeLists.txt")
   add_subdirectory(test/Mesh_backtracking)
 endif()
 
@@ -112,4 +113,17 @@ endif()
 
 if(MESH_BACKTRACKING_BUILD_BENCHMARK AND EXISTS "${PROJECT_SOURCE_DIR}/benchmark/Mesh_backtracking/CMakeLists.txt")
   add_subdirectory(benchmark/Mesh_backtracking)
+endif()
+
+# The set-up commands of README.md match the build (and .ci/run runs the second one).
+if(MESH_BACKTRACKING_BUILD_TESTS AND BUILD_TESTING AND TARGET mesh_quality_report
+   AND EXISTS "${PROJECT_SOURCE_DIR}/README.md")
+  add_test(NAME test_readme_commands
+    COMMAND "${CMAKE_COMMAND}"
+      "-DREADME=${PROJECT_SOURCE_DIR}/README.md"
+      "-DCI_SCRIPT=${PROJECT_SOURCE_DIR}/.ci/run"
+      "-DBUILD_DIR=${PROJECT_BINARY_DIR}"
+      "-DMAIN_PROGRAM=$<TARGET_FILE:mesh_quality_report>"
+      -P "${PROJECT_SOURCE_DIR}/cmake/check_readme_commands.cmake")
+  set_tests_properties(test_readme_commands PROPERTIES TIMEOUT 30 LABELS "Mesh_backtracking;readme")
 endif()
