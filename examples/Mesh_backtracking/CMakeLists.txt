@@ -39,3 +39,15 @@ function(mesh_backtracking_add_example name)
 endfunction()
 
 mesh_backtracking_add_example(mesh_quality_report mesh_quality_report.cpp)
+
+# Programs that have a folder of their own: every subfolder with a CMakeLists.txt is added (in
+# alphabetical order); it can call mesh_backtracking_add_example().
+file(GLOB _mb_example_subdirs LIST_DIRECTORIES true RELATIVE "${CMAKE_CURRENT_SOURCE_DIR}"
+     "${CMAKE_CURRENT_SOURCE_DIR}/*")
+list(SORT _mb_example_subdirs)
+foreach(_mb_dir IN LISTS _mb_example_subdirs)
+  if(IS_DIRECTORY "${CMAKE_CURRENT_SOURCE_DIR}/${_mb_dir}"
+     AND EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/${_mb_dir}/CMakeLists.txt")
+    add_subdirectory("${_mb_dir}")
+  endif()
+endforeach()
