@@ -42,6 +42,17 @@ struct Is_triangulation_3<T, std::void_t<typename T::Triangulation_data_structur
                                          decltype(std::declval<T&>().tds())>>
   : std::bool_constant<!Is_c3t3<T>::value> {};
 
+// The default threshold of a measure: its `default_threshold()` if it has one, else 0.1.
+template <class Measure>
+auto default_threshold_of_impl(const Measure&, int) -> decltype(Measure::default_threshold())
+{
+  return Measure::default_threshold();
+}
+template <class Measure>
+double default_threshold_of_impl(const Measure&, long) { return 0.1; }
+template <class Measure>
+double default_threshold_of(const Measure& m) { return default_threshold_of_impl(m, 0); }
+
 // Reads the options shared by every mesh kind, then runs the engine with the driver.
 template <class Engine_factory, class NamedParameters>
 Mesh_optimization_return_code run_backtracking(Engine_factory make_engine, const NamedParameters& np)
@@ -51,23 +62,23 @@ Mesh_optimization_return_code run_backtracking(Engine_factory make_engine, const
   namespace cnp = CGAL::internal_np;
   namespace mnp = CGAL::Mesh_backtracking::internal_np;
 
-  typedef typename CGAL::internal_np::Lookup_named_param_def<mnp::quality_measure_t, NamedParameters,
-                                                             typename Engine_factory::Default_measure>::type Measure;
-  const Measure measure = choose_parameter<typename Engine_factory::Default_measure>(get_parameter(np, mnp::quality_measure));
+  const typename CGAL::internal_np::Lookup_named_param_def<mnp::quality_measure_t, NamedParameters,
+                                                           typename Engine_factory::Default_measure>::type measure = choose_parameter<typename Engine_factory::Default_measure>(get_parameter(np, mnp::quality_measure));
 
   Driver_options dopt;
-  dopt.threshold = choose_parameter(get_parameter(np, mnp::quality_threshold), default_gamma_threshold());
-  dopt.maximum_number_of_passes = choose_parameter(get_parameter(np, cnp::number_of_iterations), 1);
+  dopt.threshold = choose_parameter(get_parameter(np, mnp::quality_threshold), default_threshold_of(measure));
+  dopt.maximum_number_of_passes = choose_parameter(get_parameter(np, cnp::number_of_iterations), 2);
   dopt.maximum_running_time = choose_parameter(get_parameter(np, cnp::maximum_running_time), 0.);
-  dopt.requeue_new_elements = choose_parameter(get_parameter(np, mnp::do_requeue_new_elements), false);
+  dopt.requeue_new_elements = choose_parameter(get_parameter(np, mnp::do_requeue_new_elements), true);
   dopt.verbose = choose_parameter(get_parameter(np, cnp::verbose), false);
 
   Cavity_options copt;
   copt.threshold = dopt.threshold;
   copt.maximum_number_of_expansions = choose_parameter(get_parameter(np, mnp::maximum_number_of_expansions), 10);
-  copt.initial_region = choose_parameter(get_parameter(np, mnp::initial_region), Initial_region::FACET_AND_EDGE_NEIGHBORS);
-  copt.vertex_placement = choose_parameter(get_parameter(np, mnp::vertex_placement), Vertex_placement::CENTROID);
-  copt.remesh_from_boundary_vertex = choose_parameter(get_parameter(np, mnp::do_remesh_from_boundary_vertex), false);
+  copt.initial_region = choose_parameter(get_parameter(np, mnp::initial_region), Initial_region::FACET_NEIGHBORS);
+  copt.vertex_placement = choose_parameter(get_parameter(np, mnp::vertex_placement), Vertex_placement::OPTIMIZED);
+  copt.remesh_from_boundary_vertex = choose_parameter(get_parameter(np, mnp::do_remesh_from_boundary_vertex), true);
+  copt.expand_when_not_better = choose_parameter(get_parameter(np, mnp::do_expand_when_not_better), true);
 
   typedef typename CGAL::internal_np::Lookup_named_param_def<cnp::visitor_t, NamedParameters, Default_visitor>::type Visitor_param;
   Visitor_param visitor_param = choose_parameter<Default_visitor>(get_parameter(np, cnp::visitor));
@@ -87,7 +98,7 @@ Mesh_optimization_return_code run_backtracking(Engine_factory make_engine, const
 template <class Adaptor>
 struct Engine_factory_3
 {
-  typedef Normalized_gamma_3 Default_measure;
+  typedef Minimum_dihedral_angle_3 Default_measure;
   Adaptor* adaptor;
   template <class Measure>
   std::unique_ptr<Cavity_engine_3<Adaptor, Measure>> operator()(const Measure& m, const Cavity_options& o) const
@@ -151,8 +162,10 @@ boundary. A change is kept only if every new cell is strictly better than the wo
 replaces (and the new cells have no more ill-shaped cells than the old ones); otherwise the
 region is left exactly as it was (nothing is modified before that decision).
 
-The ill-shaped cells found by an initial scan are examined worst first, each once; cells removed
-by an earlier region are skipped.
+The ill-shaped cells found by an initial scan are examined worst first; cells removed by an
+earlier region are skipped. `CGAL::Mesh_backtracking::parameters::paper_settings()` gives the
+paper's procedure exactly (each ill-shaped cell of the original mesh examined once, its measure,
+threshold, initial region and centroid); the defaults are the package's recommended settings.
 
 `Mesh` may be
 - a `CGAL::Mesh_complex_3_in_triangulation_3` as produced by `CGAL::make_mesh_3`: the cells in
@@ -184,15 +197,19 @@ not be called afterwards: run those optimizers before back-tracking.
 
 \cgalNamedParamsBegin
   \cgalParamNBegin{quality_measure}
-    \cgalParamDescription{the element quality measure, larger is better}
+    \cgalParamDescription{the element quality measure, larger is better; it decides which cells are
+                          ill-shaped and whether a new star is better than the cells it replaces}
     \cgalParamType{a model of `TetrahedronQualityMeasure_3`}
-    \cgalParamDefault{`CGAL::Mesh_backtracking::Normalized_gamma_3()`}
+    \cgalParamDefault{`CGAL::Mesh_backtracking::Minimum_dihedral_angle_3()`: slivers, caps and wedges
+                      all have a small dihedral angle, and some slivers hide from the paper's gamma
+                      (see the user manual); `Normalized_gamma_3()` is the paper's}
   \cgalParamNEnd
   \cgalParamNBegin{quality_threshold}
     \cgalParamDescription{a cell is ill-shaped when its quality is below this value}
     \cgalParamType{`double`}
-    \cgalParamDefault{`CGAL::Mesh_backtracking::default_gamma_threshold()`, about 0.0333: the paper's
-                      gamma above 8.5*30}
+    \cgalParamDefault{the measure's `default_threshold()` if it has one (20 degrees for the minimum
+                      dihedral angle, the paper's `8.5*30` on raw gamma, about 0.0333, for
+                      `Normalized_gamma_3`, 0.1 for `Radius_ratio_3`), else 0.1}
   \cgalParamNEnd
   \cgalParamNBegin{maximum_number_of_expansions}
     \cgalParamDescription{the step cap: the maximum number of cells added to a cavity after the
@@ -203,29 +220,36 @@ not be called afterwards: run those optimizers before back-tracking.
   \cgalParamNBegin{initial_region}
     \cgalParamDescription{the initial region around an ill-shaped cell}
     \cgalParamType{`CGAL::Mesh_backtracking::Initial_region`}
-    \cgalParamDefault{`Initial_region::FACET_AND_EDGE_NEIGHBORS`, as in the paper}
+    \cgalParamDefault{`Initial_region::FACET_NEIGHBORS`: smaller cavities give stars of lower
+                      valence, hence better cells; `FACET_AND_EDGE_NEIGHBORS` is the paper's}
   \cgalParamNEnd
   \cgalParamNBegin{vertex_placement}
     \cgalParamDescription{where the new vertex goes inside the star-shaped cavity}
     \cgalParamType{`CGAL::Mesh_backtracking::Vertex_placement`}
-    \cgalParamDefault{`Vertex_placement::CENTROID`, as in the paper}
+    \cgalParamDefault{`Vertex_placement::OPTIMIZED`; `CENTROID` is the paper's}
   \cgalParamNEnd
   \cgalParamNBegin{do_remesh_from_boundary_vertex}
     \cgalParamDescription{also try to re-mesh each star-shaped cavity from one of its boundary
                           vertices (no new vertex), keeping the better star}
     \cgalParamType{`bool`}
-    \cgalParamDefault{`false`}
+    \cgalParamDefault{`true`}
+  \cgalParamNEnd
+  \cgalParamNBegin{do_expand_when_not_better}
+    \cgalParamDescription{when a star-shaped cavity gives no better star, keep growing it (within
+                          the step cap) behind the facet of its worst new cell instead of giving up}
+    \cgalParamType{`bool`}
+    \cgalParamDefault{`true`}
   \cgalParamNEnd
   \cgalParamNBegin{number_of_iterations}
     \cgalParamDescription{the maximum number of passes; after the first, every cell still
                           ill-shaped is queued again, as long as the previous pass changed something}
     \cgalParamType{`std::size_t`}
-    \cgalParamDefault{1, as in the paper}
+    \cgalParamDefault{2 (the paper makes one)}
   \cgalParamNEnd
   \cgalParamNBegin{do_requeue_new_elements}
     \cgalParamDescription{queue again, within the same pass, the new cells that are still ill-shaped}
     \cgalParamType{`bool`}
-    \cgalParamDefault{`false`, as in the paper}
+    \cgalParamDefault{`true` (the paper examines each ill-shaped cell of the original mesh once)}
   \cgalParamNEnd
   \cgalParamNBegin{maximum_running_time}
     \cgalParamDescription{a time limit in seconds; 0 means none}

@@ -1,4 +1,5 @@
-// Back-tracking on CGAL Mesh_3 output of implicit domains: the sphere and a two-subdomain domain.
+// Back-tracking on CGAL Mesh_3 output of labeled domains: the implicit sphere, a two-subdomain
+// implicit domain and a labeled image (liver.inr.gz from Debian's libcgal-demo).
 // Checks every invariant (validity, orientation, complex facets/edges/corners, surface vertices,
 // per-subdomain volumes, worst quality, statistics), the named-parameter chaining with CGAL's own
 // names, a run where every region must be refused (mesh identical, cell for cell), a visitor that
@@ -14,6 +15,7 @@
 #include <CGAL/Mesh_criteria_3.h>
 #include <CGAL/Mesh_triangulation_3.h>
 #include <CGAL/make_mesh_3.h>
+#include <CGAL/Image_3.h>
 #include <CGAL/Random.h>
 
 #include <CGAL/backtrack_optimize_mesh_3.h>
@@ -63,6 +65,17 @@ C3t3 mesh_two_balls(double size)
   return mb_test::make_raw_mesh<C3t3>(domain, mb_test::make_criteria<Mesh_criteria>(25, size, size / 4, 3, size));
 }
 
+// A labeled image with several subdomains (Debian's libcgal-demo liver.inr.gz).
+C3t3 mesh_liver()
+{
+  CGAL::get_default_random() = CGAL::Random(0);
+  CGAL::Image_3 image;
+  const std::string path = mb_test::data_dir() + "/images/liver.inr.gz";
+  MB_CHECK_MSG(image.read(path), "cannot read " << path);
+  Mesh_domain domain = Mesh_domain::create_labeled_image_mesh_domain(image);
+  return mb_test::make_raw_mesh<C3t3>(domain, mb_test::make_criteria<Mesh_criteria>(30, 6, 4, 3, 8));
+}
+
 template <class Measure, class NP>
 MB::Backtracking_statistics run_and_check(C3t3& c3t3, const Measure& m, double threshold, const NP& np,
                                           const char* name)
@@ -79,7 +92,6 @@ MB::Backtracking_statistics run_and_check(C3t3& c3t3, const Measure& m, double t
             << st.number_of_ill_shaped_elements_after << ", worst " << st.worst_quality_before << " -> "
             << st.worst_quality_after << ", regions " << st.number_of_regions_tried << " tried / "
             << st.number_of_regions_remeshed << " re-meshed, " << st.time << " s" << std::endl;
-  st.print(std::cout);
   return st;
 }
 
@@ -125,47 +137,50 @@ void chaining_compiles(C3t3& c3t3)
   CGAL::backtrack_optimize_mesh_3(c3t3);
 }
 
-// A hand-made cavity: the seed is a flat-ish cell whose region's centroid is exactly on the plane
-// of a boundary facet. The cavity must be expanded (or refused), never re-meshed into a flat cell.
+// A hand-made cavity whose centroid lies exactly on the plane of a boundary facet.
+// x=(0,0,0), y=(4,0,0), z=(0,4,0), a=(0,0,6), b=(0,-12,-3): cells T1=(x,y,z,a) (volume 16) and
+// T2=(x,y,z,b) (volume 8) in the domain, T3=(x,y,a,b) outside. The volume centroid of T1+T2 is
+// (1, 0, 0.75), exactly on the plane y=0 of the boundary facet (x,y,a). The region must be expanded
+// (here impossible: T3 is outside the domain, the rest is infinite), never re-meshed into a flat
+// cell.
 void centroid_on_facet_plane()
 {
   typedef CGAL::Tetrahedral_remeshing::Remeshing_vertex_base_3<K> Vb;
   typedef CGAL::Tetrahedral_remeshing::Remeshing_cell_base_3<K> Cb;
   typedef CGAL::Triangulation_data_structure_3<Vb, Cb> Tds;
   typedef CGAL::Triangulation_3<K, Tds> T3;
-  // Points on a grid: many coplanar quadruples; the region centroids fall on grid planes.
+  const Point x(0, 0, 0), y(4, 0, 0), z(0, 4, 0), a(0, 0, 6), b(0, -12, -3);
   T3 t3;
-  for(int x = 0; x <= 4; ++x)
-    for(int y = 0; y <= 4; ++y)
-      for(int z = 0; z <= 4; ++z) t3.insert(Point(x, y, z));
-  for(auto c = t3.finite_cells_begin(); c != t3.finite_cells_end(); ++c) c->set_subdomain_index(1);
-  mb_test::check_triangulation(t3);
-  // Every region is either re-meshed with positive cells or left alone.
-  MB::Backtracking_statistics st;
-  CGAL::backtrack_optimize_mesh_3(t3, params::quality_threshold(1.01).initial_region(MB::Initial_region::ELEMENT_ONLY)
-                                        .statistics(&st));
-  mb_test::check_triangulation(t3);
-  MB_CHECK(st.number_of_regions_tried > 0);
-  std::cout << "grid: " << st.number_of_regions_tried << " tried, " << st.number_of_regions_remeshed << " re-meshed"
-            << std::endl;
-
-  // The exact configuration: a single cell cavity whose centroid lies on the plane of one of its
-  // facets cannot exist for a non-flat cell, so build a two-cell cavity of the octahedron around
-  // the segment (0,0,-1)-(0,0,1): the centroid of the two cells (0,0,±1),(1,0,0),(0,1,0) and
-  // (1,0,0),(0,1,0),(-1,-1,0)... is on z=0 and on the plane of no facet; the visibility of facets
-  // through the centroid is decided exactly.
-  T3 oct;
-  const Point pts[] = {Point(0, 0, -1), Point(0, 0, 1), Point(2, 0, 0), Point(0, 2, 0), Point(-2, 0, 0),
-                       Point(0, -2, 0), Point(1, 1, 0)};
-  for(const Point& p : pts) oct.insert(p);
-  for(auto c = oct.finite_cells_begin(); c != oct.finite_cells_end(); ++c) c->set_subdomain_index(1);
-  const std::size_t n0 = oct.number_of_finite_cells();
-  CGAL::backtrack_optimize_mesh_3(oct, params::quality_threshold(1.01).statistics(&st));
-  mb_test::check_triangulation(oct);
-  for(auto c = oct.finite_cells_begin(); c != oct.finite_cells_end(); ++c)
-    MB_CHECK(CGAL::orientation(c->vertex(0)->point(), c->vertex(1)->point(), c->vertex(2)->point(),
-                               c->vertex(3)->point()) == CGAL::POSITIVE);
-  std::cout << "octahedron: " << n0 << " -> " << oct.number_of_finite_cells() << " cells" << std::endl;
+  for(const Point& p : {x, y, z, a, b}) t3.insert(p); // no flips: b sees facets xyz and xya
+  MB_CHECK(t3.number_of_finite_cells() == 3);
+  std::size_t inside = 0;
+  for(auto c = t3.finite_cells_begin(); c != t3.finite_cells_end(); ++c) {
+    bool has_z = false;
+    for(int i = 0; i < 4; ++i) has_z = has_z || c->vertex(i)->point() == z;
+    c->set_subdomain_index(has_z ? 1 : 0);
+    inside += has_z;
+  }
+  MB_CHECK(inside == 2);
+  // The configuration really is the one described: the centroid as the engine computes it
+  // (volume-weighted, in double) is exactly on the plane of (x,y,a).
+  const double v1 = std::abs(CGAL::volume(x, y, z, a)), v2 = std::abs(CGAL::volume(x, y, z, b));
+  MB_CHECK(v1 == 16 && v2 == 8);
+  const Point centroid((v1 * (x.x() + y.x() + z.x() + a.x()) / 4 + v2 * (x.x() + y.x() + z.x() + b.x()) / 4) / (v1 + v2),
+                       (v1 * (x.y() + y.y() + z.y() + a.y()) / 4 + v2 * (x.y() + y.y() + z.y() + b.y()) / 4) / (v1 + v2),
+                       (v1 * (x.z() + y.z() + z.z() + a.z()) / 4 + v2 * (x.z() + y.z() + z.z() + b.z()) / 4) / (v1 + v2));
+  MB_CHECK(CGAL::orientation(x, y, a, centroid) == CGAL::COPLANAR);
+  for(auto settings : {0, 1}) {
+    MB::Backtracking_statistics st;
+    if(settings == 0)
+      CGAL::backtrack_optimize_mesh_3(t3, params::paper_settings().quality_threshold(1.01).statistics(&st));
+    else
+      CGAL::backtrack_optimize_mesh_3(t3, params::quality_threshold(1.01).statistics(&st));
+    mb_test::check_triangulation(t3);
+    MB_CHECK(t3.number_of_finite_cells() == 3);
+    MB_CHECK(st.number_of_regions_remeshed == 0);
+    MB_CHECK(st.number_of_regions_refused_constraints >= 1);
+  }
+  std::cout << "centroid on a facet plane: expanded, then refused (blocked), no flat cell" << std::endl;
 }
 
 int main()
@@ -175,26 +190,40 @@ int main()
   {
     C3t3 c3t3 = mesh_sphere(0.12);
     MB::Backtracking_statistics st =
-      run_and_check(c3t3, MB::Normalized_gamma_3(), thr, params::default_values(), "sphere (paper defaults)");
+      run_and_check(c3t3, MB::Normalized_gamma_3(), thr, params::paper_settings(), "sphere (paper settings)");
     MB_CHECK(st.number_of_ill_shaped_elements > 0);
     MB_CHECK(st.number_of_regions_remeshed > 0);
-    // A second run with alpha and a higher threshold, more passes and the optimized centre.
-    run_and_check(c3t3, MB::Radius_ratio_3(), 0.2,
-                  params::quality_measure(MB::Radius_ratio_3()).quality_threshold(0.2).number_of_iterations(3)
-                    .vertex_placement(MB::Vertex_placement::OPTIMIZED).do_remesh_from_boundary_vertex(true)
-                    .do_requeue_new_elements(true),
-                  "sphere (alpha 0.2, optimized)");
+    // Each ill-shaped cell of the original mesh examined once, worst first.
+    MB_CHECK(st.number_of_regions_tried + st.number_of_elements_already_removed == st.number_of_ill_shaped_elements);
+    // The defaults (minimum dihedral angle, 20 degrees).
+    st = run_and_check(c3t3, MB::Minimum_dihedral_angle_3(), MB::Minimum_dihedral_angle_3::default_threshold(),
+                       params::default_values(), "sphere (defaults)");
+    MB_CHECK(st.number_of_regions_remeshed > 0);
+    // Alpha with a higher threshold, more passes, centroid placement.
+    run_and_check(c3t3, MB::Radius_ratio_3(), 0.3,
+                  params::quality_measure(MB::Radius_ratio_3()).quality_threshold(0.3).number_of_iterations(3)
+                    .vertex_placement(MB::Vertex_placement::CENTROID),
+                  "sphere (alpha 0.3, centroid)");
     chaining_compiles(c3t3);
     mb_test::check_triangulation(c3t3.triangulation());
   }
   {
     C3t3 c3t3 = mesh_two_balls(0.12);
     MB_CHECK(c3t3.number_of_cells_in_complex() > 0);
-    run_and_check(c3t3, MB::Normalized_gamma_3(), thr, params::default_values(), "two subdomains");
-    run_and_check(c3t3, MB::Minimum_dihedral_angle_3(), 0.25,
-                  params::quality_measure(MB::Minimum_dihedral_angle_3()).quality_threshold(0.25)
-                    .number_of_iterations(3).vertex_placement(MB::Vertex_placement::OPTIMIZED),
-                  "two subdomains (dihedral)");
+    run_and_check(c3t3, MB::Normalized_gamma_3(), thr, params::paper_settings(), "two subdomains (paper settings)");
+    run_and_check(c3t3, MB::Minimum_dihedral_angle_3(), MB::Minimum_dihedral_angle_3::default_threshold(),
+                  params::default_values(), "two subdomains (defaults)");
+  }
+  {
+    C3t3 c3t3 = mesh_liver();
+    std::set<int> subdomains;
+    for(auto c = c3t3.cells_in_complex_begin(); c != c3t3.cells_in_complex_end(); ++c)
+      subdomains.insert(static_cast<int>(c3t3.subdomain_index(c)));
+    std::cout << "liver: " << subdomains.size() << " subdomains" << std::endl;
+    MB_CHECK(subdomains.size() >= 1);
+    run_and_check(c3t3, MB::Normalized_gamma_3(), thr, params::paper_settings(), "liver (paper settings)");
+    run_and_check(c3t3, MB::Minimum_dihedral_angle_3(), MB::Minimum_dihedral_angle_3::default_threshold(),
+                  params::default_values(), "liver (defaults)");
   }
   {
     // Every region refused: identical output.
@@ -212,14 +241,15 @@ int main()
     // A visitor that stops after k regions leaves a valid mesh; the time limit too.
     C3t3 c3t3 = mesh_sphere(0.12);
     Stopping_visitor vis(5);
-    mb_test::C3T3_snapshot<C3t3, MB::Normalized_gamma_3> before(c3t3, MB::Normalized_gamma_3(), thr);
+    const double dthr = MB::Minimum_dihedral_angle_3::default_threshold();
+    mb_test::C3T3_snapshot<C3t3, MB::Minimum_dihedral_angle_3> before(c3t3, MB::Minimum_dihedral_angle_3(), dthr);
     MB::Backtracking_statistics st;
     const auto code = CGAL::backtrack_optimize_mesh_3(c3t3, params::visitor(std::ref(vis)).statistics(&st));
     MB_CHECK(code == CGAL::TIME_LIMIT_REACHED);
     MB_CHECK(vis.attempted == 5);
     MB_CHECK(st.number_of_regions_tried == 4);
     MB_CHECK(vis.accepted + vis.refused == 4);
-    mb_test::check_after(c3t3, before, MB::Normalized_gamma_3(), thr, st, false);
+    mb_test::check_after(c3t3, before, MB::Minimum_dihedral_angle_3(), dthr, st, false);
     const auto code2 = CGAL::backtrack_optimize_mesh_3(c3t3, params::maximum_running_time(1e-9));
     MB_CHECK(code2 == CGAL::TIME_LIMIT_REACHED || code2 == CGAL::BOUND_REACHED);
     mb_test::check_triangulation(c3t3.triangulation());

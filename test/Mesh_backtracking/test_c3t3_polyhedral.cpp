@@ -59,14 +59,10 @@ void run_and_check(C3t3& c3t3, const Measure& m, double threshold, const NP& np,
 void run_all(C3t3& c3t3, const std::string& name)
 {
   MB_CHECK(c3t3.number_of_cells_in_complex() > 1000);
-  run_and_check(c3t3, MB::Normalized_gamma_3(), MB::default_gamma_threshold(), params::default_values(),
-                name + " (paper defaults)");
-  run_and_check(c3t3, MB::Minimum_dihedral_angle_3(), 15. / MB::regular_tetrahedron_dihedral_angle,
-                params::quality_measure(MB::Minimum_dihedral_angle_3())
-                  .quality_threshold(15. / MB::regular_tetrahedron_dihedral_angle)
-                  .number_of_iterations(4).vertex_placement(MB::Vertex_placement::OPTIMIZED)
-                  .do_requeue_new_elements(true).do_remesh_from_boundary_vertex(true),
-                name + " (dihedral 15, optimized)");
+  run_and_check(c3t3, MB::Normalized_gamma_3(), MB::default_gamma_threshold(), params::paper_settings(),
+                name + " (paper settings)");
+  run_and_check(c3t3, MB::Minimum_dihedral_angle_3(), MB::Minimum_dihedral_angle_3::default_threshold(),
+                params::default_values(), name + " (defaults)");
 }
 
 int main()

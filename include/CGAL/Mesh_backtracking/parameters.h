@@ -10,6 +10,7 @@
 #ifndef CGAL_MESH_BACKTRACKING_PARAMETERS_H
 #define CGAL_MESH_BACKTRACKING_PARAMETERS_H
 
+#include <CGAL/Mesh_backtracking/quality_measures.h>
 #include <CGAL/Named_function_parameters.h>
 
 #include <type_traits>
@@ -36,9 +37,9 @@ enum class Vertex_placement
 {
   /// the volume (area) centroid of the cavity, as in the paper
   CENTROID,
-  /// a point of the cavity's kernel that maximizes the worst new element (the default): the
-  /// search starts from the centroid and the centroid of the kernel's vertices and keeps the best
-  /// valid candidate, each candidate being checked with exact orientation predicates
+  /// a point of the cavity's kernel that maximizes the worst new element (the default): a
+  /// compass search from the centroid with a shrinking step, each accepted move checked with
+  /// exact orientation predicates on its rounded coordinates
   OPTIMIZED
 };
 
@@ -54,6 +55,7 @@ enum vertex_placement_t { vertex_placement };
 enum statistics_t { statistics };
 enum do_requeue_new_elements_t { do_requeue_new_elements };
 enum do_remesh_from_boundary_vertex_t { do_remesh_from_boundary_vertex };
+enum do_expand_when_not_better_t { do_expand_when_not_better };
 
 } // namespace internal_np
 
@@ -90,6 +92,7 @@ struct Named_function_parameters : CGAL::Named_function_parameters<T, Tag, Base>
   CGAL_MESH_BACKTRACKING_NP_MEMBER(internal_np::statistics_t, statistics)
   CGAL_MESH_BACKTRACKING_NP_MEMBER(internal_np::do_requeue_new_elements_t, do_requeue_new_elements)
   CGAL_MESH_BACKTRACKING_NP_MEMBER(internal_np::do_remesh_from_boundary_vertex_t, do_remesh_from_boundary_vertex)
+  CGAL_MESH_BACKTRACKING_NP_MEMBER(internal_np::do_expand_when_not_better_t, do_expand_when_not_better)
   // CGAL's names that the package reads, so that a chain started with the package's
   // parameters stays a chain of this type.
   CGAL_MESH_BACKTRACKING_NP_MEMBER(CGAL::internal_np::number_of_iterations_t, number_of_iterations)
@@ -142,6 +145,7 @@ CGAL_MESH_BACKTRACKING_NP_FREE(internal_np::vertex_placement_t, vertex_placement
 CGAL_MESH_BACKTRACKING_NP_FREE(internal_np::statistics_t, statistics)
 CGAL_MESH_BACKTRACKING_NP_FREE(internal_np::do_requeue_new_elements_t, do_requeue_new_elements)
 CGAL_MESH_BACKTRACKING_NP_FREE(internal_np::do_remesh_from_boundary_vertex_t, do_remesh_from_boundary_vertex)
+CGAL_MESH_BACKTRACKING_NP_FREE(internal_np::do_expand_when_not_better_t, do_expand_when_not_better)
 CGAL_MESH_BACKTRACKING_NP_FREE(CGAL::internal_np::number_of_iterations_t, number_of_iterations)
 CGAL_MESH_BACKTRACKING_NP_FREE(CGAL::internal_np::maximum_running_time_t, maximum_running_time)
 CGAL_MESH_BACKTRACKING_NP_FREE(CGAL::internal_np::visitor_t, visitor)
@@ -155,6 +159,28 @@ CGAL_MESH_BACKTRACKING_NP_FREE(CGAL::internal_np::vertex_is_constrained_t, verte
 CGAL_MESH_BACKTRACKING_NP_FREE(CGAL::internal_np::face_patch_t, face_patch_map)
 CGAL_MESH_BACKTRACKING_NP_FREE(CGAL::internal_np::vertex_point_t, vertex_point_map)
 #undef CGAL_MESH_BACKTRACKING_NP_FREE
+
+/*!
+The settings of the paper, exactly: the normalized gamma measure with the threshold `8.5*30` on raw
+gamma, a step cap of 10, the initial region made of the element and the elements sharing a facet
+or an edge with it, the new vertex at the centroid, one pass over the ill-shaped elements of the
+original mesh, each examined once, and no re-meshing from a boundary vertex or growth of a region
+that is star-shaped but not better. Parameters chained after it override it, e.g.
+`paper_settings().statistics(&s)`.
+*/
+inline auto paper_settings()
+{
+  return default_values()
+    .quality_measure(Normalized_gamma_3())
+    .quality_threshold(Normalized_gamma_3::default_threshold())
+    .maximum_number_of_expansions(10)
+    .initial_region(Initial_region::FACET_AND_EDGE_NEIGHBORS)
+    .vertex_placement(Vertex_placement::CENTROID)
+    .number_of_iterations(1)
+    .do_requeue_new_elements(false)
+    .do_expand_when_not_better(false)
+    .do_remesh_from_boundary_vertex(false);
+}
 
 } // namespace parameters
 

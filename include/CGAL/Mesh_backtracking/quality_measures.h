@@ -48,30 +48,35 @@ Vec3 to_vec3(const Point_3& p)
 // Returns `v` if it is finite, 0 otherwise: measures must never return NaN or inf.
 inline double finite_or_zero(double v) { return std::isfinite(v) ? v : 0.; }
 
-// Multiplies the `n` points by the power of two that brings their largest absolute coordinate
-// into [0.5, 1). Every measure is scale invariant, and this keeps the products of the formulas
-// (volumes, cross products, products of edge lengths) away from overflow and underflow, even
-// at the ends of the range of `double`. Multiplying by a power of two is exact, so the results
-// do not change for coordinates of moderate size. Non-finite coordinates make all points 0,
-// that is, a flat element.
+// Translates the `n` points so that the first is at the origin and, when their extent is
+// outside [2^-100, 2^100], multiplies them by the power of two that brings their largest absolute
+// coordinate into [0.5, 1). Every measure is translation and scale invariant, and this keeps the
+// products of the formulas (volumes, cross products, products of edge lengths) away from
+// overflow and underflow, even at the ends of the range of `double`, and keeps the precision of
+// small elements far from the origin. Multiplying by a power of two is exact. Non-finite
+// coordinates make all points 0, that is, a flat element.
 inline void normalize_scale(Vec3* v, int n)
 {
+  // Translate to the first point (every measure is translation invariant; this also keeps the
+  // precision of small elements far from the origin), then scale by a power of two (exact).
+  for(int i = 0; i < n; ++i)
+    if(!std::isfinite(v[i].x) || !std::isfinite(v[i].y) || !std::isfinite(v[i].z)) {
+      for(int j = 0; j < n; ++j) v[j] = Vec3{0., 0., 0.};
+      return;
+    }
+  const Vec3 o = v[0];
   double m = 0.;
   for(int i = 0; i < n; ++i) {
-    const double c[3] = {v[i].x, v[i].y, v[i].z};
-    for(double x : c) {
-      if(!std::isfinite(x)) {
-        for(int j = 0; j < n; ++j) v[j] = Vec3{0., 0., 0.};
-        return;
-      }
-      m = (std::max)(m, std::abs(x));
-    }
+    v[i] = Vec3{v[i].x - o.x, v[i].y - o.y, v[i].z - o.z};
+    m = (std::max)(m, (std::max)(std::abs(v[i].x), (std::max)(std::abs(v[i].y), std::abs(v[i].z))));
   }
-  if(m == 0.) return;
+  if(!(m > 0.) || !std::isfinite(m)) return;
+  // Only rescale when products of up to eight coordinates could over- or underflow.
+  if(m > 0x1p-100 && m < 0x1p100) return;
   int e = 0;
   std::frexp(m, &e);
-  for(int i = 0; i < n; ++i)
-    v[i] = Vec3{std::ldexp(v[i].x, -e), std::ldexp(v[i].y, -e), std::ldexp(v[i].z, -e)};
+  const double f = std::ldexp(1., -e);
+  for(int i = 0; i < n; ++i) v[i] = Vec3{v[i].x * f, v[i].y * f, v[i].z * f};
 }
 
 // The four points as `Vec3`, scaled by `normalize_scale()`.
@@ -96,11 +101,13 @@ inline double sum_squared_edge_lengths(const Vec3& p, const Vec3& q, const Vec3&
   return d(p, q) + d(p, r) + d(p, s) + d(q, r) + d(q, s) + d(r, s);
 }
 
-// Unsigned minimum dihedral angle of the tetrahedron, in degrees.
-inline double min_dihedral_angle_degrees(const Vec3& p, const Vec3& q, const Vec3& r, const Vec3& s)
+// Largest and smallest cosine of the six dihedral angles (one acos is then enough).
+// Returns false for a degenerate tetrahedron (a zero-area face).
+inline bool dihedral_cosine_range(const Vec3& p, const Vec3& q, const Vec3& r, const Vec3& s,
+                                  double& max_cos, double& min_cos)
 {
   const std::array<Vec3, 4> v = {p, q, r, s};
-  // Normal of the face opposite to vertex k, oriented away from vertex k.
+  // Unit normal of the face opposite to vertex k, oriented away from vertex k.
   std::array<Vec3, 4> n;
   for(int k = 0; k < 4; ++k) {
     const Vec3& a = v[(k + 1) % 4];
@@ -108,43 +115,38 @@ inline double min_dihedral_angle_degrees(const Vec3& p, const Vec3& q, const Vec
     const Vec3& c = v[(k + 3) % 4];
     Vec3 nk = cross(sub(b, a), sub(c, a));
     if(dot(nk, sub(v[k], a)) > 0) nk = {-nk.x, -nk.y, -nk.z};
-    n[k] = nk;
+    const double l = norm(nk);
+    if(!(l > 0)) return false;
+    n[k] = {nk.x / l, nk.y / l, nk.z / l};
   }
-  double min_angle = 180.;
+  max_cos = -1.;
+  min_cos = 1.;
   for(int k = 0; k < 4; ++k)
     for(int l = k + 1; l < 4; ++l) {
-      const double den = norm(n[k]) * norm(n[l]);
-      if(!(den > 0)) return 0.;
-      double c = -dot(n[k], n[l]) / den;
-      c = (std::max)(-1., (std::min)(1., c));
-      min_angle = (std::min)(min_angle, std::acos(c) * 180. / CGAL_PI);
+      // The dihedral angle between two faces is pi minus the angle of their outward normals.
+      const double c = -dot(n[k], n[l]);
+      max_cos = (std::max)(max_cos, c);
+      min_cos = (std::min)(min_cos, c);
     }
-  return min_angle;
+  max_cos = (std::max)(-1., (std::min)(1., max_cos));
+  min_cos = (std::max)(-1., (std::min)(1., min_cos));
+  return true;
+}
+
+// Unsigned minimum dihedral angle of the tetrahedron, in degrees.
+inline double min_dihedral_angle_degrees(const Vec3& p, const Vec3& q, const Vec3& r, const Vec3& s)
+{
+  double max_cos, min_cos;
+  if(!dihedral_cosine_range(p, q, r, s, max_cos, min_cos)) return 0.;
+  return std::acos(max_cos) * 180. / CGAL_PI;
 }
 
 // Unsigned maximum dihedral angle of the tetrahedron, in degrees.
 inline double max_dihedral_angle_degrees(const Vec3& p, const Vec3& q, const Vec3& r, const Vec3& s)
 {
-  const std::array<Vec3, 4> v = {p, q, r, s};
-  std::array<Vec3, 4> n;
-  for(int k = 0; k < 4; ++k) {
-    const Vec3& a = v[(k + 1) % 4];
-    const Vec3& b = v[(k + 2) % 4];
-    const Vec3& c = v[(k + 3) % 4];
-    Vec3 nk = cross(sub(b, a), sub(c, a));
-    if(dot(nk, sub(v[k], a)) > 0) nk = {-nk.x, -nk.y, -nk.z};
-    n[k] = nk;
-  }
-  double max_angle = 0.;
-  for(int k = 0; k < 4; ++k)
-    for(int l = k + 1; l < 4; ++l) {
-      const double den = norm(n[k]) * norm(n[l]);
-      if(!(den > 0)) return 180.;
-      double c = -dot(n[k], n[l]) / den;
-      c = (std::max)(-1., (std::min)(1., c));
-      max_angle = (std::max)(max_angle, std::acos(c) * 180. / CGAL_PI);
-    }
-  return max_angle;
+  double max_cos, min_cos;
+  if(!dihedral_cosine_range(p, q, r, s, max_cos, min_cos)) return 180.;
+  return std::acos(min_cos) * 180. / CGAL_PI;
 }
 
 inline double sign_of(double v) { return v > 0 ? 1. : (v < 0 ? -1. : 0.); }
@@ -180,6 +182,9 @@ struct Normalized_gamma_3
     return (std::max)(-1., (std::min)(1., internal::finite_or_zero(6. * std::sqrt(2.) * v / srms3)));
   }
 
+  /// The paper's threshold: raw gamma above `8.5*30`, about 0.0333 (see `default_gamma_threshold()`).
+  static double default_threshold() { return 6. * std::sqrt(2.) / (8.5 * 30.); }
+
   /// Converts a normalized value to the paper's raw gamma (`S_rms^3/V`); infinite for `q <= 0`.
   static double to_paper_gamma(double q)
   {
@@ -205,6 +210,9 @@ inverted one. Slivers have values below 0.1.
 */
 struct Radius_ratio_3
 {
+  /// 0.1, the paper's bound for undesirable elements.
+  static double default_threshold() { return 0.1; }
+
   template <class Point_3>
   double operator()(const Point_3& p, const Point_3& q, const Point_3& r, const Point_3& s) const
   {
@@ -239,6 +247,12 @@ negative for an inverted one. `degrees()` gives the angle itself.
 */
 struct Minimum_dihedral_angle_3
 {
+  /// A minimum dihedral angle of 20 degrees, normalized.
+  static double default_threshold() { return 20. / regular_tetrahedron_dihedral_angle; }
+
+  /// Converts an angle in degrees to the normalized value of this measure.
+  static double from_degrees(double degrees) { return degrees / regular_tetrahedron_dihedral_angle; }
+
   template <class Point_3>
   double operator()(const Point_3& p, const Point_3& q, const Point_3& r, const Point_3& s) const
   {
@@ -281,6 +295,9 @@ regular tetrahedron, 0 for a flat one, negative for an inverted one.
 */
 struct Mean_ratio_3
 {
+  /// 0.3.
+  static double default_threshold() { return 0.3; }
+
   template <class Point_3>
   double operator()(const Point_3& p, const Point_3& q, const Point_3& r, const Point_3& s) const
   {

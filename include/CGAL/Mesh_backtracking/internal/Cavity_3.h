@@ -32,6 +32,7 @@ struct Cavity_options
   Initial_region initial_region = Initial_region::FACET_AND_EDGE_NEIGHBORS;
   Vertex_placement vertex_placement = Vertex_placement::CENTROID;
   bool remesh_from_boundary_vertex = false;
+  bool expand_when_not_better = false;
   double threshold = 0.;
 };
 
@@ -275,56 +276,74 @@ private:
     return true;
   }
 
-  double worst_new_quality(const Bare_point& p) const
+  // The points of every boundary facet's cell, read once per candidate star.
+  void cache_boundary_points()
+  {
+    m_fpts.resize(m_boundary.size());
+    for(std::size_t b = 0; b < m_boundary.size(); ++b)
+      for(int k = 0; k < 4; ++k) m_fpts[b][k] = point(m_boundary[b].first->vertex(k));
+  }
+
+  double new_quality(std::size_t b, const Bare_point& p) const
+  {
+    std::array<Bare_point, 4> pts = m_fpts[b];
+    pts[m_boundary[b].second] = p;
+    return m_q(pts[0], pts[1], pts[2], pts[3]);
+  }
+
+  // The worst new cell of the star of `p`; stops as soon as a cell is not better than `bar`.
+  double worst_new_quality(const Bare_point& p,
+                           double bar = -(std::numeric_limits<double>::max)()) const
   {
     double w = (std::numeric_limits<double>::max)();
-    for(const Facet& f : m_boundary) w = (std::min)(w, quality_with(f.first, f.second, p));
+    for(std::size_t b = 0; b < m_boundary.size(); ++b) {
+      w = (std::min)(w, new_quality(b, p));
+      if(w <= bar) return w;
+    }
     return w;
   }
 
   std::size_t count_ill_new(const Bare_point& p) const
   {
     std::size_t n = 0;
-    for(const Facet& f : m_boundary)
-      if(quality_with(f.first, f.second, p) < m_opt.threshold) ++n;
+    for(std::size_t b = 0; b < m_boundary.size(); ++b)
+      if(new_quality(b, p) < m_opt.threshold) ++n;
     return n;
   }
 
   // Local search for a point of the kernel that maximizes the worst new cell, starting from `p`
-  // (which sees every boundary facet). Every accepted move is checked with exact predicates.
+  // (which sees every boundary facet): a compass search over 14 directions with a shrinking
+  // step. Every accepted move is checked with exact predicates.
   Bare_point optimize_point(const Bare_point& p0, double& best)
   {
     Bare_point p = p0;
     best = worst_new_quality(p);
-    // Initial step: a fraction of the smallest distance from p to a boundary vertex.
     double h = (std::numeric_limits<double>::max)();
-    for(const Facet& f : m_boundary)
-      for(int k = 0; k < 4; ++k)
-        if(k != f.second)
-          h = (std::min)(h, std::sqrt(CGAL::to_double(CGAL::squared_distance(p, point(f.first->vertex(k))))));
-    h *= 0.25;
+    for(Vertex_handle v : m_bverts)
+      h = (std::min)(h, CGAL::to_double(CGAL::squared_distance(p, point(v))));
+    h = 0.25 * std::sqrt(h);
+    const double h_min = h / 64;
+    static const double a = 0.57735026918962573;
     static const double dirs[14][3] = {{1, 0, 0}, {-1, 0, 0}, {0, 1, 0}, {0, -1, 0}, {0, 0, 1},
-                                       {0, 0, -1}, {0.577, 0.577, 0.577}, {-0.577, -0.577, -0.577},
-                                       {0.577, -0.577, 0.577}, {-0.577, 0.577, -0.577},
-                                       {0.577, 0.577, -0.577}, {-0.577, -0.577, 0.577},
-                                       {-0.577, 0.577, 0.577}, {0.577, -0.577, -0.577}};
-    for(int iter = 0; iter < 60 && h > 0; ++iter) {
+                                       {0, 0, -1}, {a, a, a}, {-a, -a, -a}, {a, -a, a}, {-a, a, -a},
+                                       {a, a, -a}, {-a, -a, a}, {-a, a, a}, {a, -a, -a}};
+    int last = 0;
+    for(int iter = 0; iter < 48 && h >= h_min; ++iter) {
       bool improved = false;
-      for(int d = 0; d < 14; ++d) {
+      for(int t = 0; t < 14; ++t) {
+        const int d = (last + t) % 14;
         const Bare_point c(CGAL::to_double(p.x()) + h * dirs[d][0], CGAL::to_double(p.y()) + h * dirs[d][1],
                            CGAL::to_double(p.z()) + h * dirs[d][2]);
-        const double w = worst_new_quality(c);
+        const double w = worst_new_quality(c, best);
         if(w > best && sees_all(c)) {
           best = w;
           p = c;
+          last = d;
           improved = true;
           break;
         }
       }
-      if(!improved) {
-        h *= 0.5;
-        if(iter > 40) break;
-      }
+      if(!improved) h *= 0.5;
     }
     return p;
   }
@@ -421,7 +440,22 @@ private:
 
       if(m_failing.empty()) {
         if(!is_ball()) return std::make_pair(false, Refusal_reason::NOT_A_BALL);
-        return decide(c, info);
+        std::pair<bool, Refusal_reason> res = decide(c, info);
+        if(res.first || !m_opt.expand_when_not_better || expansions >= m_opt.maximum_number_of_expansions)
+          return res;
+        // Not better: grow behind the facets of the worst new cells, worst first.
+        m_order.clear();
+        for(std::size_t b = 0; b < m_boundary.size(); ++b) m_order.emplace_back(new_quality(b, m_point), b);
+        std::sort(m_order.begin(), m_order.end());
+        Cell_handle next;
+        for(const auto& e : m_order) {
+          Cell_handle n = m_boundary[e.second].first->neighbor(m_boundary[e.second].second);
+          if(is_addable(n, r)) { next = n; break; }
+        }
+        if(next == Cell_handle()) return res;
+        add(next);
+        ++expansions;
+        continue;
       }
       if(expansions >= m_opt.maximum_number_of_expansions)
         return std::make_pair(false, Refusal_reason::STEP_CAP_REACHED);
@@ -468,6 +502,7 @@ private:
     }
     info.worst_old_quality = worst_old;
 
+    cache_boundary_points();
     Bare_point p = c;
     double worst_new = worst_new_quality(p);
     if(m_opt.vertex_placement == Vertex_placement::OPTIMIZED) p = optimize_point(c, worst_new);
@@ -484,10 +519,12 @@ private:
         double w = (std::numeric_limits<double>::max)();
         std::size_t ill = 0;
         bool valid = true;
-        for(const Facet& f : m_boundary) {
+        for(std::size_t b = 0; b < m_boundary.size(); ++b) {
+          const Facet& f = m_boundary[b];
           if(f.first->has_vertex(v) && f.first->index(v) != f.second) continue; // incident facet
+          const double q = new_quality(b, pv);
+          if(q <= best_w) { valid = false; break; }
           if(orientation_with(f.first, f.second, pv) != CGAL::POSITIVE) { valid = false; break; }
-          const double q = quality_with(f.first, f.second, pv);
           if(q < m_opt.threshold) ++ill;
           w = (std::min)(w, q);
           if(w <= best_w) { valid = false; break; }
@@ -598,6 +635,13 @@ private:
       ++m_vertices_removed;
     }
     m_ad.after_insert(new_vertex ? apex : Vertex_handle(), m_new_cells, m_new_outside, r);
+#ifdef CGAL_MESH_BACKTRACKING_CHECK_EXPENSIVE
+    if(!tds.is_valid(true)) {
+      std::cerr << "invalid TDS after a region of " << m_cells.size() << " cells, " << m_boundary.size()
+                << " boundary facets, " << m_interior.size() << " interior vertices, new vertex " << new_vertex << std::endl;
+      CGAL_error();
+    }
+#endif
   }
 
   struct Face_entry
@@ -646,6 +690,8 @@ private:
   std::vector<int> m_uf, m_vdeg;
   std::vector<std::pair<int, int>> m_link;
   std::vector<Face_entry> m_faces;
+  std::vector<std::array<Bare_point, 4>> m_fpts;
+  std::vector<std::pair<double, std::size_t>> m_order;
   Vertex_handle m_apex;
   Bare_point m_point;
 

@@ -1,0 +1,24 @@
+# Copyright (c) 2026 The Mesh_backtracking project.
+# SPDX-License-Identifier: GPL-3.0-or-later
+#
+# Tests of the optimizer, included by CMakeLists.txt of this folder. Each test file is one
+# translation unit that builds its meshes with CGAL Mesh_3 (from implicit functions or from
+# Debian's libcgal-demo data) and checks the invariants after every run.
+
+find_package(CGAL QUIET COMPONENTS ImageIO)
+
+# Labeled domains: implicit sphere, two subdomains, liver.inr.gz; named parameters, refusals,
+# visitor, time limit, the centroid-on-a-facet-plane cavity.
+if(TARGET CGAL::CGAL_ImageIO)
+  mesh_backtracking_add_test(test_c3t3_implicit LABELS optimizer NEEDS_DATA TIMEOUT 600
+                             LIBRARIES CGAL::CGAL_ImageIO)
+else()
+  message(STATUS "Mesh_backtracking: test_c3t3_implicit skipped (CGAL_ImageIO not found)")
+endif()
+
+# Polyhedral domains: elephant, fandisk with features, horizons inside horizons-domain.
+mesh_backtracking_add_test(test_c3t3_polyhedral LABELS optimizer NEEDS_DATA TIMEOUT 900)
+
+# Other mesh kinds, registered by their own files.
+include("${CMAKE_CURRENT_LIST_DIR}/triangulation_3_tests.cmake" OPTIONAL)
+include("${CMAKE_CURRENT_LIST_DIR}/triangle_tests.cmake" OPTIONAL)
