@@ -98,7 +98,7 @@ Mesh_optimization_return_code run_backtracking(Engine_factory make_engine, const
 template <class Adaptor>
 struct Engine_factory_3
 {
-  typedef Minimum_dihedral_angle_3 Default_measure;
+  typedef Dihedral_and_radius_ratio_3 Default_measure;
   Adaptor* adaptor;
   template <class Measure>
   std::unique_ptr<Cavity_engine_3<Adaptor, Measure>> operator()(const Measure& m, const Cavity_options& o) const
@@ -200,16 +200,18 @@ not be called afterwards: run those optimizers before back-tracking.
     \cgalParamDescription{the element quality measure, larger is better; it decides which cells are
                           ill-shaped and whether a new star is better than the cells it replaces}
     \cgalParamType{a model of `TetrahedronQualityMeasure_3`}
-    \cgalParamDefault{`CGAL::Mesh_backtracking::Minimum_dihedral_angle_3()`: slivers, caps and wedges
-                      all have a small dihedral angle, and some slivers hide from the paper's gamma
-                      (see the user manual); `Normalized_gamma_3()` is the paper's}
+    \cgalParamDefault{`CGAL::Mesh_backtracking::Dihedral_and_radius_ratio_3()`, the smaller of the
+                      normalized minimum dihedral angle and the radius ratio: slivers, caps and wedges
+                      have a small dihedral angle, needles a small radius ratio, and some slivers
+                      hide from the paper's gamma (see the user manual); `Normalized_gamma_3()` is
+                      the paper's}
   \cgalParamNEnd
   \cgalParamNBegin{quality_threshold}
     \cgalParamDescription{a cell is ill-shaped when its quality is below this value}
     \cgalParamType{`double`}
-    \cgalParamDefault{the measure's `default_threshold()` if it has one (20 degrees for the minimum
-                      dihedral angle, the paper's `8.5*30` on raw gamma, about 0.0333, for
-                      `Normalized_gamma_3`, 0.1 for `Radius_ratio_3`), else 0.1}
+    \cgalParamDefault{the measure's `default_threshold()` if it has one (0.3 for the default measure,
+                      20 degrees for `Minimum_dihedral_angle_3`, the paper's `8.5*30` on raw gamma,
+                      about 0.0333, for `Normalized_gamma_3`, 0.1 for `Radius_ratio_3`), else 0.1}
   \cgalParamNEnd
   \cgalParamNBegin{maximum_number_of_expansions}
     \cgalParamDescription{the step cap: the maximum number of cells added to a cavity after the

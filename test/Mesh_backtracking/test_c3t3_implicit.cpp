@@ -195,10 +195,15 @@ int main()
     MB_CHECK(st.number_of_regions_remeshed > 0);
     // Each ill-shaped cell of the original mesh examined once, worst first.
     MB_CHECK(st.number_of_regions_tried + st.number_of_elements_already_removed == st.number_of_ill_shaped_elements);
-    // The defaults (minimum dihedral angle, 20 degrees).
-    st = run_and_check(c3t3, MB::Minimum_dihedral_angle_3(), MB::Minimum_dihedral_angle_3::default_threshold(),
+    // The defaults (minimum dihedral angle and radius ratio, 0.3).
+    st = run_and_check(c3t3, MB::Dihedral_and_radius_ratio_3(), MB::Dihedral_and_radius_ratio_3::default_threshold(),
                        params::default_values(), "sphere (defaults)");
     MB_CHECK(st.number_of_regions_remeshed > 0);
+    // The minimum dihedral angle with a target of 25 degrees.
+    run_and_check(c3t3, MB::Minimum_dihedral_angle_3(), MB::Minimum_dihedral_angle_3::from_degrees(25),
+                  params::quality_measure(MB::Minimum_dihedral_angle_3())
+                    .quality_threshold(MB::Minimum_dihedral_angle_3::from_degrees(25)),
+                  "sphere (dihedral 25 degrees)");
     // Alpha with a higher threshold, more passes, centroid placement.
     run_and_check(c3t3, MB::Radius_ratio_3(), 0.3,
                   params::quality_measure(MB::Radius_ratio_3()).quality_threshold(0.3).number_of_iterations(3)
@@ -211,7 +216,7 @@ int main()
     C3t3 c3t3 = mesh_two_balls(0.12);
     MB_CHECK(c3t3.number_of_cells_in_complex() > 0);
     run_and_check(c3t3, MB::Normalized_gamma_3(), thr, params::paper_settings(), "two subdomains (paper settings)");
-    run_and_check(c3t3, MB::Minimum_dihedral_angle_3(), MB::Minimum_dihedral_angle_3::default_threshold(),
+    run_and_check(c3t3, MB::Dihedral_and_radius_ratio_3(), MB::Dihedral_and_radius_ratio_3::default_threshold(),
                   params::default_values(), "two subdomains (defaults)");
   }
   {
@@ -222,7 +227,7 @@ int main()
     std::cout << "liver: " << subdomains.size() << " subdomains" << std::endl;
     MB_CHECK(subdomains.size() >= 1);
     run_and_check(c3t3, MB::Normalized_gamma_3(), thr, params::paper_settings(), "liver (paper settings)");
-    run_and_check(c3t3, MB::Minimum_dihedral_angle_3(), MB::Minimum_dihedral_angle_3::default_threshold(),
+    run_and_check(c3t3, MB::Dihedral_and_radius_ratio_3(), MB::Dihedral_and_radius_ratio_3::default_threshold(),
                   params::default_values(), "liver (defaults)");
   }
   {
@@ -241,15 +246,15 @@ int main()
     // A visitor that stops after k regions leaves a valid mesh; the time limit too.
     C3t3 c3t3 = mesh_sphere(0.12);
     Stopping_visitor vis(5);
-    const double dthr = MB::Minimum_dihedral_angle_3::default_threshold();
-    mb_test::C3T3_snapshot<C3t3, MB::Minimum_dihedral_angle_3> before(c3t3, MB::Minimum_dihedral_angle_3(), dthr);
+    const double dthr = MB::Dihedral_and_radius_ratio_3::default_threshold();
+    mb_test::C3T3_snapshot<C3t3, MB::Dihedral_and_radius_ratio_3> before(c3t3, MB::Dihedral_and_radius_ratio_3(), dthr);
     MB::Backtracking_statistics st;
     const auto code = CGAL::backtrack_optimize_mesh_3(c3t3, params::visitor(std::ref(vis)).statistics(&st));
     MB_CHECK(code == CGAL::TIME_LIMIT_REACHED);
     MB_CHECK(vis.attempted == 5);
     MB_CHECK(st.number_of_regions_tried == 4);
     MB_CHECK(vis.accepted + vis.refused == 4);
-    mb_test::check_after(c3t3, before, MB::Minimum_dihedral_angle_3(), dthr, st, false);
+    mb_test::check_after(c3t3, before, MB::Dihedral_and_radius_ratio_3(), dthr, st, false);
     const auto code2 = CGAL::backtrack_optimize_mesh_3(c3t3, params::maximum_running_time(1e-9));
     MB_CHECK(code2 == CGAL::TIME_LIMIT_REACHED || code2 == CGAL::BOUND_REACHED);
     mb_test::check_triangulation(c3t3.triangulation());

@@ -61,7 +61,7 @@ void run_all(C3t3& c3t3, const std::string& name)
   MB_CHECK(c3t3.number_of_cells_in_complex() > 1000);
   run_and_check(c3t3, MB::Normalized_gamma_3(), MB::default_gamma_threshold(), params::paper_settings(),
                 name + " (paper settings)");
-  run_and_check(c3t3, MB::Minimum_dihedral_angle_3(), MB::Minimum_dihedral_angle_3::default_threshold(),
+  run_and_check(c3t3, MB::Dihedral_and_radius_ratio_3(), MB::Dihedral_and_radius_ratio_3::default_threshold(),
                 params::default_values(), name + " (defaults)");
 }
 

@@ -275,6 +275,30 @@ struct Minimum_dihedral_angle_3
   }
 };
 
+/*!
+\ingroup PkgMeshBacktrackingQuality
+
+The smaller of the normalized minimum dihedral angle (`Minimum_dihedral_angle_3`) and the radius
+ratio (`Radius_ratio_3`) of a tetrahedron: 1 for the regular tetrahedron, 0 for a flat one,
+negative for an inverted one. It is small for every kind of bad tetrahedron: slivers, caps and
+wedges have a small dihedral angle, needles and wedges a small radius ratio, and no sliver can hide
+from it (some do from the normalized gamma). This is the default measure of the optimizer, with
+the threshold 0.3 (a minimum dihedral angle of about 21.2 degrees, or a radius ratio of 0.3).
+
+\cgalModels `TetrahedronQualityMeasure_3`
+*/
+struct Dihedral_and_radius_ratio_3
+{
+  /// 0.3.
+  static double default_threshold() { return 0.3; }
+
+  template <class Point_3>
+  double operator()(const Point_3& p, const Point_3& q, const Point_3& r, const Point_3& s) const
+  {
+    return (std::min)(Minimum_dihedral_angle_3()(p, q, r, s), Radius_ratio_3()(p, q, r, s));
+  }
+};
+
 /// \ingroup PkgMeshBacktrackingQuality
 /// The unsigned maximum dihedral angle of a tetrahedron, in degrees.
 template <class Point_3>
