@@ -51,3 +51,8 @@ foreach(_mb_dir IN LISTS _mb_example_subdirs)
     add_subdirectory("${_mb_dir}")
   endif()
 endforeach()
+
+# The examples of the user manual (doc/Mesh_backtracking/examples.txt); their runs on small inputs
+# are registered in test/Mesh_backtracking/doc_and_example_tests.cmake.
+mesh_backtracking_add_example(backtrack_mesh_3_example)
+mesh_backtracking_add_example(compare_optimizers)
