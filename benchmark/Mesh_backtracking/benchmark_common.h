@@ -1,0 +1,426 @@
+// Copyright (c) 2026 The Mesh_backtracking project.
+// All rights reserved.
+//
+// This file is part of the Mesh_backtracking package for CGAL.
+//
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// Author(s)     : The Mesh_backtracking developers
+//
+// Shared pieces of the benchmark program: timers, memory figures, child processes, the records
+// written for each (input, configuration) and tetrahedron soups with their boundary.
+
+#ifndef MESH_BACKTRACKING_BENCHMARK_COMMON_H
+#define MESH_BACKTRACKING_BENCHMARK_COMMON_H
+
+#include <CGAL/Mesh_backtracking/Quality_report.h>
+#include <CGAL/Mesh_backtracking/Statistics.h>
+#include <CGAL/Mesh_optimization_return_code.h>
+
+#include <algorithm>
+#include <array>
+#include <chrono>
+#include <cmath>
+#include <csignal>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <fstream>
+#include <functional>
+#include <iomanip>
+#include <iostream>
+#include <map>
+#include <sstream>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include <fcntl.h>
+#include <sys/resource.h>
+#include <sys/time.h>
+#include <sys/types.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+namespace mb_bench {
+
+namespace MB = CGAL::Mesh_backtracking;
+
+// ---------------------------------------------------------------------------------------------
+// Time and memory
+// ---------------------------------------------------------------------------------------------
+
+inline double now()
+{
+  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
+}
+
+// User + system CPU time of this process, in seconds.
+inline double cpu_time()
+{
+  struct rusage ru;
+  getrusage(RUSAGE_SELF, &ru);
+  return double(ru.ru_utime.tv_sec + ru.ru_stime.tv_sec) + 1e-6 * double(ru.ru_utime.tv_usec + ru.ru_stime.tv_usec);
+}
+
+// A field of /proc/self/status in kB ("VmRSS", "VmHWM"), or -1.
+inline long proc_status_kb(const char* field)
+{
+  std::ifstream in("/proc/self/status");
+  std::string line;
+  const std::size_t n = std::strlen(field);
+  while(std::getline(in, line))
+    if(line.compare(0, n, field) == 0 && line.size() > n && line[n] == ':')
+      return std::atol(line.c_str() + n + 1);
+  return -1;
+}
+
+// Resets VmHWM to the current RSS (Linux >= 4.0); false when not possible.
+inline bool reset_peak_rss()
+{
+  std::ofstream out("/proc/self/clear_refs");
+  if(!out) return false;
+  out << "5";
+  out.flush();
+  return bool(out);
+}
+
+// Peak memory of one step, measured in the process that runs it.
+struct Memory_probe
+{
+  long rss_before_kb = -1;
+  long peak_kb = -1;
+  bool peak_was_reset = false;
+  void start()
+  {
+    peak_was_reset = reset_peak_rss();
+    rss_before_kb = proc_status_kb("VmRSS");
+    if(!peak_was_reset) { // fall back on getrusage (peak of the whole process)
+      struct rusage ru;
+      getrusage(RUSAGE_SELF, &ru);
+      rss_before_kb = (std::max)(rss_before_kb, long(ru.ru_maxrss));
+    }
+  }
+  void stop() { peak_kb = peak_was_reset ? proc_status_kb("VmHWM") : [] { struct rusage ru; getrusage(RUSAGE_SELF, &ru); return long(ru.ru_maxrss); }(); }
+  long delta_kb() const { return (peak_kb >= 0 && rss_before_kb >= 0) ? (std::max)(0L, peak_kb - rss_before_kb) : -1; }
+};
+
+// ---------------------------------------------------------------------------------------------
+// Records: one JSON object per line
+// ---------------------------------------------------------------------------------------------
+
+inline std::string json_escape(const std::string& s)
+{
+  std::string r = "\"";
+  for(char c : s) {
+    switch(c) {
+    case '"': r += "\\\""; break;
+    case '\\': r += "\\\\"; break;
+    case '\n': r += "\\n"; break;
+    case '\t': r += "\\t"; break;
+    default:
+      if(static_cast<unsigned char>(c) < 0x20) {
+        char buf[8];
+        std::snprintf(buf, sizeof buf, "\\u%04x", c);
+        r += buf;
+      } else
+        r += c;
+    }
+  }
+  return r + "\"";
+}
+
+inline std::string json_number(double v)
+{
+  if(!std::isfinite(v)) return "null";
+  std::ostringstream os;
+  os << std::setprecision(12) << v;
+  return os.str();
+}
+
+class Record
+{
+public:
+  Record& add(const std::string& key, const std::string& v) { return raw(key, json_escape(v)); }
+  Record& add(const std::string& key, const char* v) { return raw(key, json_escape(v)); }
+  Record& add(const std::string& key, double v) { return raw(key, json_number(v)); }
+  Record& add(const std::string& key, int v) { return raw(key, std::to_string(v)); }
+  Record& add(const std::string& key, long v) { return raw(key, std::to_string(v)); }
+  Record& add(const std::string& key, std::size_t v) { return raw(key, std::to_string(v)); }
+  Record& add(const std::string& key, bool v) { return raw(key, v ? "true" : "false"); }
+  Record& raw(const std::string& key, const std::string& json)
+  {
+    m_fields.emplace_back(key, json);
+    return *this;
+  }
+  std::string str() const
+  {
+    std::string s = "{";
+    for(std::size_t i = 0; i < m_fields.size(); ++i)
+      s += (i ? ", " : "") + json_escape(m_fields[i].first) + ": " + m_fields[i].second;
+    return s + "}";
+  }
+  // Appends the record as one line (one write(), so that processes never interleave).
+  void append_to(const std::string& path) const
+  {
+    const std::string line = str() + "\n";
+    const int fd = ::open(path.c_str(), O_WRONLY | O_CREAT | O_APPEND, 0644);
+    if(fd < 0) throw std::runtime_error("cannot open " + path);
+    const ssize_t n = ::write(fd, line.data(), line.size());
+    ::close(fd);
+    if(n != ssize_t(line.size())) throw std::runtime_error("cannot write " + path);
+  }
+
+private:
+  std::vector<std::pair<std::string, std::string>> m_fields;
+};
+
+// The quality report as one line of JSON (Quality_report::write_json() without line breaks).
+inline std::string report_json(const MB::Quality_report& r)
+{
+  std::ostringstream os;
+  r.write_json(os);
+  std::string s = os.str();
+  std::replace(s.begin(), s.end(), '\n', ' ');
+  return s;
+}
+
+inline const char* to_string(CGAL::Mesh_optimization_return_code c)
+{
+  switch(c) {
+  case CGAL::BOUND_REACHED: return "BOUND_REACHED";
+  case CGAL::TIME_LIMIT_REACHED: return "TIME_LIMIT_REACHED";
+  case CGAL::CANT_IMPROVE_ANYMORE: return "CANT_IMPROVE_ANYMORE";
+  case CGAL::CONVERGENCE_REACHED: return "CONVERGENCE_REACHED";
+  case CGAL::MAX_ITERATION_NUMBER_REACHED: return "MAX_ITERATION_NUMBER_REACHED";
+  case CGAL::ALL_VERTICES_FROZEN: return "ALL_VERTICES_FROZEN";
+  default: return "MESH_OPTIMIZATION_UNKNOWN_ERROR";
+  }
+}
+
+inline void add_statistics(Record& r, const MB::Backtracking_statistics& s)
+{
+  r.add("bt_scanned", s.number_of_elements_scanned)
+    .add("bt_ill_before", s.number_of_ill_shaped_elements)
+    .add("bt_ill_after", s.number_of_ill_shaped_elements_after)
+    .add("bt_already_removed", s.number_of_elements_already_removed)
+    .add("bt_regions_tried", s.number_of_regions_tried)
+    .add("bt_regions_accepted", s.number_of_regions_remeshed)
+    .add("bt_regions_accepted_without_new_vertex", s.number_of_regions_remeshed_without_new_vertex)
+    .add("bt_regions_refused", s.number_of_regions_refused())
+    .add("bt_refused_step_cap", s.number_of_regions_refused_step_cap)
+    .add("bt_refused_constraints", s.number_of_regions_refused_constraints)
+    .add("bt_refused_not_a_ball", s.number_of_regions_refused_not_a_ball)
+    .add("bt_refused_not_better", s.number_of_regions_refused_not_better)
+    .add("bt_cells_deleted", s.number_of_elements_deleted)
+    .add("bt_cells_created", s.number_of_elements_created)
+    .add("bt_vertices_created", s.number_of_vertices_created)
+    .add("bt_vertices_removed", s.number_of_vertices_removed)
+    .add("bt_passes", s.number_of_passes)
+    .add("bt_largest_cavity", s.largest_cavity)
+    .add("bt_worst_before", s.worst_quality_before)
+    .add("bt_worst_after", s.worst_quality_after)
+    .add("bt_time", s.time)
+    .add("bt_scan_time", s.scan_time);
+}
+
+// ---------------------------------------------------------------------------------------------
+// Child processes
+// ---------------------------------------------------------------------------------------------
+
+// Runs `body` in a child process (a copy of this one, so with the very same mesh) and waits for
+// it. Returns an empty string on success, else what went wrong (signal, exit code, exception).
+inline std::string run_in_child(const std::function<void()>& body)
+{
+  std::cout.flush();
+  std::cerr.flush();
+  const pid_t pid = ::fork();
+  if(pid < 0) return "fork failed";
+  if(pid == 0) {
+    int code = 0;
+    try {
+      body();
+    } catch(const std::exception& e) {
+      std::cerr << "error: " << e.what() << std::endl;
+      code = 3;
+    } catch(...) {
+      std::cerr << "error: unknown exception" << std::endl;
+      code = 3;
+    }
+    std::cout.flush();
+    std::cerr.flush();
+    ::_exit(code);
+  }
+  int status = 0;
+  while(::waitpid(pid, &status, 0) < 0)
+    if(errno != EINTR) return "waitpid failed";
+  if(WIFSIGNALED(status)) return std::string("killed by signal ") + std::to_string(WTERMSIG(status)) + " (" + strsignal(WTERMSIG(status)) + ")";
+  if(WIFEXITED(status) && WEXITSTATUS(status) != 0) return "exit code " + std::to_string(WEXITSTATUS(status));
+  return std::string();
+}
+
+// Runs an external program; fills its wall-clock time and peak RSS (kB). Returns its exit status
+// (or -1 when it could not be started, 128+signal when killed).
+inline int run_program(const std::vector<std::string>& argv, double& seconds, long& max_rss_kb,
+                       const std::string& workdir = std::string(), double* cpu_seconds = nullptr, bool quiet = true)
+{
+  std::vector<char*> args;
+  for(const std::string& a : argv) args.push_back(const_cast<char*>(a.c_str()));
+  args.push_back(nullptr);
+  std::cout.flush();
+  const double t0 = now();
+  const pid_t pid = ::fork();
+  if(pid < 0) return -1;
+  if(pid == 0) {
+    if(!workdir.empty() && ::chdir(workdir.c_str()) != 0) ::_exit(127);
+    if(quiet) {
+      const int fd = ::open("/dev/null", O_WRONLY);
+      if(fd >= 0) { ::dup2(fd, 1); ::close(fd); }
+    }
+    ::execvp(args[0], args.data());
+    ::_exit(127);
+  }
+  int status = 0;
+  struct rusage ru;
+  while(::wait4(pid, &status, 0, &ru) < 0)
+    if(errno != EINTR) return -1;
+  seconds = now() - t0;
+  max_rss_kb = ru.ru_maxrss;
+  if(cpu_seconds != nullptr)
+    *cpu_seconds = double(ru.ru_utime.tv_sec + ru.ru_stime.tv_sec) + 1e-6 * double(ru.ru_utime.tv_usec + ru.ru_stime.tv_usec);
+  if(WIFSIGNALED(status)) return 128 + WTERMSIG(status);
+  return WEXITSTATUS(status);
+}
+
+// `perf record -g` attached to this process while an object of this class lives (when
+// `output` is not empty).
+class Perf_session
+{
+public:
+  explicit Perf_session(const std::string& output)
+  {
+    if(output.empty()) return;
+    const std::string pid = std::to_string(::getpid());
+    m_pid = ::fork();
+    if(m_pid == 0) {
+      const int fd = ::open("/dev/null", O_WRONLY);
+      if(fd >= 0) { ::dup2(fd, 1); ::dup2(fd, 2); ::close(fd); }
+      ::execlp("perf", "perf", "record", "-g", "-F", "999", "-o", output.c_str(), "-p", pid.c_str(), (char*)nullptr);
+      ::_exit(127);
+    }
+    ::usleep(700000); // let perf attach
+  }
+  ~Perf_session()
+  {
+    if(m_pid <= 0) return;
+    ::kill(m_pid, SIGINT);
+    int status = 0;
+    ::waitpid(m_pid, &status, 0);
+  }
+
+private:
+  pid_t m_pid = -1;
+};
+
+// ---------------------------------------------------------------------------------------------
+// Tetrahedron soups: quality report and boundary triangles as coordinate triples
+// ---------------------------------------------------------------------------------------------
+
+typedef std::array<double, 3> Coords;
+typedef std::array<Coords, 4> Tet;
+typedef std::array<Coords, 3> Tri_key; // sorted
+
+struct Tet_soup
+{
+  std::vector<Tet> tets;
+  std::vector<int> subdomains;
+};
+
+// The facets of exactly one tetrahedron of the soup, or between two subdomains, as sorted
+// coordinate triples, sorted.
+inline std::vector<Tri_key> boundary_triangles(const Tet_soup& soup)
+{
+  std::map<Tri_key, std::pair<int, int>> facets; // key -> (count, subdomain of the first)
+  static const int faces[4][3] = {{1, 2, 3}, {0, 2, 3}, {0, 1, 3}, {0, 1, 2}};
+  for(std::size_t t = 0; t < soup.tets.size(); ++t)
+    for(const auto& f : faces) {
+      Tri_key k = {soup.tets[t][f[0]], soup.tets[t][f[1]], soup.tets[t][f[2]]};
+      std::sort(k.begin(), k.end());
+      const int sd = soup.subdomains.empty() ? 1 : soup.subdomains[t];
+      auto it = facets.find(k);
+      if(it == facets.end())
+        facets.emplace(k, std::make_pair(1, sd));
+      else {
+        ++it->second.first;
+        if(it->second.second != sd) it->second.first = -1000; // interface: kept below
+      }
+    }
+  std::vector<Tri_key> r;
+  for(const auto& f : facets)
+    if(f.second.first == 1 || f.second.first < 0) r.push_back(f.first);
+  return r; // already sorted (map order)
+}
+
+// How many triangles of `before` are missing from `after` (both sorted).
+inline std::size_t missing_triangles(const std::vector<Tri_key>& before, const std::vector<Tri_key>& after)
+{
+  std::vector<Tri_key> d;
+  std::set_difference(before.begin(), before.end(), after.begin(), after.end(), std::back_inserter(d));
+  return d.size();
+}
+
+template <class Point>
+MB::Quality_report soup_report(const Tet_soup& soup)
+{
+  std::vector<std::array<Point, 4>> pts;
+  pts.reserve(soup.tets.size());
+  auto p = [](const Coords& c) { return Point(c[0], c[1], c[2]); };
+  for(const Tet& t : soup.tets) pts.push_back({p(t[0]), p(t[1]), p(t[2]), p(t[3])});
+  if(soup.subdomains.empty()) return MB::compute_quality_report_tetrahedra(pts);
+  return MB::compute_quality_report_tetrahedra(pts, soup.subdomains);
+}
+
+// Command-line options: --key value pairs.
+class Arguments
+{
+public:
+  Arguments(int argc, char** argv, int first)
+  {
+    for(int i = first; i < argc; ++i) {
+      std::string k = argv[i];
+      if(k.rfind("--", 0) != 0) throw std::runtime_error("unexpected argument " + k);
+      k = k.substr(2);
+      if(i + 1 < argc && std::string(argv[i + 1]).rfind("--", 0) != 0)
+        m_values[k] = argv[++i];
+      else
+        m_values[k] = "1";
+    }
+  }
+  bool has(const std::string& k) const { return m_values.count(k) != 0; }
+  std::string get(const std::string& k, const std::string& def = std::string()) const
+  {
+    auto it = m_values.find(k);
+    return it == m_values.end() ? def : it->second;
+  }
+  double number(const std::string& k, double def) const { return has(k) ? std::stod(get(k)) : def; }
+  std::vector<double> numbers(const std::string& k) const
+  {
+    std::vector<double> r;
+    std::stringstream ss(get(k));
+    std::string item;
+    while(std::getline(ss, item, ','))
+      if(!item.empty()) r.push_back(std::stod(item));
+    return r;
+  }
+
+private:
+  std::map<std::string, std::string> m_values;
+};
+
+} // namespace mb_bench
+
+int run_mesh_3_benchmark(const mb_bench::Arguments& args);
+int run_scaling_benchmark(const mb_bench::Arguments& args);
+int run_tetgen_benchmark(const mb_bench::Arguments& args);
+
+#endif // MESH_BACKTRACKING_BENCHMARK_COMMON_H

@@ -1,0 +1,307 @@
+// Copyright (c) 2026 The Mesh_backtracking project.
+// All rights reserved.
+//
+// This file is part of the Mesh_backtracking package for CGAL.
+//
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// Author(s)     : The Mesh_backtracking developers
+//
+// The TetGen part of the benchmark: TetGen tetrahedralizes a surface (`-pgYQ`: no quality, or
+// `-pq1.414gYQ`), the mesh is read with the package's MEDIT reader, and each peer runs on it in a
+// child process: TetGen's own optimizer on the existing mesh, Gmsh's optimizer (C++ API, when
+// built with it), back-tracking with the paper's settings and with the defaults. Each result is
+// checked for the boundary: the boundary triangles, as coordinate triples, before and after.
+
+#include "benchmark_common.h"
+
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+
+#include <CGAL/Mesh_backtracking/IO/medit.h>
+#include <CGAL/Mesh_backtracking/Quality_report.h>
+#include <CGAL/Mesh_backtracking/parameters.h>
+#include <CGAL/backtrack_optimize_mesh_3.h>
+
+#ifdef MESH_BACKTRACKING_BENCHMARK_HAS_GMSH
+#include <gmsh.h>
+#endif
+
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <string>
+#include <unordered_map>
+#include <vector>
+
+namespace {
+
+using namespace mb_bench;
+namespace MIO = CGAL::Mesh_backtracking::IO;
+namespace params = CGAL::Mesh_backtracking::parameters;
+
+typedef CGAL::Exact_predicates_inexact_constructions_kernel K;
+typedef K::Point_3 Point;
+typedef MIO::Medit_triangulation_3<K> Medit_tr;
+
+Tet_soup soup_of(const MIO::Medit_mesh& m)
+{
+  Tet_soup s;
+  for(std::size_t t = 0; t < m.tetrahedra.size(); ++t) {
+    Tet tet;
+    for(int i = 0; i < 4; ++i) tet[i] = m.vertices[m.tetrahedra[t][i]];
+    s.tets.push_back(tet);
+    s.subdomains.push_back(t < m.tetrahedron_references.size() ? m.tetrahedron_references[t] : 1);
+  }
+  return s;
+}
+
+Tet_soup soup_of(const Medit_tr& mt)
+{
+  Tet_soup s;
+  const auto& tr = mt.triangulation();
+  for(auto c = tr.finite_cells_begin(); c != tr.finite_cells_end(); ++c) {
+    if(c->subdomain_index() == 0) continue;
+    Tet tet;
+    for(int i = 0; i < 4; ++i) {
+      const Point& p = c->vertex(i)->point();
+      tet[i] = {p.x(), p.y(), p.z()};
+    }
+    s.tets.push_back(tet);
+    s.subdomains.push_back(mt.reference_of_subdomain(c->subdomain_index()));
+  }
+  return s;
+}
+
+// A MEDIT file for Gmsh: the vertices, the boundary triangles (reference 1) and the tetrahedra,
+// without the interior faces that TetGen lists (Gmsh would take them as surfaces).
+MIO::Medit_mesh gmsh_input(const MIO::Medit_mesh& m)
+{
+  MIO::Medit_mesh g;
+  g.vertices = m.vertices;
+  g.vertex_references.assign(m.vertices.size(), 0);
+  g.tetrahedra = m.tetrahedra;
+  g.tetrahedron_references.assign(m.tetrahedra.size(), 1);
+  std::map<std::array<std::size_t, 3>, std::pair<int, std::array<std::size_t, 3>>> faces;
+  static const int f[4][3] = {{1, 2, 3}, {0, 3, 2}, {0, 1, 3}, {0, 2, 1}}; // outward for positive tets
+  for(const auto& t : m.tetrahedra)
+    for(const auto& fi : f) {
+      std::array<std::size_t, 3> o = {t[fi[0]], t[fi[1]], t[fi[2]]};
+      std::array<std::size_t, 3> k = o;
+      std::sort(k.begin(), k.end());
+      auto it = faces.find(k);
+      if(it == faces.end()) faces.emplace(k, std::make_pair(1, o));
+      else ++it->second.first;
+    }
+  for(const auto& e : faces)
+    if(e.second.first == 1) {
+      g.triangles.push_back(e.second.second);
+      g.triangle_references.push_back(1);
+    }
+  return g;
+}
+
+struct Context
+{
+  std::string input;   // e.g. "elephant (tetgen -pY)"
+  std::string surface; // the OFF file
+  std::string tetgen_command;
+  double tetgen_time = 0.;
+  std::string out;
+  std::size_t input_cells = 0;
+  std::vector<Tri_key> boundary;
+};
+
+void finish_record(Record& rec, const Context& ctx, const Tet_soup& soup, double t, const Memory_probe* mem)
+{
+  const MB::Quality_report report = soup_report<Point>(soup);
+  const std::vector<Tri_key> b = boundary_triangles(soup);
+  const std::size_t missing = missing_triangles(ctx.boundary, b);
+  rec.add("ok", true).add("time_step", t).add("time_chain", t).add("boundary_triangles_before", ctx.boundary.size())
+    .add("boundary_triangles_after", b.size()).add("boundary_triangles_missing", missing)
+    .add("boundary_kept", missing == 0 && b.size() == ctx.boundary.size());
+  if(mem != nullptr)
+    rec.add("rss_before_kb", mem->rss_before_kb).add("peak_kb", mem->peak_kb).add("peak_delta_kb", mem->delta_kb())
+      .add("peak_was_reset", mem->peak_was_reset);
+  rec.raw("quality_report", report_json(report));
+  rec.append_to(ctx.out);
+  std::cerr << "    " << report.number_of_elements << " cells, alpha min " << report.measure("radius_ratio").min
+            << ", min dihedral " << report.min_angle << " deg, " << t << " s, boundary "
+            << (missing == 0 && b.size() == ctx.boundary.size() ? "kept" : "changed (" + std::to_string(missing) + " missing)")
+            << std::endl;
+}
+
+Record base_record(const Context& ctx, const std::string& config, const std::string& parameters)
+{
+  Record rec;
+  rec.add("group", "tetgen").add("input", ctx.input).add("config", config).add("steps", config)
+    .add("parameters", parameters).add("criteria", ctx.tetgen_command + " " + ctx.surface)
+    .add("input_cells", ctx.input_cells).add("generation_time", ctx.tetgen_time);
+  return rec;
+}
+
+void report_failure(const Context& ctx, const std::string& config, const std::string& parameters, const std::string& error)
+{
+  std::cerr << "  " << ctx.input << ": " << config << " FAILED: " << error << std::endl;
+  Record rec = base_record(ctx, config, parameters);
+  rec.add("ok", false).add("error", error);
+  rec.append_to(ctx.out);
+}
+
+void run_backtracking(Medit_tr& mt, const Context& ctx, bool paper)
+{
+  const std::string config = paper ? "backtrack (paper settings)" : "backtrack (defaults)";
+  const std::string parameters = paper ? "backtrack_optimize_mesh_3(tr, paper_settings() + the reader's constraint maps)"
+                                       : "backtrack_optimize_mesh_3(tr, default_values() + the reader's constraint maps)";
+  std::cerr << "  " << ctx.input << ": " << config << std::endl;
+  const std::string error = run_in_child([&] {
+    Record rec = base_record(ctx, config, parameters);
+    MB::Backtracking_statistics st;
+    Memory_probe mem;
+    mem.start();
+    const double c0 = cpu_time();
+    const double t0 = now();
+    CGAL::Mesh_optimization_return_code code;
+    if(paper)
+      code = CGAL::backtrack_optimize_mesh_3(mt.triangulation(), params::paper_settings().statistics(&st)
+                                               .facet_is_constrained_map(mt.facet_is_constrained_map())
+                                               .edge_is_constrained_map(mt.edge_is_constrained_map())
+                                               .vertex_is_constrained_map(mt.vertex_is_constrained_map()));
+    else
+      code = CGAL::backtrack_optimize_mesh_3(mt.triangulation(), params::default_values().statistics(&st)
+                                               .facet_is_constrained_map(mt.facet_is_constrained_map())
+                                               .edge_is_constrained_map(mt.edge_is_constrained_map())
+                                               .vertex_is_constrained_map(mt.vertex_is_constrained_map()));
+    const double t = now() - t0;
+    rec.add("cpu_step", cpu_time() - c0);
+    mem.stop();
+    rec.add("return_code", to_string(code));
+    add_statistics(rec, st);
+    rec.add("valid", mt.triangulation().is_valid());
+    finish_record(rec, ctx, soup_of(mt), t, &mem);
+  });
+  if(!error.empty()) report_failure(ctx, config, parameters, error);
+}
+
+void run_tetgen_optimizer(const std::string& workdir, const std::string& prefix, const Context& ctx,
+                          const std::string& options)
+{
+  const std::string config = "tetgen -r" + options;
+  const std::string parameters = "tetgen -" + std::string("r") + options + "gQ on the .node/.ele/.face of the mesh (time of the whole program, with its I/O)";
+  std::cerr << "  " << ctx.input << ": " << config << std::endl;
+  namespace fs = std::filesystem;
+  const std::string opt = prefix + "_opt";
+  for(const char* ext : {".node", ".ele", ".face"})
+    fs::copy_file(workdir + "/" + prefix + ".1" + ext, workdir + "/" + opt + ext, fs::copy_options::overwrite_existing);
+  double t = 0., cpu = 0.;
+  long rss = 0;
+  const int status = run_program({"tetgen", "-r" + options + "gQ", opt}, t, rss, workdir, &cpu);
+  if(status != 0) {
+    report_failure(ctx, config, parameters, "tetgen exit status " + std::to_string(status));
+    return;
+  }
+  try {
+    const MIO::Medit_mesh m = MIO::read_medit_file(workdir + "/" + opt + ".1.mesh");
+    Record rec = base_record(ctx, config, parameters);
+    rec.add("peak_kb", rss).add("peak_is_whole_process", true).add("cpu_step", cpu);
+    finish_record(rec, ctx, soup_of(m), t, nullptr);
+  } catch(const std::exception& e) {
+    report_failure(ctx, config, parameters, e.what());
+  }
+}
+
+#ifdef MESH_BACKTRACKING_BENCHMARK_HAS_GMSH
+void run_gmsh(const MIO::Medit_mesh& input, const std::string& workdir, const std::string& prefix, const Context& ctx,
+              int niter)
+{
+  const std::string config = "gmsh optimize";
+  const std::string parameters = "gmsh::model::mesh::optimize(\"\", force=true, niter=" + std::to_string(niter) +
+                                 ") after gmsh::open() of the mesh (boundary triangles and tetrahedra)";
+  std::cerr << "  " << ctx.input << ": " << config << std::endl;
+  const std::string file = workdir + "/" + prefix + ".gmsh-input.mesh";
+  MIO::write_mesh_file(file, gmsh_input(input));
+  const std::string error = run_in_child([&] {
+    Record rec = base_record(ctx, config, parameters);
+    gmsh::initialize();
+    gmsh::option::setNumber("General.Terminal", 0);
+    gmsh::option::setNumber("General.Verbosity", 1);
+    gmsh::open(file);
+    Memory_probe mem;
+    mem.start();
+    const double c0 = cpu_time();
+    const double t0 = now();
+    gmsh::model::mesh::optimize("", true, niter);
+    const double t = now() - t0;
+    rec.add("cpu_step", cpu_time() - c0);
+    mem.stop();
+    std::vector<std::size_t> node_tags;
+    std::vector<double> coords, parametric;
+    gmsh::model::mesh::getNodes(node_tags, coords, parametric, -1, -1, true, false);
+    std::unordered_map<std::size_t, Coords> nodes;
+    for(std::size_t i = 0; i < node_tags.size(); ++i)
+      nodes[node_tags[i]] = {coords[3 * i], coords[3 * i + 1], coords[3 * i + 2]};
+    std::vector<std::size_t> element_tags, element_nodes;
+    gmsh::model::mesh::getElementsByType(4, element_tags, element_nodes);
+    Tet_soup soup;
+    for(std::size_t e = 0; e < element_tags.size(); ++e) {
+      Tet tet;
+      for(int i = 0; i < 4; ++i) tet[i] = nodes.at(element_nodes[4 * e + i]);
+      soup.tets.push_back(tet);
+    }
+    gmsh::finalize();
+    finish_record(rec, ctx, soup, t, &mem);
+  });
+  if(!error.empty()) report_failure(ctx, config, parameters, error);
+}
+#endif
+
+} // namespace
+
+int run_tetgen_benchmark(const Arguments& args)
+{
+  namespace fs = std::filesystem;
+  Context ctx;
+  ctx.out = args.get("out", "tetgen.jsonl");
+  const std::string name = args.get("name");           // e.g. elephant
+  const std::string surface = args.get("surface");     // the OFF file
+  const std::string switches = args.get("switches", "pgYQ"); // TetGen's switches
+  const std::string workdir = args.get("workdir", ".");
+  const std::string label = args.get("label", switches);
+  const std::string tetgen_optimizer = args.get("tetgen-optimizer", "Yq1000O9/7");
+  const int gmsh_niter = int(args.number("gmsh-niter", 1));
+  fs::create_directories(workdir);
+  std::string prefix = name + "_" + label;
+  std::replace(prefix.begin(), prefix.end(), '.', '_'); // TetGen reads a dot as an iteration number
+  fs::copy_file(surface, workdir + "/" + prefix + ".off", fs::copy_options::overwrite_existing);
+  ctx.input = name + " (tetgen " + label + ")";
+  ctx.surface = fs::path(surface).filename().string();
+  ctx.tetgen_command = "tetgen -" + switches;
+
+  long rss = 0;
+  const int status = run_program({"tetgen", "-" + switches, prefix + ".off"}, ctx.tetgen_time, rss, workdir);
+  if(status != 0) throw std::runtime_error("tetgen failed on " + surface + " (status " + std::to_string(status) + ")");
+
+  // Read with the package's MEDIT reader (CGAL::Mesh_backtracking::IO).
+  const MIO::Medit_mesh input = MIO::read_medit_file(workdir + "/" + prefix + ".1.mesh");
+  const Tet_soup soup = soup_of(input);
+  ctx.input_cells = soup.tets.size();
+  ctx.boundary = boundary_triangles(soup);
+  std::cerr << ctx.input << ": " << ctx.input_cells << " cells, " << ctx.boundary.size() << " boundary triangles" << std::endl;
+
+  Medit_tr mt(input);
+  {
+    Record rec = base_record(ctx, "none", "the mesh as read by CGAL::Mesh_backtracking::IO::read_medit_file() and Medit_triangulation_3");
+    rec.add("reader_constrained_edges", mt.number_of_constrained_edges())
+      .add("reader_constrained_vertices", mt.number_of_constrained_vertices())
+      .add("reader_listed_constrained_triangles", mt.number_of_listed_constrained_triangles());
+    finish_record(rec, ctx, soup_of(mt), 0., nullptr);
+  }
+  run_tetgen_optimizer(workdir, prefix, ctx, tetgen_optimizer);
+#ifdef MESH_BACKTRACKING_BENCHMARK_HAS_GMSH
+  run_gmsh(input, workdir, prefix, ctx, gmsh_niter);
+#else
+  report_failure(ctx, "gmsh optimize", "", "not built with Gmsh (apt-get install libgmsh-dev)");
+#endif
+  run_backtracking(mt, ctx, true);
+  run_backtracking(mt, ctx, false);
+  return 0;
+}

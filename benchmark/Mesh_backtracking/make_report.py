@@ -1,0 +1,507 @@
+#!/usr/bin/env python3
+# Copyright (c) 2026 The Mesh_backtracking project.
+# SPDX-License-Identifier: GPL-3.0-or-later
+#
+# Turns the records written by mesh_backtracking_benchmark (results/raw/*.jsonl, one JSON object
+# per input and configuration, each with the Quality_report of the result) into RESULTS.md,
+# results.csv, results.json, the alpha histograms (Figures 7 and 8 of the paper) and the scaling
+# plot, drawn with gnuplot. Called by run_benchmark.sh.
+
+import argparse
+import csv
+import json
+import math
+import os
+import re
+import subprocess
+
+MESH3_ORDER = [
+    "none", "lloyd", "odt", "perturb", "exude", "perturb+exude", "odt+perturb+exude",
+    "backtrack (paper settings)", "backtrack (defaults)", "perturb+exude+backtrack",
+    "odt+perturb+exude+backtrack",
+]
+MESH3_EXTRA = ["odt+perturb"]  # intermediate step of a chain: in the extra figures only
+TETGEN_ORDER = ["none", "tetgen -rYq1000O9/7", "gmsh optimize", "backtrack (paper settings)", "backtrack (defaults)"]
+BT_CONFIGS = {"backtrack (paper settings)", "backtrack (defaults)", "perturb+exude+backtrack", "odt+perturb+exude+backtrack"}
+
+
+def load(results):
+    records = []
+    for name in sorted(os.listdir(os.path.join(results, "raw"))):
+        if name.endswith(".jsonl"):
+            with open(os.path.join(results, "raw", name)) as f:
+                for line in f:
+                    line = line.strip()
+                    if line:
+                        records.append(json.loads(line))
+    return records
+
+
+def q(r, *path, default=None):
+    v = r.get("quality_report")
+    if v is None:
+        return default
+    for p in path:
+        if isinstance(v, dict) and p in v:
+            v = v[p]
+        else:
+            return default
+    return v
+
+
+def below(r, kind, threshold):
+    for t in q(r, kind, default=[]) or []:
+        if abs(t["threshold"] - threshold) < 1e-9:
+            return t["count"]
+    return None
+
+
+def flat(r):
+    """One CSV row: every figure of a record."""
+    row = {k: v for k, v in r.items() if k != "quality_report"}
+    if "quality_report" in r:
+        row["cells"] = q(r, "number_of_elements")
+        for m, s in q(r, "measures").items():
+            for k in ("min", "avg", "max"):
+                row[f"{m}_{k}"] = s[k]
+        row["min_dihedral_deg"] = q(r, "angle_degrees", "min")
+        row["max_dihedral_deg"] = q(r, "angle_degrees", "max")
+        row["inverted"] = q(r, "number_of_inverted")
+        row["flat"] = q(r, "number_of_flat")
+        row["alpha_below_0.1"] = below(r, "alpha_below", 0.1)
+        cells = row["cells"] or 0
+        row["percent_alpha_below_0.1"] = 100.0 * row["alpha_below_0.1"] / cells if cells else None
+        for t in (5, 10, 15, 20):
+            row[f"dihedral_below_{t}"] = below(r, "angle_below", t)
+        for i, n in enumerate(q(r, "alpha_histogram")):
+            row[f"alpha_bin_{i}"] = n
+        row["total_volume"] = q(r, "total_volume")
+    return row
+
+
+def fmt(v, digits=3):
+    if v is None:
+        return "-"
+    if isinstance(v, bool):
+        return "yes" if v else "no"
+    if isinstance(v, int):
+        return str(v)
+    if isinstance(v, float):
+        if v != 0 and (abs(v) < 10 ** (-digits) or abs(v) >= 1e6):
+            return f"{v:.{digits}g}"
+        return f"{v:.{digits}f}"
+    return str(v)
+
+
+def md_table(header, rows):
+    out = ["| " + " | ".join(header) + " |", "|" + "|".join("---" for _ in header) + "|"]
+    for row in rows:
+        out.append("| " + " | ".join(str(c) for c in row) + " |")
+    return "\n".join(out) + "\n"
+
+
+def slug(s):
+    return re.sub(r"[^A-Za-z0-9]+", "_", s).strip("_").lower()
+
+
+def mb(kb):
+    return None if kb is None or kb < 0 else kb / 1024.0
+
+
+# ------------------------------------------------------------------------------------------------
+# Pictures
+# ------------------------------------------------------------------------------------------------
+
+COLORS = ["#7f7f7f", "#bcbd22", "#17becf", "#ff7f0e", "#ffbb78", "#d62728", "#9467bd",
+          "#8c564b", "#1f77b4", "#2ca02c", "#000000", "#e377c2"]
+PALETTE = "\n".join(f'set linetype {i + 1} lc rgb "{c}"' for i, c in enumerate(COLORS))
+
+
+def histogram_png(results, stem, title, recs, order):
+    configs = [c for c in order if c in recs and recs[c].get("ok")]
+    if not configs:
+        return None
+    dat = os.path.join(results, "work", stem + ".dat")
+    with open(dat, "w") as f:
+        f.write("bin " + " ".join('"%s"' % c for c in configs) + "\n")
+        for i in range(10):
+            label = f"{i/10:.1f}-{(i+1)/10:.1f}"
+            f.write(label + " " + " ".join(str(q(recs[c], "alpha_histogram")[i]) for c in configs) + "\n")
+    png = stem + ".png"
+    cols = len(configs)
+    gp = f"""
+set terminal pngcairo size 1500,1000 font "DejaVu Sans,10"
+set output "{os.path.join(results, png)}"
+{PALETTE}
+set multiplot layout 2,1 title "{title}: number of tetrahedra per range of alpha (radius ratio)"
+set style data histograms
+set style histogram clustered gap 2
+set style fill solid 0.9 border -1
+set boxwidth 1
+set key outside right top vertical font ",9"
+set grid ytics
+set xtics nomirror
+set ylabel "tetrahedra"
+set xlabel "alpha"
+plot for [i=2:{cols + 1}] "{dat}" using i:xtic(1) title columnheader(i)
+set logscale y
+set yrange [0.8:*]
+set ylabel "tetrahedra (log scale)"
+plot for [i=2:{cols + 1}] "{dat}" using (column(i) > 0 ? column(i) : 1e-9):xtic(1) title columnheader(i)
+unset multiplot
+"""
+    subprocess.run(["gnuplot"], input=gp, text=True, check=True)
+    return png
+
+
+def scaling_png(results, series):
+    dat = os.path.join(results, "work", "scaling.dat")
+    names = list(series.keys())
+    with open(dat, "w") as f:
+        for name in names:
+            f.write(f'"{name}"\n')
+            for cells, t in series[name]:
+                f.write(f"{cells} {t}\n")
+            f.write("\n\n")
+    png = "scaling.png"
+    gp = f"""
+set terminal pngcairo size 1100,750 font "DejaVu Sans,11"
+set output "{os.path.join(results, png)}"
+set logscale xy
+set grid
+set key top left
+set xlabel "tetrahedra"
+set ylabel "time (s)"
+set title "Scaling on the implicit sphere (wall-clock time of the optimization step alone)"
+plot for [i=0:{len(names) - 1}] "{dat}" index i using 1:2 with linespoints lw 2 pt 7 title columnheader(1)
+"""
+    subprocess.run(["gnuplot"], input=gp, text=True, check=True)
+    return png
+
+
+def fit_exponent(points):
+    pts = [(math.log(c), math.log(t)) for c, t in points if c > 0 and t and t > 0]
+    if len(pts) < 2:
+        return None
+    n = len(pts)
+    mx = sum(p[0] for p in pts) / n
+    my = sum(p[1] for p in pts) / n
+    sxx = sum((p[0] - mx) ** 2 for p in pts)
+    if sxx == 0:
+        return None
+    return sum((p[0] - mx) * (p[1] - my) for p in pts) / sxx
+
+
+# ------------------------------------------------------------------------------------------------
+# Profile
+# ------------------------------------------------------------------------------------------------
+
+def strip_templates(s):
+    out, depth = [], 0
+    i = 0
+    while i < len(s):
+        c = s[i]
+        if s.startswith("operator<", i) and depth == 0:
+            out.append("operator<")
+            i += len("operator<")
+            continue
+        if c == "<":
+            depth += 1
+        elif c == ">":
+            depth = max(0, depth - 1)
+        elif depth == 0:
+            out.append(c)
+        i += 1
+    return "".join(out)
+
+
+def profile_top(path, n=15):
+    if not os.path.exists(path):
+        return []
+    top = []
+    with open(path, errors="replace") as f:
+        for line in f:
+            m = re.match(r"\s*([0-9.]+)%\s+(?:\S+\s+)?\[([.k])\]\s+(.*)$", line)
+            if m:
+                sym = re.split(r"\s{2,}", strip_templates(m.group(3)).strip())[0]
+                top.append((float(m.group(1)), "kernel" if m.group(2) == "k" else "user", sym))
+    return top[:n]
+
+
+# ------------------------------------------------------------------------------------------------
+# Report
+# ------------------------------------------------------------------------------------------------
+
+def main():
+    ap = argparse.ArgumentParser()
+    ap.add_argument("--results", required=True)
+    ap.add_argument("--command", default="benchmark/Mesh_backtracking/run_benchmark.sh")
+    a = ap.parse_args()
+    results = a.results
+    os.makedirs(os.path.join(results, "work"), exist_ok=True)
+    records = load(results)
+
+    # CSV and JSON with every figure.
+    rows = [flat(r) for r in records]
+    keys = []
+    for row in rows:
+        for k in row:
+            if k not in keys:
+                keys.append(k)
+    with open(os.path.join(results, "results.csv"), "w", newline="") as f:
+        w = csv.DictWriter(f, fieldnames=keys)
+        w.writeheader()
+        for row in rows:
+            w.writerow(row)
+    machine = open(os.path.join(results, "machine.txt")).read() if os.path.exists(os.path.join(results, "machine.txt")) else ""
+    with open(os.path.join(results, "results.json"), "w") as f:
+        json.dump({"command": a.command, "machine": machine, "records": records}, f, indent=1)
+
+    by = {}
+    for r in records:
+        by.setdefault((r["group"], r["input"]), {})[r["config"]] = r
+
+    md = []
+    md.append("# Benchmark of Mesh_backtracking\n")
+    md.append("Produced by one command, from a clean clone:\n\n```\n" + a.command + "\n```\n")
+    md.append("Every figure below comes from `CGAL::Mesh_backtracking::Quality_report` (the report of the "
+              "cells in the complex, or of the finite cells of the triangulation), and from "
+              "`Backtracking_statistics` for the regions. Every configuration starts from the very same "
+              "mesh: each step runs in a child process (`fork()`) of the process holding its input, so "
+              "its time and its peak memory (VmHWM reset through `/proc/self/clear_refs`, minus VmRSS "
+              "before the step) are its own. Times are wall-clock seconds of the optimization step "
+              "alone; *chain* is the sum over a chain of steps; CPU is user+system time of the step. "
+              "Every figure is in `results.csv` and `results.json`; the raw records are in `raw/`.\n")
+    header, _, lscpu = machine.partition("--- lscpu\n")
+    md.append("## Machine\n\n```\n" + header.strip() + "\n```\n")
+    keep = ("Architecture", "Model name", "CPU(s)", "Thread(s) per core", "Core(s) per socket", "Socket(s)",
+            "CPU max MHz", "L1d cache", "L2 cache", "L3 cache", "Hypervisor vendor", "NUMA node(s)")
+    lines = [l for l in lscpu.splitlines() if l.split(":")[0].strip() in keep]
+    md.append("`lscpu` (excerpt; in full in `machine.txt`):\n\n```\n" + "\n".join(lines) + "\n```\n")
+    md.append("The machine is shared with other engineers' builds: wall-clock times can be inflated "
+              "when the load average exceeds the 2 cores; the CPU column is less sensitive to that.\n")
+
+    verdicts = []  # (target, met, figure)
+
+    # --- Mesh_3 inputs ---------------------------------------------------------------------------
+    mesh3_inputs = [k[1] for k in by if k[0] == "mesh3"]
+    md.append("## Mesh_3 inputs\n")
+    md.append("Inputs made by `make_mesh_3` without perturbation and exudation (fixed seed `CGAL::Random(0)`), "
+              "criteria below. Configurations: `none` is the input; `lloyd`, `odt`, `perturb`, `exude` are "
+              "CGAL's optimizers (`*_optimize_mesh_3`, `perturb_mesh_3`, `exude_mesh_3`); `+` chains steps "
+              "on the output of the previous one; `backtrack (paper settings)` is "
+              "`backtrack_optimize_mesh_3(c3t3, domain, paper_settings())`, the procedure as published; "
+              "`backtrack (defaults)` and the chains ending in `backtrack` use the package's defaults.\n")
+    for inp in mesh3_inputs:
+        recs = by[("mesh3", inp)]
+        base = recs.get("none", {})
+        md.append(f"### {inp}\n")
+        md.append(f"Criteria: `{base.get('criteria', '-')}`; input: {base.get('input_cells', '-')} cells, "
+                  f"made in {fmt(base.get('generation_time'), 2)} s.\n")
+        params = []
+        for c in MESH3_ORDER:
+            if c in recs and recs[c].get("parameters"):
+                params.append(f"- `{c}`: {recs[c]['parameters']}")
+        md.append("<details><summary>Parameters of each configuration</summary>\n\n" + "\n".join(params) + "\n\n</details>\n")
+        t1 = []
+        for c in MESH3_ORDER:
+            r = recs.get(c)
+            if r is None:
+                continue
+            if not r.get("ok"):
+                t1.append([c, "failed: " + r.get("error", "?"), "", "", ""])
+                continue
+            s = q(r, "measures", "radius_ratio")
+            t1.append([c, q(r, "number_of_elements"), fmt(s["avg"], 4), fmt(s["min"], 4), fmt(s["max"], 4)])
+        md.append(f"Table I ({inp}): statistics of alpha\n\n" + md_table(["Configuration", "# Elements", "α avg", "α min", "α max"], t1))
+        t2 = []
+        for c in MESH3_ORDER:
+            r = recs.get(c)
+            if r is None or not r.get("ok") or c == "none":
+                continue
+            if "bt_regions_tried" in r:
+                ent = f"{r['bt_regions_tried']} regions tried ({r['bt_cells_deleted']} tetrahedra deleted)"
+            else:
+                ent = "-"
+            t2.append([c, ent, fmt(r.get("time_step"), 3), fmt(r.get("time_chain"), 3)])
+        md.append(f"Table II ({inp}): entities and time\n\n" + md_table(["Procedure", "# Entities", "Time (s)", "Chain time (s)"], t2))
+        t3 = []
+        for c in MESH3_ORDER + MESH3_EXTRA:
+            r = recs.get(c)
+            if r is None or not r.get("ok"):
+                continue
+            f = flat(r)
+            reg = "-"
+            if "bt_regions_tried" in r:
+                reg = f"{r['bt_regions_tried']} / {r['bt_regions_accepted']} / {r['bt_regions_refused']}"
+            t3.append([c + (" (intermediate)" if c in MESH3_EXTRA else ""), f["cells"],
+                       fmt(f["percent_alpha_below_0.1"], 3), fmt(f["min_dihedral_deg"], 2), fmt(f["max_dihedral_deg"], 2),
+                       f["dihedral_below_10"], f["dihedral_below_15"], f["dihedral_below_20"], reg,
+                       fmt(r.get("time_step"), 3), fmt(r.get("cpu_step"), 3), fmt(mb(r.get("peak_delta_kb")), 1),
+                       r.get("return_code", "-")])
+        md.append(f"Extra figures ({inp})\n\n" + md_table(
+            ["Configuration", "cells", "% α<0.1", "min dih (°)", "max dih (°)", "<10°", "<15°", "<20°",
+             "regions tried / accepted / refused", "time (s)", "CPU (s)", "peak Δ (MB)", "return code"], t3))
+        png = histogram_png(results, "histogram_" + slug(inp), inp, recs, MESH3_ORDER)
+        if png:
+            md.append(f"![alpha histogram of {inp}]({png})\n")
+
+        # Targets of the recommended settings.
+        bt = recs.get("backtrack (defaults)")
+        ope = recs.get("odt+perturb+exude")
+        if bt and bt.get("ok") and ope and ope.get("ok"):
+            fb, fo = flat(bt), flat(ope)
+            verdicts.append((inp, "no cell under 15° (aim 20°)", fb["dihedral_below_15"] == 0,
+                             f"min dihedral {fmt(fb['min_dihedral_deg'], 2)}°, {fb['dihedral_below_15']} cells < 15°, {fb['dihedral_below_20']} < 20°"))
+            verdicts.append((inp, "min α ≥ 0.35", fb["radius_ratio_min"] >= 0.35, f"min α {fmt(fb['radius_ratio_min'], 4)}"))
+            verdicts.append((inp, "fewer cells < 20° than ODT+perturb+exude", fb["dihedral_below_20"] < fo["dihedral_below_20"],
+                             f"{fb['dihedral_below_20']} vs {fo['dihedral_below_20']}"))
+            growth = 100.0 * (fb["cells"] - bt["input_cells"]) / bt["input_cells"]
+            verdicts.append((inp, "≤ 10% more cells than the input", growth <= 10.0, f"{growth:+.1f}% ({bt['input_cells']} → {fb['cells']})"))
+            verdicts.append((inp, "time ≤ ODT+perturb+exude", bt["time_step"] <= ope["time_chain"],
+                             f"{fmt(bt['time_step'], 2)} s vs {fmt(ope['time_chain'], 2)} s (CPU {fmt(bt.get('cpu_step'), 2)} vs "
+                             f"{fmt(sum((recs[c].get('cpu_step') or 0) for c in ('odt', 'odt+perturb', 'odt+perturb+exude') if c in recs), 2)} s)"))
+            for peer in ("perturb", "exude"):
+                p = recs.get(peer)
+                if p and p.get("ok"):
+                    fp = flat(p)
+                    ok = bt["time_step"] < p["time_step"] and fb["alpha_below_0.1"] <= fp["alpha_below_0.1"]
+                    tie = " (a tie at 0 counts as met)" if fb["alpha_below_0.1"] == fp["alpha_below_0.1"] == 0 else ""
+                    verdicts.append((inp, f"faster than {peer} (defaults) with fewer cells α<0.1", ok,
+                                     f"{fmt(bt['time_step'], 2)} s vs {fmt(p['time_step'], 2)} s; α<0.1: {fb['alpha_below_0.1']} vs {fp['alpha_below_0.1']}{tie}"))
+            if bt.get("bt_regions_tried"):
+                per = bt["time_step"] / bt["bt_regions_tried"]
+                verdicts.append((inp, "≤ 80 µs per region (1000× the paper's 80 ms)", per <= 80e-6, f"{per * 1e6:.0f} µs per region tried"))
+
+    # --- TetGen meshes ---------------------------------------------------------------------------
+    tg_inputs = [k[1] for k in by if k[0] == "tetgen"]
+    if tg_inputs:
+        md.append("## TetGen meshes\n")
+        md.append("TetGen 1.5 tetrahedralizes CGAL's surfaces (`-pgYQ`: no quality, many slivers; `-pq1.414gYQ`: "
+                  "a quality mesh); the `.mesh` file is read by the package's MEDIT reader "
+                  "(`CGAL::Mesh_backtracking::IO::read_medit_file()` and `Medit_triangulation_3`, whose constraint "
+                  "maps are passed to the optimizer). Peers: TetGen's optimizer on the existing mesh "
+                  "(`tetgen -rYq1000O9/7gQ` on `.node/.ele/.face`; the time is the whole program with its I/O and "
+                  "its memory is the whole process), Gmsh 4.8.4's optimizer through its C++ API "
+                  "(`gmsh::model::mesh::optimize(\"\", true, 1)` after `gmsh::open()` of the mesh with its boundary "
+                  "triangles). *Boundary kept*: the boundary triangles, as coordinate triples, are exactly those of "
+                  "the input.\n")
+        for inp in tg_inputs:
+            recs = by[("tetgen", inp)]
+            base = recs.get("none", {})
+            md.append(f"### {inp}\n")
+            md.append(f"`{base.get('criteria', '-')}`: {base.get('input_cells', '-')} cells, "
+                      f"{base.get('boundary_triangles_before', '-')} boundary triangles.\n")
+            rows_ = []
+            for c in TETGEN_ORDER:
+                r = recs.get(c)
+                if r is None:
+                    continue
+                if not r.get("ok"):
+                    rows_.append([c, "failed: " + r.get("error", "?")] + [""] * 11)
+                    continue
+                f = flat(r)
+                reg = "-"
+                if "bt_regions_tried" in r:
+                    reg = f"{r['bt_regions_tried']} / {r['bt_regions_accepted']} / {r['bt_regions_refused']}"
+                rows_.append([c, f["cells"], fmt(f["radius_ratio_avg"], 4), fmt(f["radius_ratio_min"], 4), fmt(f["radius_ratio_max"], 4),
+                              fmt(f["percent_alpha_below_0.1"], 2), fmt(f["min_dihedral_deg"], 2), fmt(f["max_dihedral_deg"], 2),
+                              f["dihedral_below_15"], f["dihedral_below_20"], reg, fmt(r.get("time_step"), 3),
+                              fmt(mb(r.get("peak_delta_kb") if "peak_delta_kb" in r else r.get("peak_kb")), 1)
+                              + (" (process)" if r.get("peak_is_whole_process") else ""),
+                              "yes" if r.get("boundary_kept") else f"no ({r.get('boundary_triangles_missing')} missing)"])
+            md.append(md_table(["Procedure", "# Elements", "α avg", "α min", "α max", "% α<0.1", "min dih (°)", "max dih (°)",
+                                "<15°", "<20°", "regions tried / accepted / refused", "time (s)", "peak Δ (MB)", "boundary kept"], rows_))
+            png = histogram_png(results, "histogram_" + slug(inp), inp, recs, TETGEN_ORDER)
+            if png:
+                md.append(f"![alpha histogram of {inp}]({png})\n")
+            bt = recs.get("backtrack (defaults)")
+            if bt and bt.get("ok") and "pY" in inp and "q" not in inp.split("tetgen")[-1]:
+                f = flat(bt)
+                verdicts.append((inp, "< 0.5% cells with α < 0.1", f["percent_alpha_below_0.1"] < 0.5,
+                                 f"{fmt(f['percent_alpha_below_0.1'], 2)}% ({f['alpha_below_0.1']} cells)"))
+                verdicts.append((inp, "min dihedral ≥ 15° (where the boundary allows)", f["dihedral_below_15"] == 0,
+                                 f"min dihedral {fmt(f['min_dihedral_deg'], 2)}°, {f['dihedral_below_15']} cells < 15°"))
+
+    # --- Scaling ---------------------------------------------------------------------------------
+    sc = sorted((k[1] for k in by if k[0] == "scaling"), key=lambda s: by[("scaling", s)].get("floor", {}).get("input_cells", 0))
+    if sc:
+        md.append("## Scaling (implicit sphere)\n")
+        md.append("The unit sphere meshed by `make_mesh_3` (no perturbation, no exudation) at several sizes. *Floor*: one "
+                  "pass computing the default quality measure (`Dihedral_and_radius_ratio_3`) of every cell in the complex "
+                  "(best of 3). *Bound*: 2 × floor + 20 µs per region tried. *µs/region*: (time − initial scan) / regions "
+                  "tried. perturb and exude are time-limited (see the parameters in `results.csv`).\n")
+        rows_ = []
+        series = {"floor (quality of every cell)": [], "backtrack (defaults)": [], "backtrack (paper settings)": [],
+                  "perturb_mesh_3": [], "exude_mesh_3": []}
+        mem_rows = []
+        for inp in sc:
+            recs = by[("scaling", inp)]
+            fl = recs.get("floor", {})
+            bt = recs.get("backtrack (defaults)", {})
+            bp = recs.get("backtrack (paper settings)", {})
+            pe = recs.get("perturb", {})
+            ex = recs.get("exude", {})
+            cells = fl.get("input_cells") or bt.get("input_cells")
+            ft = fl.get("time_step")
+            tried = bt.get("bt_regions_tried") or 0
+            bound = 2 * ft + 20e-6 * tried if ft is not None else None
+            per_region = (bt["time_step"] - bt.get("bt_scan_time", 0)) / tried if tried else None
+            rows_.append([cells, fmt(fl.get("generation_time"), 1), fmt(ft, 4), fmt(cells / ft if ft else None, 0),
+                          fmt(bt.get("time_step"), 3), fmt(bt.get("bt_scan_time"), 4), tried,
+                          fmt(per_region * 1e6 if per_region else None, 0), fmt(tried / bt["time_step"] if tried else None, 0),
+                          fmt(bound, 3), "yes" if bound is not None and bt.get("time_step", 1e9) <= bound else "no",
+                          fmt(mb(bt.get("peak_delta_kb")), 1), bt.get("bt_largest_cavity", "-"),
+                          fmt(bp.get("time_step"), 3),
+                          fmt(pe.get("time_step"), 2) + (" (limit)" if pe.get("return_code") == "TIME_LIMIT_REACHED" else ""),
+                          fmt(ex.get("time_step"), 2) + (" (limit)" if ex.get("return_code") == "TIME_LIMIT_REACHED" else "")])
+            for name, r in (("floor (quality of every cell)", fl), ("backtrack (defaults)", bt), ("backtrack (paper settings)", bp),
+                            ("perturb_mesh_3", pe), ("exude_mesh_3", ex)):
+                if r.get("ok") and r.get("time_step"):
+                    series[name].append((cells, r["time_step"]))
+            mem_rows.append((cells, bt.get("peak_delta_kb"), bt.get("bt_largest_cavity"), fl.get("mesh_rss_kb")))
+            if bound is not None and bt.get("ok"):
+                verdicts.append((inp, "back-tracking ≤ 2 × floor + 20 µs/region", bt["time_step"] <= bound,
+                                 f"{fmt(bt['time_step'], 3)} s vs bound {fmt(bound, 3)} s (floor {fmt(ft, 4)} s, {tried} regions)"))
+        md.append(md_table(["cells", "meshing (s)", "floor (s)", "cells/s scanned", "backtrack (s)", "its scan (s)", "regions tried",
+                            "µs/region", "regions/s", "bound (s)", "within bound", "peak Δ (MB)", "largest cavity",
+                            "backtrack paper (s)", "perturb (s)", "exude (s)"], rows_))
+        exps = []
+        for name, pts in series.items():
+            e = fit_exponent(pts)
+            exps.append([name, fmt(e, 2) if e is not None else "-", len(pts)])
+        md.append("Exponent of time vs cells (least squares on log-log):\n\n" + md_table(["step", "exponent", "points"], exps))
+        png = scaling_png(results, {k: v for k, v in series.items() if v})
+        md.append(f"![scaling]({png})\n")
+        # Memory target: compare the smallest and largest runs.
+        mem_rows = [m for m in mem_rows if m[1] is not None]
+        if len(mem_rows) >= 2:
+            (c0, m0, l0, r0), (c1, m1, l1, r1) = mem_rows[0], mem_rows[-1]
+            md.append(f"Extra memory of back-tracking: {fmt(mb(m0), 1)} MB at {c0} cells (mesh {fmt(mb(r0), 0)} MB), "
+                      f"{fmt(mb(m1), 1)} MB at {c1} cells (mesh {fmt(mb(r1), 0)} MB); largest cavities {l0} and {l1} cells.\n")
+            verdicts.append(("scaling", "extra memory bounded by the largest cavity (10k vs largest run)",
+                             m1 is not None and m0 is not None and m1 <= max(4 * m0, m0 + 4096),
+                             f"{fmt(mb(m0), 1)} MB → {fmt(mb(m1), 1)} MB for {c1 / c0:.0f}× the cells"))
+
+    # --- Profile ---------------------------------------------------------------------------------
+    top = profile_top(os.path.join(results, "work", "perf-report.txt"))
+    if top:
+        with open(os.path.join(results, "profile.txt"), "w") as f:
+            for p, kind, s in top:
+                f.write(f"{p:6.2f}%  {kind:6s}  {s}\n")
+        md.append("## Profile of the hot path\n")
+        md.append("`perf record -g` attached to back-tracking (defaults) on the profiled scaling mesh; self time "
+                  "(`perf report --no-children --sort symbol`), template arguments removed:\n")
+        md.append(md_table(["self %", "where", "function"], [[f"{p:.2f}", k, "`" + s.replace("|", "\\|") + "`"] for p, k, s in top]))
+
+    # --- Targets ---------------------------------------------------------------------------------
+    if verdicts:
+        md.insert(4, "## Targets\n\n" + md_table(["input", "target", "met", "figure"],
+                                                 [[i, t, "yes" if m else "**no**", f] for i, t, m, f in verdicts]))
+
+    with open(os.path.join(results, "RESULTS.md"), "w") as f:
+        f.write("\n".join(md))
+
+
+if __name__ == "__main__":
+    main()
