@@ -56,3 +56,6 @@ endforeach()
 # are registered in test/Mesh_backtracking/doc_and_example_tests.cmake.
 mesh_backtracking_add_example(backtrack_mesh_3_example)
 mesh_backtracking_add_example(compare_optimizers)
+mesh_backtracking_add_example(triangulation_3_from_medit)
+mesh_backtracking_add_example(custom_quality_measure)
+mesh_backtracking_add_example(visitor_progress)
