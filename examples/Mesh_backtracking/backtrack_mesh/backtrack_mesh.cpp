@@ -1,0 +1,791 @@
+// backtrack_mesh: improves the quality of a tetrahedral mesh read from a MEDIT .mesh file (as
+// written by CGAL, TetGen or Gmsh) with CGAL::backtrack_optimize_mesh_3(), and writes the result
+// as .mesh or .vtu. The boundary, the interfaces between subdomains, the listed triangles of
+// non-zero reference, the listed edges and the corners are kept exactly.
+//
+//   backtrack_mesh INPUT.mesh -o OUTPUT.mesh [options]     (backtrack_mesh --help lists them)
+//   backtrack_mesh --demo -o demo.mesh                      (a built-in Mesh_3 mesh)
+
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Labeled_mesh_domain_3.h>
+#include <CGAL/Mesh_complex_3_in_triangulation_3.h>
+#include <CGAL/Mesh_criteria_3.h>
+#include <CGAL/Mesh_triangulation_3.h>
+#include <CGAL/make_mesh_3.h>
+#include <CGAL/version.h>
+
+#include <CGAL/backtrack_optimize_mesh_3.h>
+#include <CGAL/Mesh_backtracking/IO/medit.h>
+#include <CGAL/Mesh_backtracking/Quality_report.h>
+
+#include <algorithm>
+#include <array>
+#include <charconv>
+#include <chrono>
+#include <cmath>
+#include <csignal>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <functional>
+#include <iostream>
+#include <memory>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#if defined(__unix__) || defined(__APPLE__)
+#include <fcntl.h>
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
+extern char** environ;
+#define BACKTRACK_MESH_POSIX 1
+#endif
+
+typedef CGAL::Exact_predicates_inexact_constructions_kernel K;
+typedef K::Point_3 Point;
+namespace MB = CGAL::Mesh_backtracking;
+namespace MIO = CGAL::Mesh_backtracking::IO;
+namespace params = CGAL::Mesh_backtracking::parameters;
+typedef MIO::Medit_triangulation_3<K> Medit_tr;
+
+namespace {
+
+const char* const program = "backtrack_mesh";
+
+// ---------------------------------------------------------------------------------------------
+// Options
+// ---------------------------------------------------------------------------------------------
+
+enum class Measure { GAMMA, ALPHA, DIHEDRAL, MEAN_RATIO };
+
+struct Options
+{
+  std::string input;
+  bool demo = false;
+  std::string output;
+  Measure measure = Measure::GAMMA;
+  double threshold = MB::default_gamma_threshold();
+  std::size_t max_expansions = 10;
+  double time_limit = 0.;
+  std::size_t passes = 1;
+  MB::Vertex_placement placement = MB::Vertex_placement::CENTROID;
+  MB::Initial_region initial_region = MB::Initial_region::FACET_AND_EDGE_NEIGHBORS;
+  bool requeue = false;
+  bool from_boundary_vertex = false;
+  bool reorient = false;
+  bool quiet = false;
+  std::string report_json, report_csv, histogram;
+};
+
+struct Usage_error : std::runtime_error
+{
+  using std::runtime_error::runtime_error;
+};
+
+const char* measure_name(Measure m)
+{
+  switch(m) {
+  case Measure::GAMMA: return "gamma";
+  case Measure::ALPHA: return "alpha";
+  case Measure::DIHEDRAL: return "dihedral";
+  case Measure::MEAN_RATIO: return "mean-ratio";
+  }
+  return "?";
+}
+const char* placement_name(MB::Vertex_placement p)
+{
+  return p == MB::Vertex_placement::CENTROID ? "centroid" : "optimized";
+}
+const char* region_name(MB::Initial_region r)
+{
+  switch(r) {
+  case MB::Initial_region::ELEMENT_ONLY: return "cell";
+  case MB::Initial_region::FACET_NEIGHBORS: return "facet";
+  case MB::Initial_region::FACET_AND_EDGE_NEIGHBORS: return "edge";
+  }
+  return "?";
+}
+
+void print_help(std::ostream& os)
+{
+  const Options d;
+  os << "Usage: " << program << " INPUT.mesh [-o OUTPUT] [options]\n"
+     << "       " << program << " --demo [-o OUTPUT] [options]\n"
+     << "\n"
+     << "Improves the quality of a tetrahedral mesh by back-tracking (CGAL::backtrack_optimize_mesh_3):\n"
+     << "every ill-shaped tetrahedron is removed with its neighbours, the cavity is grown until it is\n"
+     << "star-shaped from its centre and re-meshed from it; a change is kept only if every new\n"
+     << "tetrahedron is better than the worst old one. The boundary, the interfaces between\n"
+     << "references, the listed triangles of non-zero reference, the listed edges and the corners\n"
+     << "are kept exactly. INPUT is a MEDIT .mesh file (CGAL, TetGen -g, Gmsh).\n"
+     << "\n"
+     << "Input and output:\n"
+     << "  INPUT                  the mesh to improve (MEDIT .mesh, ASCII)\n"
+     << "  --demo                 instead of INPUT, mesh a built-in implicit domain with CGAL Mesh_3\n"
+     << "                         (a ball holding a torus, two subdomains, no perturbation or\n"
+     << "                         exudation, fixed seed, about 35k tetrahedra)\n"
+     << "  -o, --output FILE      write the improved mesh: .mesh (MEDIT, with the input's\n"
+     << "                         references) or .vtu (VTK, subdomain as cell data);\n"
+     << "                         without it nothing is written\n"
+     << "  --reorient             reorient the inverted (negatively oriented) input tetrahedra\n"
+     << "                         instead of refusing the input\n"
+     << "  --report-json FILE     write the quality reports before and after and the statistics (JSON)\n"
+     << "  --report-csv FILE      the same as CSV\n"
+     << "  --histogram FILE       draw the radius ratio histograms before and after with gnuplot\n"
+     << "                         (FILE ends with .png or .svg)\n"
+     << "  --quiet                print nothing but errors\n"
+     << "  -h, --help             print this help\n"
+     << "\n"
+     << "Optimizer (defaults are the library's):\n"
+     << "  --measure M            quality measure: gamma (normalized gamma), alpha (radius ratio),\n"
+     << "                         dihedral (minimum dihedral angle / 70.53 deg), mean-ratio\n"
+     << "                         (default: " << measure_name(d.measure) << ")\n"
+     << "  --threshold T          a tetrahedron is ill-shaped when its quality is below T, T >= 0\n"
+     << "                         (default: " << d.threshold
+     << ", default_gamma_threshold(), whatever the measure)\n"
+     << "  --max-expansions N     step cap: cells added to a cavity before it is given up\n"
+     << "                         (default: " << d.max_expansions << ")\n"
+     << "  --passes N             maximum number of passes, N >= 1 (default: " << d.passes << ")\n"
+     << "  --time-limit S         stop after S seconds, 0 for none (default: " << d.time_limit << ")\n"
+     << "  --placement P          new vertex: centroid or optimized (default: " << placement_name(d.placement) << ")\n"
+     << "  --initial-region R     cell, facet (and facet neighbours) or edge (and facet and edge\n"
+     << "                         neighbours) (default: " << region_name(d.initial_region) << ")\n"
+     << "  --requeue              queue again the new cells still ill-shaped (default: off)\n"
+     << "  --from-boundary-vertex also try to re-mesh each cavity from one of its boundary\n"
+     << "                         vertices, without a new vertex (default: off)\n"
+     << "\n"
+     << "Exit status: 0 on success, 1 on a bad input or a failed output, 2 on a bad command line,\n"
+     << "130 when interrupted. A failure or an interruption never leaves a partial output file.\n";
+}
+
+double parse_number(const std::string& option, const std::string& value)
+{
+  double v = 0.;
+  const char* b = value.data();
+  const char* e = value.data() + value.size();
+  if(b != e && *b == '+') ++b;
+  const auto r = std::from_chars(b, e, v);
+  if(value.empty() || r.ec != std::errc() || r.ptr != e || !std::isfinite(v))
+    throw Usage_error(option + ": not a number: '" + value + "'");
+  return v;
+}
+
+std::size_t parse_count(const std::string& option, const std::string& value)
+{
+  unsigned long long v = 0;
+  const auto r = std::from_chars(value.data(), value.data() + value.size(), v);
+  if(!value.empty() && value[0] == '-')
+    throw Usage_error(option + ": negative value '" + value + "'");
+  if(value.empty() || r.ec != std::errc() || r.ptr != value.data() + value.size())
+    throw Usage_error(option + ": not a non-negative integer: '" + value + "'");
+  return static_cast<std::size_t>(v);
+}
+
+std::string lower_extension(const std::string& path)
+{
+  std::string e = std::filesystem::path(path).extension().string();
+  for(char& c : e) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return e;
+}
+
+bool program_on_path(const std::string& name)
+{
+#ifdef BACKTRACK_MESH_POSIX
+  const char* path = std::getenv("PATH");
+  if(path == nullptr) return false;
+  std::string p(path);
+  std::size_t start = 0;
+  for(;;) {
+    const std::size_t end = p.find(':', start);
+    std::string dir = p.substr(start, end == std::string::npos ? std::string::npos : end - start);
+    if(dir.empty()) dir = ".";
+    const std::string candidate = dir + "/" + name;
+    if(::access(candidate.c_str(), X_OK) == 0 && !std::filesystem::is_directory(candidate)) return true;
+    if(end == std::string::npos) return false;
+    start = end + 1;
+  }
+#else
+  return std::system(("where " + name + " >NUL 2>NUL").c_str()) == 0;
+#endif
+}
+
+Options parse_options(int argc, char** argv, bool& help)
+{
+  Options o;
+  help = false;
+  std::vector<std::string> inputs;
+  for(int i = 1; i < argc; ++i) {
+    std::string arg = argv[i];
+    std::string value;
+    bool has_value = false;
+    if(arg.size() > 2 && arg.compare(0, 2, "--") == 0) {
+      const std::size_t eq = arg.find('=');
+      if(eq != std::string::npos) {
+        value = arg.substr(eq + 1);
+        arg = arg.substr(0, eq);
+        has_value = true;
+      }
+    }
+    auto need_value = [&]() -> std::string {
+      if(has_value) return value;
+      if(i + 1 >= argc) throw Usage_error("option " + arg + " needs a value");
+      return argv[++i];
+    };
+    auto no_value = [&]() {
+      if(has_value) throw Usage_error("option " + arg + " takes no value");
+    };
+
+    if(arg == "-h" || arg == "--help") { no_value(); help = true; return o; }
+    else if(arg == "--demo") { no_value(); o.demo = true; }
+    else if(arg == "-o" || arg == "--output") {
+      o.output = need_value();
+      if(o.output.empty()) throw Usage_error(arg + ": empty file name");
+    }
+    else if(arg == "--measure") {
+      const std::string m = need_value();
+      if(m == "gamma") o.measure = Measure::GAMMA;
+      else if(m == "alpha") o.measure = Measure::ALPHA;
+      else if(m == "dihedral") o.measure = Measure::DIHEDRAL;
+      else if(m == "mean-ratio") o.measure = Measure::MEAN_RATIO;
+      else throw Usage_error("--measure: unknown measure '" + m + "' (gamma, alpha, dihedral or mean-ratio)");
+    }
+    else if(arg == "--threshold") {
+      o.threshold = parse_number(arg, need_value());
+      if(o.threshold < 0.) throw Usage_error("--threshold: negative value '" + std::string(argv[i]) + "'");
+    }
+    else if(arg == "--max-expansions") o.max_expansions = parse_count(arg, need_value());
+    else if(arg == "--passes") {
+      o.passes = parse_count(arg, need_value());
+      if(o.passes == 0) throw Usage_error("--passes: must be at least 1");
+    }
+    else if(arg == "--time-limit") {
+      o.time_limit = parse_number(arg, need_value());
+      if(o.time_limit < 0.) throw Usage_error("--time-limit: negative value");
+    }
+    else if(arg == "--placement") {
+      const std::string p = need_value();
+      if(p == "centroid") o.placement = MB::Vertex_placement::CENTROID;
+      else if(p == "optimized") o.placement = MB::Vertex_placement::OPTIMIZED;
+      else throw Usage_error("--placement: unknown placement '" + p + "' (centroid or optimized)");
+    }
+    else if(arg == "--initial-region") {
+      const std::string r = need_value();
+      if(r == "cell") o.initial_region = MB::Initial_region::ELEMENT_ONLY;
+      else if(r == "facet") o.initial_region = MB::Initial_region::FACET_NEIGHBORS;
+      else if(r == "edge") o.initial_region = MB::Initial_region::FACET_AND_EDGE_NEIGHBORS;
+      else throw Usage_error("--initial-region: unknown region '" + r + "' (cell, facet or edge)");
+    }
+    else if(arg == "--requeue") { no_value(); o.requeue = true; }
+    else if(arg == "--from-boundary-vertex") { no_value(); o.from_boundary_vertex = true; }
+    else if(arg == "--reorient") { no_value(); o.reorient = true; }
+    else if(arg == "--quiet") { no_value(); o.quiet = true; }
+    else if(arg == "--report-json") o.report_json = need_value();
+    else if(arg == "--report-csv") o.report_csv = need_value();
+    else if(arg == "--histogram") o.histogram = need_value();
+    else if(arg.size() > 1 && arg[0] == '-') throw Usage_error("unknown option " + arg);
+    else inputs.push_back(arg);
+  }
+  if(o.demo && !inputs.empty()) throw Usage_error("--demo and an input file '" + inputs[0] + "' given");
+  if(inputs.size() > 1) throw Usage_error("more than one input file ('" + inputs[0] + "', '" + inputs[1] + "')");
+  if(!o.demo && inputs.empty()) throw Usage_error("no input file (give INPUT.mesh or --demo; see --help)");
+  if(!inputs.empty()) o.input = inputs[0];
+  if(!o.output.empty() && MIO::mesh_file_format(o.output) == MIO::Mesh_file_format::UNKNOWN)
+    throw Usage_error(o.output + ": unknown output format '" + lower_extension(o.output) + "' (expected .mesh or .vtu)");
+  if(!o.histogram.empty()) {
+    const std::string e = lower_extension(o.histogram);
+    if(e != ".png" && e != ".svg")
+      throw Usage_error("--histogram: " + o.histogram + ": expected a .png or .svg file name");
+  }
+  return o;
+}
+
+// ---------------------------------------------------------------------------------------------
+// The built-in domain
+// ---------------------------------------------------------------------------------------------
+
+typedef CGAL::Labeled_mesh_domain_3<K> Demo_domain;
+typedef CGAL::Mesh_triangulation_3<Demo_domain>::type Demo_tr;
+typedef CGAL::Mesh_complex_3_in_triangulation_3<Demo_tr> Demo_c3t3;
+typedef CGAL::Mesh_criteria_3<Demo_tr> Demo_criteria;
+
+// A ball of radius 1 (label 1) holding a torus of radii 0.5 and 0.2 (label 2).
+int demo_label(const Point& p)
+{
+  const double x = CGAL::to_double(p.x()), y = CGAL::to_double(p.y()), z = CGAL::to_double(p.z());
+  if(x * x + y * y + z * z >= 1.) return 0;
+  const double q = std::sqrt(x * x + y * y) - 0.5;
+  return q * q + z * z < 0.04 ? 2 : 1;
+}
+
+std::string demo_mesh_medit()
+{
+  namespace p = CGAL::parameters;
+  CGAL::get_default_random() = CGAL::Random(0);
+  CGAL::Random rng(0);
+  Demo_domain domain(p::function = std::function<int(const Point&)>(demo_label),
+                     p::bounding_object = K::Sphere_3(CGAL::ORIGIN, 4.), p::relative_error_bound = 1e-6,
+                     p::p_rng = &rng);
+  const double size = 0.08;
+#if CGAL_VERSION_NR >= CGAL_VERSION_NUMBER(6, 0, 0)
+  Demo_criteria criteria(p::facet_angle(25).facet_size(size).facet_distance(size / 10)
+                           .cell_radius_edge_ratio(3).cell_size(size));
+  Demo_c3t3 c3t3 = CGAL::make_mesh_3<Demo_c3t3>(domain, criteria, p::no_features().no_perturb().no_exude());
+#else
+  Demo_criteria criteria(p::facet_angle = 25, p::facet_size = size, p::facet_distance = size / 10,
+                         p::cell_radius_edge_ratio = 3, p::cell_size = size);
+  Demo_c3t3 c3t3 = CGAL::make_mesh_3<Demo_c3t3>(domain, criteria, p::no_features(), p::no_perturb(), p::no_exude());
+#endif
+  std::ostringstream os;
+  c3t3.output_to_medit(os);
+  return os.str();
+}
+
+// ---------------------------------------------------------------------------------------------
+// Reports
+// ---------------------------------------------------------------------------------------------
+
+MB::Quality_report report_of(const Medit_tr& mt)
+{
+  std::vector<std::array<Point, 4>> tets;
+  std::vector<int> refs;
+  const auto& tr = mt.triangulation();
+  tets.reserve(tr.number_of_finite_cells());
+  refs.reserve(tr.number_of_finite_cells());
+  for(auto c = tr.finite_cells_begin(); c != tr.finite_cells_end(); ++c) {
+    if(c->subdomain_index() == 0) continue;
+    tets.push_back({c->vertex(0)->point(), c->vertex(1)->point(), c->vertex(2)->point(), c->vertex(3)->point()});
+    refs.push_back(mt.reference_of_subdomain(c->subdomain_index()));
+  }
+  return MB::compute_quality_report_tetrahedra(tets, refs);
+}
+
+const char* code_name(CGAL::Mesh_optimization_return_code c)
+{
+  switch(c) {
+  case CGAL::BOUND_REACHED: return "BOUND_REACHED";
+  case CGAL::TIME_LIMIT_REACHED: return "TIME_LIMIT_REACHED";
+  case CGAL::CANT_IMPROVE_ANYMORE: return "CANT_IMPROVE_ANYMORE";
+  case CGAL::CONVERGENCE_REACHED: return "CONVERGENCE_REACHED";
+  case CGAL::MAX_ITERATION_NUMBER_REACHED: return "MAX_ITERATION_NUMBER_REACHED";
+  case CGAL::ALL_VERTICES_FROZEN: return "ALL_VERTICES_FROZEN";
+  default: return "UNKNOWN";
+  }
+}
+
+std::vector<std::pair<std::string, double>> statistics_fields(const MB::Backtracking_statistics& s)
+{
+  return {{"number_of_elements_scanned", double(s.number_of_elements_scanned)},
+          {"number_of_ill_shaped_elements", double(s.number_of_ill_shaped_elements)},
+          {"number_of_ill_shaped_elements_after", double(s.number_of_ill_shaped_elements_after)},
+          {"number_of_elements_already_removed", double(s.number_of_elements_already_removed)},
+          {"number_of_regions_tried", double(s.number_of_regions_tried)},
+          {"number_of_regions_remeshed", double(s.number_of_regions_remeshed)},
+          {"number_of_regions_remeshed_without_new_vertex", double(s.number_of_regions_remeshed_without_new_vertex)},
+          {"number_of_regions_refused_step_cap", double(s.number_of_regions_refused_step_cap)},
+          {"number_of_regions_refused_constraints", double(s.number_of_regions_refused_constraints)},
+          {"number_of_regions_refused_not_a_ball", double(s.number_of_regions_refused_not_a_ball)},
+          {"number_of_regions_refused_not_better", double(s.number_of_regions_refused_not_better)},
+          {"number_of_elements_deleted", double(s.number_of_elements_deleted)},
+          {"number_of_elements_created", double(s.number_of_elements_created)},
+          {"number_of_vertices_created", double(s.number_of_vertices_created)},
+          {"number_of_vertices_removed", double(s.number_of_vertices_removed)},
+          {"number_of_passes", double(s.number_of_passes)},
+          {"largest_cavity", double(s.largest_cavity)},
+          {"worst_quality_before", s.worst_quality_before},
+          {"worst_quality_after", s.worst_quality_after},
+          {"time", s.time},
+          {"scan_time", s.scan_time}};
+}
+
+std::string json_escape(const std::string& s)
+{
+  std::string r = "\"";
+  for(char c : s) {
+    if(c == '"' || c == '\\') { r += '\\'; r += c; }
+    else if(static_cast<unsigned char>(c) < 0x20) {
+      char buf[8];
+      std::snprintf(buf, sizeof(buf), "\\u%04x", static_cast<unsigned>(static_cast<unsigned char>(c)));
+      r += buf;
+    } else r += c;
+  }
+  return r + "\"";
+}
+
+std::string number(double v)
+{
+  if(!std::isfinite(v)) return "null";
+  std::ostringstream os;
+  os.precision(17);
+  os << v;
+  return os.str();
+}
+
+void write_json(std::ostream& os, const Options& o, const std::string& input_name, const char* result,
+                const MB::Quality_report& before, const MB::Quality_report& after,
+                const MB::Backtracking_statistics& st)
+{
+  auto indent = [](const MB::Quality_report& r) {
+    std::ostringstream s;
+    r.write_json(s);
+    std::string text = s.str(), out;
+    while(!text.empty() && text.back() == '\n') text.pop_back();
+    for(char c : text) {
+      out += c;
+      if(c == '\n') out += "  ";
+    }
+    return out;
+  };
+  os << "{\n"
+     << "  \"input\": " << json_escape(input_name) << ",\n"
+     << "  \"output\": " << (o.output.empty() ? std::string("null") : json_escape(o.output)) << ",\n"
+     << "  \"options\": {\"measure\": " << json_escape(measure_name(o.measure))
+     << ", \"threshold\": " << number(o.threshold) << ", \"max_expansions\": " << o.max_expansions
+     << ", \"passes\": " << o.passes << ", \"time_limit\": " << number(o.time_limit)
+     << ", \"placement\": " << json_escape(placement_name(o.placement))
+     << ", \"initial_region\": " << json_escape(region_name(o.initial_region))
+     << ", \"requeue\": " << (o.requeue ? "true" : "false")
+     << ", \"from_boundary_vertex\": " << (o.from_boundary_vertex ? "true" : "false")
+     << ", \"reorient\": " << (o.reorient ? "true" : "false") << "},\n"
+     << "  \"result\": " << json_escape(result) << ",\n"
+     << "  \"statistics\": {";
+  bool first = true;
+  for(const auto& f : statistics_fields(st)) {
+    os << (first ? "\n" : ",\n") << "    " << json_escape(f.first) << ": " << number(f.second);
+    first = false;
+  }
+  os << "\n  },\n"
+     << "  \"before\": " << indent(before) << ",\n"
+     << "  \"after\": " << indent(after) << "\n"
+     << "}\n";
+}
+
+void write_csv(std::ostream& os, const MB::Quality_report& before, const MB::Quality_report& after,
+               const MB::Backtracking_statistics& st)
+{
+  os << "stage,quantity,key,value\n";
+  auto lines = [&os](const char* stage, const MB::Quality_report& r) {
+    std::ostringstream s;
+    r.write_csv(s);
+    std::istringstream in(s.str());
+    std::string line;
+    std::getline(in, line); // header
+    while(std::getline(in, line))
+      if(!line.empty()) os << stage << "," << line << "\n";
+  };
+  lines("before", before);
+  lines("after", after);
+  for(const auto& f : statistics_fields(st)) os << "statistics," << f.first << ",," << number(f.second) << "\n";
+}
+
+// ---------------------------------------------------------------------------------------------
+// Histogram with gnuplot
+// ---------------------------------------------------------------------------------------------
+
+std::string gnuplot_string(const std::string& s)
+{
+  std::string r = "'";
+  for(char c : s) {
+    if(c == '\'') r += "''";
+    else if(c != '\n' && c != '\r') r += c;
+  }
+  return r + "'";
+}
+
+// Runs gnuplot on `script`; returns its exit status (or -1) and its messages in `log_text`.
+int run_gnuplot(const std::string& script, const std::string& log, std::string& log_text)
+{
+  int status = -1;
+#ifdef BACKTRACK_MESH_POSIX
+  posix_spawn_file_actions_t actions;
+  posix_spawn_file_actions_init(&actions);
+  posix_spawn_file_actions_addopen(&actions, 1, log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0600);
+  posix_spawn_file_actions_adddup2(&actions, 1, 2);
+  posix_spawn_file_actions_addopen(&actions, 0, "/dev/null", O_RDONLY, 0);
+  char a0[] = "gnuplot";
+  std::vector<char> a1(script.c_str(), script.c_str() + script.size() + 1);
+  char* args[] = {a0, a1.data(), nullptr};
+  pid_t pid = 0;
+  if(posix_spawnp(&pid, "gnuplot", &actions, nullptr, args, environ) == 0) {
+    int ws = 0;
+    while(waitpid(pid, &ws, 0) < 0 && errno == EINTR) {}
+    status = WIFEXITED(ws) ? WEXITSTATUS(ws) : -1;
+  }
+  posix_spawn_file_actions_destroy(&actions);
+#else
+  status = std::system(("gnuplot \"" + script + "\" > \"" + log + "\" 2>&1").c_str());
+#endif
+  std::ifstream in(log);
+  std::getline(in, log_text);
+  return status;
+}
+
+void draw_histogram(MIO::Atomic_output_file& out, const std::string& title, const MB::Quality_report& before,
+                    const MB::Quality_report& after)
+{
+  out.close_stream();
+  const bool png = lower_extension(out.path()) == ".png";
+  MIO::Atomic_output_file script_file(out.path() + ".gp");
+  std::ostream& gp = script_file.stream();
+  if(png)
+    gp << "if (strstrt(GPVAL_TERMINALS, 'pngcairo') > 0) {\n"
+       << "  set terminal pngcairo size 900,540 noenhanced font 'sans,10'\n"
+       << "} else {\n"
+       << "  set terminal png size 900,540 noenhanced\n"
+       << "}\n";
+  else
+    gp << "set terminal svg size 900,540 noenhanced font 'sans,12'\n";
+  gp << "set output " << gnuplot_string(out.temporary_path()) << "\n"
+     << "set title " << gnuplot_string(title) << "\n"
+     << "set style data histograms\n"
+     << "set style histogram clustered gap 1\n"
+     << "set style fill solid 0.85 border -1\n"
+     << "set boxwidth 0.9\n"
+     << "set logscale y\n"
+     << "set yrange [0.8:*]\n"
+     << "set grid ytics\n"
+     << "set ylabel 'tetrahedra (log scale)'\n"
+     << "set xlabel 'radius ratio (alpha)'\n"
+     << "set key top left\n"
+     << "$data << EOD\n";
+  for(std::size_t i = 0; i < MB::Quality_report::number_of_histogram_bins; ++i) {
+    auto v = [](std::size_t c) { return c == 0 ? std::string("NaN") : std::to_string(c); };
+    gp << "\"" << MB::Quality_report::histogram_bin_label(i) << "\" " << v(before.alpha_histogram[i]) << " "
+       << v(after.alpha_histogram[i]) << "\n";
+  }
+  gp << "EOD\n"
+     << "plot $data using 2:xtic(1) title 'before (" << before.number_of_elements << " tetrahedra)' lc rgb '#c0392b', \\\n"
+     << "     '' using 3 title 'after (" << after.number_of_elements << " tetrahedra)' lc rgb '#2471a3'\n";
+  script_file.close_stream();
+  MIO::Atomic_output_file log_file(out.path() + ".log");
+  log_file.close_stream();
+  std::string message;
+  const int status = run_gnuplot(script_file.temporary_path(), log_file.temporary_path(), message);
+  std::error_code ec;
+  if(status != 0 || std::filesystem::file_size(out.temporary_path(), ec) == 0)
+    throw MIO::Medit_error(MIO::Medit_error::CANNOT_WRITE, out.path(), 0,
+                           "gnuplot failed" + (message.empty() ? std::string() : ": " + message));
+}
+
+// ---------------------------------------------------------------------------------------------
+// Progress and interruption
+// ---------------------------------------------------------------------------------------------
+
+volatile std::sig_atomic_t g_optimizing = 0;
+volatile std::sig_atomic_t g_interrupted = 0;
+
+extern "C" void on_signal(int sig)
+{
+  if(g_optimizing) {
+    g_interrupted = 1; // the visitor stops the run; nothing is written
+    return;
+  }
+  MIO::remove_temporary_files();
+  std::_Exit(128 + sig);
+}
+
+bool stderr_is_terminal()
+{
+#ifdef BACKTRACK_MESH_POSIX
+  return ::isatty(2) != 0;
+#else
+  return false;
+#endif
+}
+
+struct Progress_visitor : MB::Default_visitor
+{
+  bool draw = false;
+  std::size_t total = 0, attempted = 0, accepted = 0, refused = 0, pass = 0;
+  std::chrono::steady_clock::time_point last;
+  bool drawn = false;
+
+  bool update(bool force = false)
+  {
+    if(g_interrupted) return false;
+    if(!draw) return true;
+    const auto now = std::chrono::steady_clock::now();
+    if(!force && drawn && now - last < std::chrono::milliseconds(200)) return true;
+    last = now;
+    drawn = true;
+    const std::size_t width = 30;
+    const double f = total == 0 ? 1. : (std::min)(1., double(attempted) / double(total));
+    const std::size_t filled = static_cast<std::size_t>(f * width);
+    std::cerr << "\r[" << std::string(filled, '#') << std::string(width - filled, ' ') << "] pass " << pass + 1
+              << ": " << attempted << "/" << total << " regions, " << accepted << " re-meshed, " << refused
+              << " refused   " << std::flush;
+    return true;
+  }
+  void finish()
+  {
+    if(draw && drawn) std::cerr << "\r" << std::string(100, ' ') << "\r" << std::flush;
+  }
+
+  bool region_attempted(const MB::Region_info& info)
+  {
+    ++attempted;
+    pass = info.pass;
+    return update();
+  }
+  bool region_accepted(const MB::Region_info&) { ++accepted; return update(); }
+  bool region_refused(const MB::Region_info&, MB::Refusal_reason) { ++refused; return update(); }
+  bool pass_done(std::size_t p, std::size_t) { pass = p + 1; return update(true); }
+};
+
+template <class Measure_type>
+CGAL::Mesh_optimization_return_code optimize(Medit_tr& mt, const Options& o, const Measure_type& measure,
+                                             MB::Backtracking_statistics& st, Progress_visitor& visitor)
+{
+  // The ill-shaped cells of the first pass, for the progress bar.
+  visitor.total = 0;
+  for(auto c = mt.triangulation().finite_cells_begin(); c != mt.triangulation().finite_cells_end(); ++c)
+    if(c->subdomain_index() != 0 &&
+       measure(c->vertex(0)->point(), c->vertex(1)->point(), c->vertex(2)->point(), c->vertex(3)->point()) < o.threshold)
+      ++visitor.total;
+  return CGAL::backtrack_optimize_mesh_3(
+    mt.triangulation(),
+    params::quality_measure(measure)
+      .quality_threshold(o.threshold)
+      .maximum_number_of_expansions(o.max_expansions)
+      .number_of_iterations(o.passes)
+      .maximum_running_time(o.time_limit)
+      .vertex_placement(o.placement)
+      .initial_region(o.initial_region)
+      .do_requeue_new_elements(o.requeue)
+      .do_remesh_from_boundary_vertex(o.from_boundary_vertex)
+      .visitor(std::ref(visitor))
+      .statistics(&st)
+      .facet_is_constrained_map(mt.facet_is_constrained_map())
+      .edge_is_constrained_map(mt.edge_is_constrained_map())
+      .vertex_is_constrained_map(mt.vertex_is_constrained_map()));
+}
+
+int run(const Options& o)
+{
+  std::ostream& out = std::cout;
+  const bool verbose = !o.quiet;
+
+  // Read (or make) the mesh; every check happens before anything is written.
+  if(!o.histogram.empty() && !program_on_path("gnuplot"))
+    throw std::runtime_error("--histogram: gnuplot not found on the PATH (install gnuplot, e.g. the Debian "
+                             "package gnuplot-nox, or drop --histogram)");
+  // The output files are created first (as temporary files), so that a file that cannot be
+  // written is found before the work; they are renamed at the end, all together.
+  std::unique_ptr<MIO::Atomic_output_file> mesh_file, json_file, csv_file, histogram_file;
+  if(!o.output.empty()) mesh_file = std::make_unique<MIO::Atomic_output_file>(o.output);
+  if(!o.report_json.empty()) json_file = std::make_unique<MIO::Atomic_output_file>(o.report_json);
+  if(!o.report_csv.empty()) csv_file = std::make_unique<MIO::Atomic_output_file>(o.report_csv);
+  if(!o.histogram.empty()) histogram_file = std::make_unique<MIO::Atomic_output_file>(o.histogram);
+
+  MIO::Medit_mesh input;
+  const std::string input_name = o.demo ? std::string("demo") : o.input;
+  if(o.demo) {
+    if(verbose) out << "meshing the built-in domain with CGAL Mesh_3 (no perturbation, no exudation)..." << std::endl;
+    input = MIO::read_medit_text(demo_mesh_medit(), input_name);
+  } else {
+    input = MIO::read_medit_file(o.input);
+  }
+  MIO::Medit_build_options bo;
+  bo.reorient = o.reorient;
+  Medit_tr mt(input, bo);
+  if(verbose) {
+    if(mt.number_of_unused_vertices() > 0)
+      std::cerr << program << ": warning: " << input_name << ": " << mt.number_of_unused_vertices()
+                << " vertices in no tetrahedron were ignored" << std::endl;
+    if(mt.number_of_reoriented_tetrahedra() > 0)
+      std::cerr << program << ": " << input_name << ": " << mt.number_of_reoriented_tetrahedra()
+                << " inverted tetrahedra reoriented" << std::endl;
+    out << input_name << ": " << mt.triangulation().number_of_vertices() << " vertices, "
+        << input.tetrahedra.size() << " tetrahedra, " << mt.number_of_subdomains() << " subdomain(s); kept: "
+        << mt.number_of_listed_constrained_triangles() << " listed triangles of non-zero reference, "
+        << mt.number_of_constrained_edges() << " edges, " << mt.number_of_constrained_vertices()
+        << " corners (besides the boundary and the interfaces)\n"
+        << "options: --measure " << measure_name(o.measure) << " --threshold " << o.threshold
+        << " --max-expansions " << o.max_expansions << " --passes " << o.passes << " --time-limit "
+        << o.time_limit << " --placement " << placement_name(o.placement) << " --initial-region "
+        << region_name(o.initial_region) << (o.requeue ? " --requeue" : "")
+        << (o.from_boundary_vertex ? " --from-boundary-vertex" : "") << "\n"
+        << std::endl;
+  }
+
+  const MB::Quality_report before = report_of(mt);
+  MB::Backtracking_statistics st;
+  Progress_visitor visitor;
+  visitor.draw = verbose && stderr_is_terminal();
+  g_optimizing = 1;
+  CGAL::Mesh_optimization_return_code code = CGAL::BOUND_REACHED;
+  switch(o.measure) {
+  case Measure::GAMMA: code = optimize(mt, o, MB::Normalized_gamma_3(), st, visitor); break;
+  case Measure::ALPHA: code = optimize(mt, o, MB::Radius_ratio_3(), st, visitor); break;
+  case Measure::DIHEDRAL: code = optimize(mt, o, MB::Minimum_dihedral_angle_3(), st, visitor); break;
+  case Measure::MEAN_RATIO: code = optimize(mt, o, MB::Mean_ratio_3(), st, visitor); break;
+  }
+  visitor.finish();
+  g_optimizing = 0;
+  if(g_interrupted) {
+    std::cerr << program << ": interrupted; nothing written" << std::endl;
+    return 130;
+  }
+  const MB::Quality_report after = report_of(mt);
+
+  if(verbose) {
+    MB::Quality_report::print_side_by_side(out, before, after, "before", "after");
+    out << "\nback-tracking (" << code_name(code) << "):\n";
+    st.print(out);
+    out << std::flush;
+  }
+
+  if(mesh_file) MIO::write_mesh_file(*mesh_file, mt.to_medit());
+  if(json_file) {
+    write_json(json_file->stream(), o, input_name, code_name(code), before, after, st);
+    json_file->close_stream();
+  }
+  if(csv_file) {
+    write_csv(csv_file->stream(), before, after, st);
+    csv_file->close_stream();
+  }
+  if(histogram_file)
+    draw_histogram(*histogram_file, "radius ratio (alpha) of the tetrahedra of " +
+                                      std::filesystem::path(input_name).filename().string() + ", --measure " +
+                                      measure_name(o.measure) + " --threshold " + number(o.threshold),
+                   before, after);
+  for(MIO::Atomic_output_file* f : {mesh_file.get(), json_file.get(), csv_file.get(), histogram_file.get()})
+    if(f != nullptr) {
+      f->commit();
+      if(verbose) out << "wrote " << f->path() << "\n";
+    }
+  out << std::flush;
+  return 0;
+}
+
+} // namespace
+
+int main(int argc, char** argv)
+{
+  std::signal(SIGINT, on_signal);
+  std::signal(SIGTERM, on_signal);
+  try {
+    bool help = false;
+    const Options o = parse_options(argc, argv, help);
+    if(help) {
+      print_help(std::cout);
+      return EXIT_SUCCESS;
+    }
+    return run(o);
+  } catch(const Usage_error& e) {
+    std::cerr << program << ": " << e.what() << std::endl;
+    return 2;
+  } catch(const MIO::Medit_error& e) {
+    std::cerr << program << ": " << e.what()
+              << (e.kind() == MIO::Medit_error::INVERTED ? " (--reorient reorients them)" : "") << std::endl;
+    return 1;
+  } catch(const std::bad_alloc&) {
+    std::cerr << program << ": out of memory" << std::endl;
+    return 1;
+  } catch(const std::exception& e) {
+    std::cerr << program << ": " << e.what() << std::endl;
+    return 1;
+  }
+}

@@ -1,0 +1,24 @@
+# Copyright (c) 2026 The Mesh_backtracking project.
+# SPDX-License-Identifier: GPL-3.0-or-later
+#
+# The cases of bad_input.cmake, one ctest test each (see triangulation_3_tests.cmake).
+set(MB_CLI_BAD_INPUT_CASES
+  # files
+  missing_file directory unknown_format meshb_extension binary_content empty_file
+  # sections
+  no_version_number bad_version no_vertices no_tetrahedra zero_tetrahedra truncated_tetrahedra
+  truncated_vertices no_end dimension_2 hexahedra unknown_keyword second_section negative_count
+  # numbers and indices
+  bad_coordinate nan_coordinate inf_coordinate overflow_coordinate bad_reference
+  index_out_of_range index_zero edge_index_out_of_range corner_out_of_range repeated_vertex
+  # geometry
+  duplicate_vertices inverted flat_tetrahedron repeated_tetrahedron
+  # topology
+  facet_of_three non_manifold_edge non_manifold_vertex overlapping triangle_not_a_facet
+  edge_not_an_edge
+  # command line
+  negative_threshold unknown_measure missing_argument bad_number unknown_option no_input
+  two_inputs demo_and_input zero_passes unknown_placement unknown_output_format bad_histogram_format
+  no_gnuplot output_directory_missing)
+# Runs that must succeed.
+set(MB_CLI_GOOD_CASES valid_cube reorient gmsh_style cgal_style help)

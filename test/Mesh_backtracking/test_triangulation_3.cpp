@@ -1,0 +1,714 @@
+// Back-tracking on a plain CGAL::Triangulation_3 (Remeshing vertex and cell bases):
+//  (a) converted from Mesh_3 output (convert_to_triangulation_3, implicit domain, two subdomains);
+//  (b) read from MEDIT files with <CGAL/Mesh_backtracking/IO/medit.h>: a hand-written Gmsh-style
+//      file, CGAL's own output_to_medit() of a Mesh_3 mesh, and the TetGen meshes given on the
+//      command line (written at test time by `tetgen -pgYQ` and `tetgen -pq1.414gYQ`).
+// For each: TDS valid, every finite cell positively oriented (exact), constrained facets (as vertex
+// triples with coordinates), constrained edges and vertices unchanged, per-subdomain volume
+// unchanged (relative 1e-12), worst quality not lower, no more ill-shaped cells, statistics that
+// add up. The MEDIT writer is checked by a round trip.
+//
+// With `--tool FILE` (FILE holds the path of the backtrack_mesh program) the TetGen meshes also go
+// through the program: read, optimize, write, read back, compare the boundary triangles, the
+// edges, the corners and the volumes; two runs with the same options give the same bytes. Exits
+// with 77 (skipped) when FILE or the program does not exist.
+//
+//   test_triangulation_3 [--tool FILE] [mesh.mesh ...]
+#include "c3t3_invariants.h"
+#include "mesh_makers.h"
+#include "test_check.h"
+
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Labeled_mesh_domain_3.h>
+#include <CGAL/Mesh_complex_3_in_triangulation_3.h>
+#include <CGAL/Mesh_criteria_3.h>
+#include <CGAL/Mesh_triangulation_3.h>
+#include <CGAL/make_mesh_3.h>
+#include <CGAL/tetrahedral_remeshing.h>
+#include <CGAL/Random.h>
+
+#include <CGAL/backtrack_optimize_mesh_3.h>
+#include <CGAL/Mesh_backtracking/IO/medit.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <functional>
+#include <iostream>
+#include <map>
+#include <set>
+#include <sstream>
+#include <string>
+#include <vector>
+
+typedef CGAL::Exact_predicates_inexact_constructions_kernel K;
+typedef K::FT FT;
+typedef K::Point_3 Point;
+typedef CGAL::Labeled_mesh_domain_3<K> Mesh_domain;
+typedef CGAL::Mesh_triangulation_3<Mesh_domain>::type Mesh_tr;
+typedef CGAL::Mesh_complex_3_in_triangulation_3<Mesh_tr> C3t3;
+typedef CGAL::Mesh_criteria_3<Mesh_tr> Mesh_criteria;
+
+namespace MB = CGAL::Mesh_backtracking;
+namespace MIO = CGAL::Mesh_backtracking::IO;
+namespace params = CGAL::Mesh_backtracking::parameters;
+typedef MIO::Medit_triangulation_3<K> Medit_tr;
+using mb_test::P3;
+
+// ---------------------------------------------------------------------------------------------
+// Meshes
+// ---------------------------------------------------------------------------------------------
+
+// Two subdomains: a small ball off the centre (label 1) inside the unit ball (label 2). (With the
+// small ball at the centre, Mesh_3's initial points, found from the centre outwards, would all
+// lie on the small ball, and only it would be meshed.)
+int two_balls_label(const Point& p)
+{
+  if(CGAL::squared_distance(p, Point(0.5, 0., 0.)) < 0.09) return 1;
+  if(CGAL::squared_distance(p, Point(CGAL::ORIGIN)) < 1.) return 2;
+  return 0;
+}
+
+C3t3 mesh_two_balls(double size)
+{
+  namespace p = CGAL::parameters;
+  CGAL::get_default_random() = CGAL::Random(0);
+  Mesh_domain domain(p::function = std::function<int(const Point&)>(two_balls_label),
+                     p::bounding_object = K::Sphere_3(CGAL::ORIGIN, 4.), p::relative_error_bound = 1e-5);
+  return mb_test::make_raw_mesh<C3t3>(domain, mb_test::make_criteria<Mesh_criteria>(25, size, size / 4, 3, size));
+}
+
+// ---------------------------------------------------------------------------------------------
+// Checks
+// ---------------------------------------------------------------------------------------------
+
+// A local check of the TDS that does not need the boundary to be a sphere (TDS::is_valid() checks
+// the Euler characteristic of the whole complex, which fails when the infinite vertex is linked
+// to a surface of higher genus): neighbours are mutual and share the facet's vertices, every
+// vertex knows a cell that has it, every finite cell is positively oriented (exact).
+template <class Tr>
+void check_tds_locally(const Tr& tr)
+{
+  MB_CHECK(tr.dimension() == 3);
+  std::size_t cells = 0;
+  for(auto c = tr.tds().cells_begin(); c != tr.tds().cells_end(); ++c) {
+    ++cells;
+    for(int i = 0; i < 4; ++i) {
+      MB_CHECK(c->vertex(i) != typename Tr::Vertex_handle());
+      const auto n = c->neighbor(i);
+      MB_CHECK(n != typename Tr::Cell_handle());
+      MB_CHECK(n->has_neighbor(c));
+      const int j = n->index(c);
+      MB_CHECK(n->neighbor(j) == c);
+      MB_CHECK(!c->has_vertex(n->vertex(j)));
+      for(int k = 0; k < 4; ++k)
+        if(k != i) MB_CHECK(n->has_vertex(c->vertex(k)));
+    }
+  }
+  MB_CHECK(cells == tr.tds().number_of_cells());
+  for(auto v = tr.tds().vertices_begin(); v != tr.tds().vertices_end(); ++v) MB_CHECK(v->cell()->has_vertex(v));
+  typedef CGAL::Exact_predicates_exact_constructions_kernel EK;
+  auto cp = tr.geom_traits().construct_point_3_object();
+  std::size_t bad = 0;
+  for(auto c = tr.finite_cells_begin(); c != tr.finite_cells_end(); ++c) {
+    std::array<EK::Point_3, 4> p;
+    for(int k = 0; k < 4; ++k) {
+      const auto q = cp(c->vertex(k)->point());
+      p[k] = EK::Point_3(q.x(), q.y(), q.z());
+    }
+    if(CGAL::orientation(p[0], p[1], p[2], p[3]) != CGAL::POSITIVE) ++bad;
+  }
+  MB_CHECK_MSG(bad == 0, bad << " finite cells not positively oriented (exact test)");
+}
+
+// Is the boundary of the domain one sphere (V - E + F = 2, one piece)? Then the whole TDS,
+// infinite vertex included, is a triangulated 3-sphere and TDS::is_valid() must hold.
+template <class Tr>
+bool boundary_is_a_sphere(const Tr& tr)
+{
+  std::set<std::array<P3, 3>> facets;
+  std::set<std::array<P3, 2>> edges;
+  std::set<P3> vertices;
+  for(auto c = tr.finite_cells_begin(); c != tr.finite_cells_end(); ++c) {
+    if(c->subdomain_index() == 0) continue;
+    for(int i = 0; i < 4; ++i) {
+      const auto n = c->neighbor(i);
+      if(!tr.is_infinite(n) && n->subdomain_index() != 0) continue;
+      std::array<P3, 3> f;
+      int k = 0;
+      for(int j = 0; j < 4; ++j)
+        if(j != i) f[k++] = mb_test::coords(tr, c->vertex(j));
+      std::sort(f.begin(), f.end());
+      facets.insert(f);
+      for(int a = 0; a < 3; ++a) {
+        vertices.insert(f[a]);
+        std::array<P3, 2> e = {f[a], f[(a + 1) % 3]};
+        std::sort(e.begin(), e.end());
+        edges.insert(e);
+      }
+    }
+  }
+  return static_cast<long>(vertices.size()) - static_cast<long>(edges.size()) + static_cast<long>(facets.size()) == 2;
+}
+
+template <class Tr>
+void check_tds(const Tr& tr)
+{
+  check_tds_locally(tr);
+  // When the boundary is a sphere, the whole complex is a 3-sphere: the full check must hold.
+  if(boundary_is_a_sphere(tr)) mb_test::check_triangulation(tr);
+}
+
+// What must not change, of a Triangulation_3 with subdomain indices; `constrained(c, i)` tells
+// the constrained facets besides those between subdomains and on the hull.
+template <class Tr, class Measure>
+struct Snapshot
+{
+  std::set<std::array<P3, 3>> facets;
+  std::set<std::array<P3, 2>> edges;
+  std::set<P3> vertices;
+  std::map<int, double> volumes;
+  std::size_t cells = 0, finite_vertices = 0, ill = 0;
+  double worst = (std::numeric_limits<double>::max)();
+
+  template <class Listed, class EdgeList, class VertexList>
+  Snapshot(const Tr& tr, const Measure& m, double threshold, const Listed& listed, const EdgeList& edge_list,
+           const VertexList& vertex_list)
+  {
+    for(auto c = tr.finite_cells_begin(); c != tr.finite_cells_end(); ++c) {
+      if(c->subdomain_index() == 0) continue;
+      ++cells;
+      volumes[static_cast<int>(c->subdomain_index())] += mb_test::cell_volume(tr, c);
+      const double q = mb_test::cell_quality(tr, c, m);
+      worst = (std::min)(worst, q);
+      if(q < threshold) ++ill;
+      for(int i = 0; i < 4; ++i) {
+        const auto n = c->neighbor(i);
+        const bool constrained = tr.is_infinite(n) || n->subdomain_index() != c->subdomain_index() || listed(c, i);
+        if(!constrained) continue;
+        std::array<P3, 3> f;
+        int k = 0;
+        for(int j = 0; j < 4; ++j)
+          if(j != i) f[k++] = mb_test::coords(tr, c->vertex(j));
+        std::sort(f.begin(), f.end());
+        facets.insert(f);
+      }
+    }
+    for(auto v = tr.finite_vertices_begin(); v != tr.finite_vertices_end(); ++v) ++finite_vertices;
+    for(const auto& e : edge_list(tr)) edges.insert(e);
+    for(const auto& v : vertex_list(tr)) vertices.insert(v);
+  }
+};
+
+// Compares the triangulation after the run with the snapshot taken before; checks the statistics.
+template <class Tr, class Measure, class Listed, class EdgeList, class VertexList>
+void check_after(const Tr& tr, const Snapshot<Tr, Measure>& before, const Measure& m, double threshold,
+                 const MB::Backtracking_statistics& st, const Listed& listed, const EdgeList& edge_list,
+                 const VertexList& vertex_list)
+{
+  check_tds(tr);
+  Snapshot<Tr, Measure> after(tr, m, threshold, listed, edge_list, vertex_list);
+  MB_CHECK_MSG(after.facets == before.facets, "constrained facets changed: " << before.facets.size() << " -> "
+                                                                            << after.facets.size());
+  MB_CHECK_MSG(after.edges == before.edges, "constrained edges changed");
+  MB_CHECK_MSG(after.vertices == before.vertices, "constrained vertices changed");
+  // Edges are still edges of the mesh and constrained vertices are still vertices.
+  std::set<std::array<P3, 2>> mesh_edges;
+  std::set<P3> mesh_vertices;
+  for(auto e = tr.finite_edges_begin(); e != tr.finite_edges_end(); ++e) {
+    std::array<P3, 2> k = {mb_test::coords(tr, e->first->vertex(e->second)), mb_test::coords(tr, e->first->vertex(e->third))};
+    std::sort(k.begin(), k.end());
+    mesh_edges.insert(k);
+  }
+  for(auto v = tr.finite_vertices_begin(); v != tr.finite_vertices_end(); ++v) mesh_vertices.insert(mb_test::coords(tr, v));
+  for(const auto& e : before.edges) MB_CHECK_MSG(mesh_edges.count(e) == 1, "a constrained edge is no longer an edge");
+  for(const auto& v : before.vertices) MB_CHECK_MSG(mesh_vertices.count(v) == 1, "a constrained vertex disappeared");
+  MB_CHECK(after.volumes.size() == before.volumes.size());
+  for(const auto& sv : before.volumes) {
+    MB_CHECK(after.volumes.count(sv.first) == 1);
+    const double a = after.volumes.at(sv.first), b = sv.second;
+    MB_CHECK_MSG(std::abs(a - b) <= 1e-12 * std::abs(b), "volume of subdomain " << sv.first << " changed: " << b << " -> " << a);
+  }
+  MB_CHECK_MSG(after.worst >= before.worst, "worst quality lower: " << before.worst << " -> " << after.worst);
+  MB_CHECK_MSG(after.ill <= before.ill, "more ill-shaped cells: " << before.ill << " -> " << after.ill);
+  MB_CHECK_EQUAL(st.number_of_elements_scanned, before.cells);
+  MB_CHECK_EQUAL(st.number_of_ill_shaped_elements, before.ill);
+  MB_CHECK_EQUAL(st.number_of_ill_shaped_elements_after, after.ill);
+  MB_CHECK_EQUAL(after.cells + st.number_of_elements_deleted, before.cells + st.number_of_elements_created);
+  MB_CHECK_EQUAL(after.finite_vertices + st.number_of_vertices_removed,
+                 before.finite_vertices + st.number_of_vertices_created);
+  MB_CHECK_EQUAL(st.number_of_regions_tried, st.number_of_regions_remeshed + st.number_of_regions_refused());
+  MB_CHECK_EQUAL(st.number_of_vertices_created + st.number_of_regions_remeshed_without_new_vertex,
+                 st.number_of_regions_remeshed);
+  MB_CHECK(st.worst_quality_after >= st.worst_quality_before);
+  MB_CHECK_CLOSE(st.worst_quality_before, before.worst, 0.);
+  MB_CHECK_CLOSE(st.worst_quality_after, after.worst, 0.);
+}
+
+struct No_listed
+{
+  template <class CH>
+  bool operator()(CH, int) const { return false; }
+};
+struct No_list
+{
+  template <class Tr>
+  std::vector<std::array<P3, 2>> operator()(const Tr&) const { return {}; }
+};
+struct No_vertex_list
+{
+  template <class Tr>
+  std::vector<P3> operator()(const Tr&) const { return {}; }
+};
+
+// The constraints of a Medit_triangulation_3, for the snapshots.
+struct Medit_listed
+{
+  const Medit_tr* mt;
+  bool operator()(Medit_tr::Cell_handle c, int i) const { return mt->is_listed_constraint(Medit_tr::Facet(c, i)); }
+};
+struct Medit_edges
+{
+  const Medit_tr* mt;
+  std::vector<std::array<P3, 2>> operator()(const Medit_tr::Triangulation& tr) const
+  {
+    // The listed edges, found by their file indices among the current vertices.
+    std::map<std::size_t, P3> by_index;
+    for(auto v = tr.finite_vertices_begin(); v != tr.finite_vertices_end(); ++v)
+      if(Medit_tr::input_index(v) != MIO::Medit_vertex_info::no_index) by_index[Medit_tr::input_index(v)] = mb_test::coords(tr, v);
+    std::vector<std::array<P3, 2>> r;
+    for(const auto& e : mt->input().edges) {
+      MB_CHECK(by_index.count(e[0]) == 1 && by_index.count(e[1]) == 1);
+      std::array<P3, 2> k = {by_index[e[0]], by_index[e[1]]};
+      std::sort(k.begin(), k.end());
+      r.push_back(k);
+    }
+    return r;
+  }
+};
+struct Medit_vertices
+{
+  const Medit_tr* mt;
+  std::vector<P3> operator()(const Medit_tr::Triangulation& tr) const
+  {
+    std::vector<P3> r;
+    for(auto v = tr.finite_vertices_begin(); v != tr.finite_vertices_end(); ++v)
+      if(mt->is_constrained_vertex(v)) r.push_back(mb_test::coords(tr, v));
+    return r;
+  }
+};
+
+template <class Measure, class NP>
+MB::Backtracking_statistics optimize_medit(Medit_tr& mt, const Measure& m, double threshold, const NP& np,
+                                           const std::string& name)
+{
+  const Medit_listed listed{&mt};
+  const Medit_edges edges{&mt};
+  const Medit_vertices vertices{&mt};
+  Snapshot<Medit_tr::Triangulation, Measure> before(mt.triangulation(), m, threshold, listed, edges, vertices);
+  MB::Backtracking_statistics st;
+  const auto code = CGAL::backtrack_optimize_mesh_3(
+    mt.triangulation(), params::extend(np)
+                          .quality_measure(m)
+                          .quality_threshold(threshold)
+                          .statistics(&st)
+                          .facet_is_constrained_map(mt.facet_is_constrained_map())
+                          .edge_is_constrained_map(mt.edge_is_constrained_map())
+                          .vertex_is_constrained_map(mt.vertex_is_constrained_map()));
+  check_after(mt.triangulation(), before, m, threshold, st, listed, edges, vertices);
+  MB_CHECK((code == CGAL::BOUND_REACHED) == (st.number_of_ill_shaped_elements_after == 0));
+  std::cout << name << ": " << before.cells << " cells, " << before.facets.size() << " constrained facets, "
+            << before.edges.size() << " edges, " << before.vertices.size() << " corners; ill "
+            << st.number_of_ill_shaped_elements << " -> " << st.number_of_ill_shaped_elements_after << ", worst "
+            << st.worst_quality_before << " -> " << st.worst_quality_after << ", " << st.number_of_regions_remeshed
+            << "/" << st.number_of_regions_tried << " regions re-meshed, " << st.time << " s" << std::endl;
+  return st;
+}
+
+// The constrained facets of a Medit_triangulation_3 by coordinates, with the references under
+// which the file lists them (empty for a facet not listed with a non-zero reference).
+std::map<std::array<P3, 3>, std::multiset<int>> constrained_facets(const Medit_tr& mt)
+{
+  const auto& tr = mt.triangulation();
+  std::map<std::array<P3, 3>, std::multiset<int>> r;
+  for(auto c = tr.finite_cells_begin(); c != tr.finite_cells_end(); ++c)
+    for(int i = 0; i < 4; ++i) {
+      if(!mt.is_constrained_facet(c, i)) continue;
+      std::array<P3, 3> f;
+      int k = 0;
+      for(int j = 0; j < 4; ++j)
+        if(j != i) f[k++] = mb_test::coords(tr, c->vertex(j));
+      std::sort(f.begin(), f.end());
+      r[f];
+    }
+  const MIO::Medit_mesh& in = mt.input();
+  for(std::size_t t = 0; t < in.triangles.size(); ++t) {
+    if(in.triangle_references[t] == 0) continue;
+    std::array<P3, 3> f;
+    for(int k = 0; k < 3; ++k) f[k] = in.vertices[in.triangles[t][k]];
+    std::sort(f.begin(), f.end());
+    MB_CHECK(r.count(f) == 1);
+    r[f].insert(in.triangle_references[t]);
+  }
+  return r;
+}
+
+std::set<std::array<P3, 2>> listed_edges(const MIO::Medit_mesh& m)
+{
+  std::set<std::array<P3, 2>> r;
+  for(const auto& e : m.edges) {
+    std::array<P3, 2> k = {m.vertices[e[0]], m.vertices[e[1]]};
+    std::sort(k.begin(), k.end());
+    r.insert(k);
+  }
+  return r;
+}
+
+std::set<P3> corner_points(const MIO::Medit_mesh& m)
+{
+  std::set<P3> r;
+  for(std::size_t v : m.corners) r.insert(m.vertices[v]);
+  for(std::size_t v : m.required_vertices) r.insert(m.vertices[v]);
+  return r;
+}
+
+std::map<int, double> volumes_by_reference(const MIO::Medit_mesh& m)
+{
+  std::map<int, double> r;
+  for(std::size_t t = 0; t < m.tetrahedra.size(); ++t) {
+    const auto& a = m.tetrahedra[t];
+    auto p = [&](int k) { return Point(m.vertices[a[k]][0], m.vertices[a[k]][1], m.vertices[a[k]][2]); };
+    r[m.tetrahedron_references[t]] += CGAL::to_double(CGAL::volume(p(0), p(1), p(2), p(3)));
+  }
+  return r;
+}
+
+void check_same_volumes(const std::map<int, double>& a, const std::map<int, double>& b)
+{
+  MB_CHECK(a.size() == b.size());
+  for(const auto& s : a) {
+    MB_CHECK(b.count(s.first) == 1);
+    MB_CHECK_MSG(std::abs(b.at(s.first) - s.second) <= 1e-12 * std::abs(s.second),
+                 "volume of reference " << s.first << ": " << s.second << " -> " << b.at(s.first));
+  }
+}
+
+// Writes `mt` with to_medit(), reads it back and compares what must be kept.
+void check_round_trip(const Medit_tr& mt, const std::string& name)
+{
+  const MIO::Medit_mesh out = mt.to_medit();
+  std::ostringstream os;
+  MIO::write_medit(os, out);
+  const MIO::Medit_mesh back = MIO::read_medit_text(os.str(), name + " (written)");
+  MB_CHECK_EQUAL(back.vertices.size(), out.vertices.size());
+  MB_CHECK(back.vertices == out.vertices); // coordinates read back exactly
+  MB_CHECK(back.tetrahedra == out.tetrahedra);
+  MB_CHECK(back.tetrahedron_references == out.tetrahedron_references);
+  MB_CHECK(back.triangles == out.triangles && back.triangle_references == out.triangle_references);
+  MB_CHECK(back.edges == out.edges && back.corners == out.corners);
+  const Medit_tr again(back);
+  check_tds(again.triangulation());
+  MB_CHECK(constrained_facets(again) == constrained_facets(mt));
+  MB_CHECK(listed_edges(back) == listed_edges(mt.input()));
+  MB_CHECK(corner_points(back) == corner_points(mt.input()));
+  MB_CHECK_EQUAL(again.triangulation().number_of_finite_cells(), mt.triangulation().number_of_finite_cells());
+  std::ostringstream vtu;
+  MIO::write_vtu(vtu, out);
+  MB_CHECK(vtu.str().find("NumberOfCells=\"" + std::to_string(out.tetrahedra.size()) + "\"") != std::string::npos);
+}
+
+// ---------------------------------------------------------------------------------------------
+// (a) Mesh_3 output converted to a Triangulation_3
+// ---------------------------------------------------------------------------------------------
+
+void test_converted_mesh_3()
+{
+  C3t3 c3t3 = mesh_two_balls(0.1);
+  MB_CHECK(c3t3.number_of_cells_in_complex() > 0);
+  auto tr = CGAL::convert_to_triangulation_3(std::move(c3t3));
+  typedef decltype(tr) Tr;
+  check_tds(tr);
+  auto run = [&tr](auto measure, double threshold, auto np, const char* name) {
+    typedef decltype(measure) Measure;
+    Snapshot<Tr, Measure> before(tr, measure, threshold, No_listed(), No_list(), No_vertex_list());
+    MB_CHECK_MSG(before.volumes.size() == 2, before.volumes.size() << " subdomains, " << before.cells << " cells of "
+                                                                    << tr.number_of_finite_cells());
+    MB::Backtracking_statistics st;
+    CGAL::backtrack_optimize_mesh_3(tr, params::extend(np).quality_measure(measure).quality_threshold(threshold).statistics(&st));
+    check_after(tr, before, measure, threshold, st, No_listed(), No_list(), No_vertex_list());
+    std::cout << name << ": " << before.cells << " cells, ill " << st.number_of_ill_shaped_elements << " -> "
+              << st.number_of_ill_shaped_elements_after << ", worst " << st.worst_quality_before << " -> "
+              << st.worst_quality_after << ", " << st.number_of_regions_remeshed << "/" << st.number_of_regions_tried
+              << " re-meshed" << std::endl;
+    return st;
+  };
+  const MB::Backtracking_statistics st =
+    run(MB::Normalized_gamma_3(), MB::default_gamma_threshold(), CGAL::parameters::number_of_iterations(1),
+        "converted Mesh_3 (defaults)");
+  MB_CHECK(st.number_of_ill_shaped_elements > 0);
+  MB_CHECK(st.number_of_regions_remeshed > 0);
+  run(MB::Radius_ratio_3(), 0.2,
+      CGAL::parameters::number_of_iterations(3).maximum_running_time(120.),
+      "converted Mesh_3 (alpha 0.2, 3 passes)");
+  run(MB::Minimum_dihedral_angle_3(), 0.25, CGAL::parameters::number_of_iterations(2),
+      "converted Mesh_3 (dihedral 0.25)");
+}
+
+// ---------------------------------------------------------------------------------------------
+// (b) MEDIT files
+// ---------------------------------------------------------------------------------------------
+
+// The unit cube cut into 6 tetrahedra around the diagonal 1-7, two references, written as Gmsh
+// does (lines start with a space, MeshVersionFormatted 2, the dimension on its own line, no
+// Triangles section).
+const char* const gmsh_cube =
+  " MeshVersionFormatted 2\n Dimension\n 3\n Vertices\n 8\n"
+  " 0 0 0 1\n 1 0 0 1\n 1 1 0 1\n 0 1 0 1\n 0 0 1 1\n 1 0 1 1\n 1 1 1 1\n 0 1 1 1\n"
+  " Edges\n 1\n 1 2 4\n"
+  " Tetrahedra\n 6\n 1 2 3 7 10\n 1 3 4 7 10\n 1 4 8 7 10\n 1 8 5 7 20\n 1 5 6 7 20\n 1 6 2 7 20\n End\n";
+
+void test_small_files()
+{
+  {
+    const MIO::Medit_mesh m = MIO::read_medit_text(gmsh_cube, "gmsh_cube");
+    MB_CHECK_EQUAL(m.vertices.size(), std::size_t(8));
+    MB_CHECK_EQUAL(m.tetrahedra.size(), std::size_t(6));
+    MB_CHECK(m.triangles.empty());
+    Medit_tr mt(m);
+    check_tds(mt.triangulation());
+    MB_CHECK_EQUAL(mt.number_of_subdomains(), std::size_t(2));
+    MB_CHECK_EQUAL(mt.reference_of_subdomain(1), 10);
+    MB_CHECK_EQUAL(mt.reference_of_subdomain(2), 20);
+    // 12 boundary triangles and 2 interface triangles (between references 10 and 20).
+    MB_CHECK_EQUAL(constrained_facets(mt).size(), std::size_t(14));
+    MB_CHECK_EQUAL(mt.triangulation().number_of_finite_cells(), std::size_t(6));
+    MB_CHECK_EQUAL(mt.triangulation().number_of_cells(), std::size_t(6 + 12));
+    MB_CHECK_EQUAL(mt.number_of_constrained_edges(), std::size_t(1));
+    check_round_trip(mt, "gmsh_cube");
+    // The written file lists the 14 constrained facets, with reference 0 (none was listed).
+    const MIO::Medit_mesh out = mt.to_medit();
+    MB_CHECK_EQUAL(out.triangles.size(), std::size_t(14));
+    // Everything ill-shaped: every region is tried, the mesh stays valid.
+    optimize_medit(mt, MB::Radius_ratio_3(), 2., params::number_of_iterations(2), "gmsh_cube (alpha < 2)");
+    check_round_trip(mt, "gmsh_cube after");
+  }
+  {
+    // CGAL's way: triangles listed twice (both orientations, one reference each), comments.
+    const std::string text =
+      "MeshVersionFormatted 1\nDimension 3\n# comment\nVertices\n8\n"
+      "0 0 0 1\n1 0 0 1\n1 1 0 1\n0 1 0 1\n0 0 1 1\n1 0 1 1\n1 1 1 1\n0 1 1 1\n"
+      "Triangles\n4\n1 3 2 5\n1 2 3 0\n1 3 7 6\n1 7 3 6\n"
+      "Tetrahedra\n6\n1 2 3 7 1\n1 3 4 7 1\n1 4 8 7 1\n1 8 5 7 1\n1 5 6 7 1\n1 6 2 7 1\nEnd\n";
+    Medit_tr mt(MIO::read_medit_text(text, "cgal_cube"));
+    check_tds(mt.triangulation());
+    MB_CHECK_EQUAL(mt.number_of_listed_constrained_triangles(), std::size_t(2));
+    // 12 boundary triangles and the interior triangle (1 3 7) listed with a non-zero reference.
+    MB_CHECK_EQUAL(constrained_facets(mt).size(), std::size_t(13));
+    const MIO::Medit_mesh out = mt.to_medit();
+    // The 4 listings, in their order, then the 11 boundary triangles not listed.
+    MB_CHECK_EQUAL(out.triangles.size(), std::size_t(4 + 11));
+    MB_CHECK((out.triangles[0] == std::array<std::size_t, 3>{0, 2, 1}) && out.triangle_references[0] == 5);
+    MB_CHECK((out.triangles[3] == std::array<std::size_t, 3>{0, 6, 2}) && out.triangle_references[3] == 6);
+    check_round_trip(mt, "cgal_cube");
+  }
+  {
+    // TetGen's way: every facet listed, interior ones with reference 0, which are no constraints.
+    const std::string text =
+      "MeshVersionFormatted 1\n\nDimension\n3\n\nVertices\n8\n"
+      "0 0 0 0\n1 0 0 0\n1 1 0 0\n0 1 0 0\n0 0 1 0\n1 0 1 0\n1 1 1 0\n0 1 1 0\n"
+      "Triangles\n2\n1 3 7 0\n1 2 3 1\n"
+      "Tetrahedra\n6\n1 2 3 7 0\n1 3 4 7 0\n1 4 8 7 0\n1 8 5 7 0\n1 5 6 7 0\n1 6 2 7 0\n"
+      "Corners\n8\n1\n2\n3\n4\n5\n6\n7\n8\nEnd\n";
+    Medit_tr mt(MIO::read_medit_text(text, "tetgen_cube"));
+    check_tds(mt.triangulation());
+    MB_CHECK_EQUAL(constrained_facets(mt).size(), std::size_t(12));
+    MB_CHECK_EQUAL(mt.number_of_constrained_vertices(), std::size_t(8));
+    MB_CHECK_EQUAL(mt.number_of_subdomains(), std::size_t(1));
+    MB_CHECK_EQUAL(mt.reference_of_subdomain(1), 0);
+    const MIO::Medit_mesh out = mt.to_medit();
+    MB_CHECK(out.tetrahedron_references == std::vector<int>(6, 0));
+    MB_CHECK_EQUAL(out.triangles.size(), std::size_t(12)); // (1 3 7) dropped: interior, reference 0
+    check_round_trip(mt, "tetgen_cube");
+  }
+  {
+    // Reorientation.
+    const std::string text =
+      "MeshVersionFormatted 1\nDimension 3\nVertices\n8\n"
+      "0 0 0 1\n1 0 0 1\n1 1 0 1\n0 1 0 1\n0 0 1 1\n1 0 1 1\n1 1 1 1\n0 1 1 1\n"
+      "Tetrahedra\n6\n2 1 3 7 1\n1 3 4 7 1\n1 4 8 7 1\n8 1 5 7 1\n1 5 6 7 1\n1 6 2 7 1\nEnd\n";
+    bool refused = false;
+    try {
+      Medit_tr mt(MIO::read_medit_text(text, "inverted"));
+    } catch(const MIO::Medit_error& e) {
+      refused = true;
+      MB_CHECK(e.kind() == MIO::Medit_error::INVERTED);
+      MB_CHECK_EQUAL(e.line(), std::size_t(15));
+      MB_CHECK_EQUAL(std::string(e.what()), std::string("inverted:15: 2 inverted (negatively oriented) tetrahedra, the first is tetrahedron 1"));
+    }
+    MB_CHECK(refused);
+    MIO::Medit_build_options o;
+    o.reorient = true;
+    Medit_tr mt(MIO::read_medit_text(text, "inverted"), o);
+    MB_CHECK_EQUAL(mt.number_of_reoriented_tetrahedra(), std::size_t(2));
+    check_tds(mt.triangulation());
+  }
+  {
+    // Unused vertices are dropped, with their corners.
+    const std::string text =
+      "MeshVersionFormatted 1\nDimension 3\nVertices\n5\n0 0 0 0\n1 0 0 0\n0 1 0 0\n5 5 5 0\n0 0 1 0\n"
+      "Tetrahedra\n1\n1 2 3 5 1\nCorners\n2\n4\n5\nEnd\n";
+    Medit_tr mt(MIO::read_medit_text(text, "unused"));
+    MB_CHECK_EQUAL(mt.number_of_unused_vertices(), std::size_t(1));
+    MB_CHECK_EQUAL(mt.triangulation().number_of_vertices(), std::size_t(4));
+    check_tds(mt.triangulation());
+    const MIO::Medit_mesh out = mt.to_medit();
+    MB_CHECK_EQUAL(out.vertices.size(), std::size_t(4));
+    MB_CHECK(out.corners == std::vector<std::size_t>{3});
+  }
+}
+
+// CGAL's own MEDIT output of a Mesh_3 mesh (two subdomains), read back and optimized.
+void test_cgal_medit_output()
+{
+  C3t3 c3t3 = mesh_two_balls(0.12);
+  std::ostringstream os;
+  c3t3.output_to_medit(os);
+  Medit_tr mt(MIO::read_medit_text(os.str(), "two_balls"));
+  check_tds(mt.triangulation());
+  MB_CHECK_EQUAL(mt.triangulation().number_of_finite_cells(), c3t3.number_of_cells_in_complex());
+  MB_CHECK_EQUAL(mt.number_of_subdomains(), std::size_t(2));
+  // The constrained facets are the facets in the complex.
+  MB_CHECK_EQUAL(constrained_facets(mt).size(), c3t3.number_of_facets_in_complex());
+  check_round_trip(mt, "two_balls");
+  optimize_medit(mt, MB::Normalized_gamma_3(), MB::default_gamma_threshold(), params::default_values(),
+                 "two_balls MEDIT (defaults)");
+  optimize_medit(mt, MB::Radius_ratio_3(), 0.15,
+                 params::number_of_iterations(3).vertex_placement(MB::Vertex_placement::OPTIMIZED)
+                   .do_requeue_new_elements(true).do_remesh_from_boundary_vertex(true),
+                 "two_balls MEDIT (alpha 0.15, all options)");
+  check_round_trip(mt, "two_balls after");
+}
+
+void test_tetgen_file(const std::string& path)
+{
+  const MIO::Medit_mesh m = MIO::read_medit_file(path);
+  Medit_tr mt(m);
+  check_tds(mt.triangulation());
+  const std::string name = std::filesystem::path(path).filename().string();
+  std::cout << name << ": " << m.vertices.size() << " vertices, " << m.tetrahedra.size() << " tetrahedra, "
+            << m.triangles.size() << " triangles listed (" << mt.number_of_listed_constrained_triangles()
+            << " of non-zero reference), boundary "
+            << (boundary_is_a_sphere(mt.triangulation()) ? "a sphere" : "not a sphere (local TDS checks only)")
+            << std::endl;
+  check_round_trip(mt, name);
+  const MB::Backtracking_statistics st =
+    optimize_medit(mt, MB::Normalized_gamma_3(), MB::default_gamma_threshold(), params::default_values(), name + " (defaults)");
+  optimize_medit(mt, MB::Radius_ratio_3(), 0.1,
+                 params::number_of_iterations(3).do_requeue_new_elements(true).do_remesh_from_boundary_vertex(true)
+                   .maximum_number_of_expansions(20),
+                 name + " (alpha 0.1, 3 passes, requeue, boundary vertex, 20 expansions)");
+  check_round_trip(mt, name + " after");
+  (void)st;
+}
+
+// ---------------------------------------------------------------------------------------------
+// The program
+// ---------------------------------------------------------------------------------------------
+
+std::string read_bytes(const std::string& path)
+{
+  std::ifstream in(path, std::ios::binary);
+  MB_CHECK_MSG(in, "cannot read " << path);
+  std::ostringstream os;
+  os << in.rdbuf();
+  return os.str();
+}
+
+int run_tool(const std::string& tool, const std::vector<std::string>& args)
+{
+  std::string command = "\"" + tool + "\"";
+  for(const std::string& a : args) command += " \"" + a + "\"";
+  std::cout << "$ " << command << std::endl;
+  const int status = std::system(command.c_str());
+  return status;
+}
+
+void test_tool_on(const std::string& tool, const std::string& path, const std::string& work, bool heavy)
+{
+  const std::string name = std::filesystem::path(path).stem().string();
+  const MIO::Medit_mesh in = MIO::read_medit_file(path);
+  const Medit_tr before(in);
+  const auto facets_before = constrained_facets(before);
+
+  std::vector<std::vector<std::string>> option_sets = {{}};
+  if(heavy)
+    option_sets.push_back({"--passes", "3", "--measure", "alpha", "--threshold", "0.1", "--requeue",
+                           "--from-boundary-vertex", "--max-expansions", "20"});
+  for(std::size_t k = 0; k < option_sets.size(); ++k) {
+    const std::string out1 = work + "/" + name + ".out" + std::to_string(k) + "a.mesh";
+    const std::string out2 = work + "/" + name + ".out" + std::to_string(k) + "b.mesh";
+    std::vector<std::string> args = {path, "-o", out1, "--quiet"};
+    args.insert(args.end(), option_sets[k].begin(), option_sets[k].end());
+    MB_CHECK(run_tool(tool, args) == 0);
+    args[2] = out2;
+    MB_CHECK(run_tool(tool, args) == 0);
+    MB_CHECK_MSG(read_bytes(out1) == read_bytes(out2), "two runs with the same options differ: " << out1 << " " << out2);
+
+    const MIO::Medit_mesh out = MIO::read_medit_file(out1);
+    const Medit_tr after(out);
+    check_tds(after.triangulation());
+    // The boundary triangles (and interfaces, listed triangles of non-zero reference) with their
+    // references, the edges and the corners are those of the input.
+    MB_CHECK_MSG(constrained_facets(after) == facets_before, "the constrained facets of " << out1 << " differ from the input's");
+    MB_CHECK(listed_edges(out) == listed_edges(in));
+    MB_CHECK(corner_points(out) == corner_points(in));
+    check_same_volumes(volumes_by_reference(in), volumes_by_reference(out));
+    std::cout << name << " through the program" << (k == 0 ? "" : " (all options)") << ": " << in.tetrahedra.size()
+              << " -> " << out.tetrahedra.size() << " tetrahedra, boundary kept" << std::endl;
+  }
+  // VTU output and reports.
+  const std::string vtu = work + "/" + name + ".vtu";
+  MB_CHECK(run_tool(tool, {path, "-o", vtu, "--quiet", "--report-json", work + "/" + name + ".json"}) == 0);
+  const std::string text = read_bytes(vtu);
+  MB_CHECK(text.compare(0, 5, "<?xml") == 0);
+  MB_CHECK(text.find("</VTKFile>") != std::string::npos);
+  MB_CHECK(read_bytes(work + "/" + name + ".json").find("\"statistics\"") != std::string::npos);
+}
+
+int main(int argc, char** argv)
+{
+  std::cout << "seed " << CGAL::get_default_random().get_seed() << std::endl;
+  std::string tool_file;
+  std::vector<std::string> meshes;
+  for(int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    if(a == "--tool" && i + 1 < argc) tool_file = argv[++i];
+    else meshes.push_back(a);
+  }
+
+  if(!tool_file.empty()) {
+    std::ifstream in(tool_file);
+    std::string tool;
+    std::getline(in, tool);
+    if(!in.good() && tool.empty()) {
+      std::cout << "SKIPPED: " << tool_file << " not found (backtrack_mesh not built)" << std::endl;
+      return 77;
+    }
+    if(!std::filesystem::exists(tool)) {
+      std::cout << "SKIPPED: " << tool << " not found (backtrack_mesh not built)" << std::endl;
+      return 77;
+    }
+    const std::string work = "triangulation_3_tool";
+    std::filesystem::create_directories(work);
+    for(std::size_t i = 0; i < meshes.size(); ++i) test_tool_on(tool, meshes[i], work, i == 0);
+    std::cout << "done" << std::endl;
+    return EXIT_SUCCESS;
+  }
+
+  test_small_files();
+  test_converted_mesh_3();
+  test_cgal_medit_output();
+  for(const std::string& m : meshes) test_tetgen_file(m);
+  std::cout << "done" << std::endl;
+  return EXIT_SUCCESS;
+}

@@ -1,0 +1,71 @@
+# Copyright (c) 2026 The Mesh_backtracking project.
+# SPDX-License-Identifier: GPL-3.0-or-later
+#
+# Tests of the Triangulation_3 path: the MEDIT reader and writer (<CGAL/Mesh_backtracking/IO/medit.h>),
+# back-tracking on Triangulation_3 meshes (Mesh_3 output, MEDIT files, TetGen meshes written at
+# test time) and the command-line program backtrack_mesh (examples/Mesh_backtracking/backtrack_mesh).
+# Included from optimizer_tests.cmake, in the folder of test/Mesh_backtracking/CMakeLists.txt,
+# after mesh_backtracking_add_test() is defined.
+#
+# The program's tests find it through a file written when its folder is configured; they are
+# skipped when the program is not built (MESH_BACKTRACKING_BUILD_EXAMPLES=OFF, standalone tests).
+# The TetGen meshes need the `tetgen` program and the data files.
+
+set(_mb_t3_list_dir "${CMAKE_CURRENT_LIST_DIR}")
+set(_mb_t3_work "${CMAKE_CURRENT_BINARY_DIR}/triangulation_3")
+set(_mb_tool_path_file "${CMAKE_BINARY_DIR}/mesh_backtracking_tool_path_$<CONFIG>.txt")
+
+# --- TetGen meshes, written at test time (fixture) ---
+find_program(MESH_BACKTRACKING_TETGEN tetgen)
+set(_mb_tetgen_meshes "")
+if(MESH_BACKTRACKING_TETGEN AND MESH_BACKTRACKING_DATA_DIR)
+  add_test(NAME triangulation_3_tetgen_meshes
+    COMMAND "${CMAKE_COMMAND}" "-DTETGEN=${MESH_BACKTRACKING_TETGEN}"
+            "-DDATA_DIR=${MESH_BACKTRACKING_DATA_DIR}" "-DOUT_DIR=${_mb_t3_work}/tetgen"
+            "-DSURFACES=elephant,fandisk" -P "${_mb_t3_list_dir}/cli/make_tetgen_meshes.cmake")
+  set_tests_properties(triangulation_3_tetgen_meshes PROPERTIES
+    FIXTURES_SETUP mb_tetgen_meshes TIMEOUT 600 LABELS "Mesh_backtracking;triangulation_3")
+  # The small mesh first: the program's test runs its heavier options on the first one.
+  foreach(m elephant_pY elephant_q fandisk_pY fandisk_q)
+    list(APPEND _mb_tetgen_meshes "${_mb_t3_work}/tetgen/${m}.1.mesh")
+  endforeach()
+else()
+  message(STATUS "Mesh_backtracking: no tetgen or no data: the TetGen meshes are not tested")
+endif()
+
+# --- The library on Triangulation_3 meshes ---
+mesh_backtracking_add_test(test_triangulation_3
+  SOURCES "${_mb_t3_list_dir}/test_triangulation_3.cpp"
+  ARGS ${_mb_tetgen_meshes}
+  LABELS triangulation_3
+  TIMEOUT 1200)
+if(_mb_tetgen_meshes)
+  set_tests_properties(test_triangulation_3 PROPERTIES FIXTURES_REQUIRED mb_tetgen_meshes)
+endif()
+
+# --- The program on the TetGen meshes: round trip, boundary kept, determinism ---
+if(_mb_tetgen_meshes)
+  add_test(NAME test_triangulation_3_tool
+    COMMAND test_triangulation_3 --tool "${_mb_tool_path_file}" ${_mb_tetgen_meshes}
+    WORKING_DIRECTORY "${CMAKE_CURRENT_BINARY_DIR}")
+  set_tests_properties(test_triangulation_3_tool PROPERTIES
+    FIXTURES_REQUIRED mb_tetgen_meshes SKIP_RETURN_CODE 77 TIMEOUT 1200
+    LABELS "Mesh_backtracking;triangulation_3;tool")
+endif()
+
+# --- The program on bad input and bad command lines, one test per case ---
+include("${_mb_t3_list_dir}/cli/bad_input_cases.cmake")
+foreach(case IN LISTS MB_CLI_BAD_INPUT_CASES MB_CLI_GOOD_CASES)
+  add_test(NAME backtrack_mesh_cli_${case}
+    COMMAND "${CMAKE_COMMAND}" "-DTOOL_PATH_FILE=${_mb_tool_path_file}" "-DWORK_DIR=${_mb_t3_work}/cli"
+            "-DCASE=${case}" -P "${_mb_t3_list_dir}/cli/bad_input.cmake")
+  set_tests_properties(backtrack_mesh_cli_${case} PROPERTIES
+    SKIP_REGULAR_EXPRESSION "SKIPPED: " TIMEOUT 120 LABELS "Mesh_backtracking;tool;cli")
+endforeach()
+
+# --- The program on its built-in domain: runs, writes every output, twice the same bytes ---
+add_test(NAME backtrack_mesh_demo
+  COMMAND "${CMAKE_COMMAND}" "-DTOOL_PATH_FILE=${_mb_tool_path_file}" "-DWORK_DIR=${_mb_t3_work}/demo"
+          -P "${_mb_t3_list_dir}/cli/demo.cmake")
+set_tests_properties(backtrack_mesh_demo PROPERTIES
+  SKIP_REGULAR_EXPRESSION "SKIPPED: " TIMEOUT 600 LABELS "Mesh_backtracking;tool")
