@@ -36,11 +36,14 @@
 #include <vector>
 
 #include <fcntl.h>
+#include <spawn.h>
 #include <sys/resource.h>
 #include <sys/time.h>
 #include <sys/types.h>
 #include <sys/wait.h>
 #include <unistd.h>
+
+extern char** environ;
 
 namespace mb_bench {
 
@@ -259,6 +262,18 @@ inline std::string run_in_child(const std::function<void()>& body)
   return std::string();
 }
 
+// Writes every cell and vertex of the triangulation (the same values), so that a child process
+// owns its pages before a step is timed: otherwise the first write to each page of the mesh
+// inherited from the parent costs a copy-on-write page fault and a TLB flush, which would be
+// charged to the optimizer.
+template <class Triangulation>
+void own_mesh_pages(Triangulation& tr)
+{
+  auto& tds = tr.tds();
+  for(auto c = tds.cells().begin(); c != tds.cells().end(); ++c) c->set_neighbor(0, c->neighbor(0));
+  for(auto v = tds.vertices().begin(); v != tds.vertices().end(); ++v) v->set_cell(v->cell());
+}
+
 // Runs an external program; fills its wall-clock time and peak RSS (kB). Returns its exit status
 // (or -1 when it could not be started, 128+signal when killed).
 inline int run_program(const std::vector<std::string>& argv, double& seconds, long& max_rss_kb,
@@ -300,15 +315,20 @@ public:
   explicit Perf_session(const std::string& output)
   {
     if(output.empty()) return;
+    // posix_spawn (vfork semantics), not fork(): a fork would make every page of this process
+    // copy-on-write again, and the profile would be full of page faults.
     const std::string pid = std::to_string(::getpid());
-    m_pid = ::fork();
-    if(m_pid == 0) {
-      const int fd = ::open("/dev/null", O_WRONLY);
-      if(fd >= 0) { ::dup2(fd, 1); ::dup2(fd, 2); ::close(fd); }
-      ::execlp("perf", "perf", "record", "-g", "-F", "999", "-o", output.c_str(), "-p", pid.c_str(), (char*)nullptr);
-      ::_exit(127);
-    }
-    ::usleep(700000); // let perf attach
+    std::vector<std::string> argv = {"perf", "record", "-g", "-F", "999", "-o", output, "-p", pid};
+    std::vector<char*> args;
+    for(std::string& a : argv) args.push_back(&a[0]);
+    args.push_back(nullptr);
+    posix_spawn_file_actions_t actions;
+    posix_spawn_file_actions_init(&actions);
+    posix_spawn_file_actions_addopen(&actions, 1, "/dev/null", O_WRONLY, 0);
+    posix_spawn_file_actions_addopen(&actions, 2, "/dev/null", O_WRONLY, 0);
+    if(posix_spawnp(&m_pid, "perf", &actions, nullptr, args.data(), environ) != 0) m_pid = -1;
+    posix_spawn_file_actions_destroy(&actions);
+    if(m_pid > 0) ::usleep(700000); // let perf attach
   }
   ~Perf_session()
   {

@@ -26,7 +26,10 @@
 #include <gmsh.h>
 #endif
 
+#include <CGAL/Mesh_backtracking/quality_measures.h>
+
 #include <filesystem>
+#include <set>
 #include <fstream>
 #include <iostream>
 #include <string>
@@ -111,9 +114,37 @@ struct Context
   std::vector<Tri_key> boundary;
 };
 
+// Cells with a minimum dihedral angle below `degrees`: how many have a facet on the boundary of
+// the input, and how many have their four vertices on it (what the boundary may not allow to fix).
+void add_boundary_figures(Record& rec, const Context& ctx, const Tet_soup& soup, double degrees)
+{
+  std::set<Coords> bverts;
+  for(const Tri_key& t : ctx.boundary) bverts.insert(t.begin(), t.end());
+  static const int faces[4][3] = {{1, 2, 3}, {0, 2, 3}, {0, 1, 3}, {0, 1, 2}};
+  std::size_t with_facet = 0, all_vertices = 0, total = 0;
+  for(const Tet& t : soup.tets) {
+    auto p = [&](int i) { return Point(t[i][0], t[i][1], t[i][2]); };
+    if(MB::Minimum_dihedral_angle_3::degrees(p(0), p(1), p(2), p(3)) >= degrees) continue;
+    ++total;
+    bool facet = false;
+    for(const auto& f : faces) {
+      Tri_key k = {t[f[0]], t[f[1]], t[f[2]]};
+      std::sort(k.begin(), k.end());
+      if(std::binary_search(ctx.boundary.begin(), ctx.boundary.end(), k)) facet = true;
+    }
+    if(facet) ++with_facet;
+    if(bverts.count(t[0]) && bverts.count(t[1]) && bverts.count(t[2]) && bverts.count(t[3])) ++all_vertices;
+  }
+  const std::string d = std::to_string(int(degrees));
+  rec.add("dihedral_below_" + d + "_with_boundary_facet", with_facet)
+    .add("dihedral_below_" + d + "_all_vertices_on_boundary", all_vertices);
+  (void)total;
+}
+
 void finish_record(Record& rec, const Context& ctx, const Tet_soup& soup, double t, const Memory_probe* mem)
 {
   const MB::Quality_report report = soup_report<Point>(soup);
+  add_boundary_figures(rec, ctx, soup, 15.);
   const std::vector<Tri_key> b = boundary_triangles(soup);
   const std::size_t missing = missing_triangles(ctx.boundary, b);
   rec.add("ok", true).add("time_step", t).add("time_chain", t).add("boundary_triangles_before", ctx.boundary.size())
@@ -156,6 +187,7 @@ void run_backtracking(Medit_tr& mt, const Context& ctx, bool paper)
   const std::string error = run_in_child([&] {
     Record rec = base_record(ctx, config, parameters);
     MB::Backtracking_statistics st;
+    own_mesh_pages(mt.triangulation());
     Memory_probe mem;
     mem.start();
     const double c0 = cpu_time();

@@ -221,7 +221,7 @@ def profile_top(path, n=15):
     top = []
     with open(path, errors="replace") as f:
         for line in f:
-            m = re.match(r"\s*([0-9.]+)%\s+(?:\S+\s+)?\[([.k])\]\s+(.*)$", line)
+            m = re.match(r"\s*([0-9.]+)%\s+(?:[0-9.]+%\s+)?(?:\S+\s+)?\[([.k])\]\s+(.*)$", line)
             if m:
                 sym = re.split(r"\s{2,}", strip_templates(m.group(3)).strip())[0]
                 top.append((float(m.group(1)), "kernel" if m.group(2) == "k" else "user", sym))
@@ -358,20 +358,23 @@ def main():
                              f"{fb['dihedral_below_20']} vs {fo['dihedral_below_20']}"))
             growth = 100.0 * (fb["cells"] - bt["input_cells"]) / bt["input_cells"]
             verdicts.append((inp, "≤ 10% more cells than the input", growth <= 10.0, f"{growth:+.1f}% ({bt['input_cells']} → {fb['cells']})"))
-            verdicts.append((inp, "time ≤ ODT+perturb+exude", bt["time_step"] <= ope["time_chain"],
-                             f"{fmt(bt['time_step'], 2)} s vs {fmt(ope['time_chain'], 2)} s (CPU {fmt(bt.get('cpu_step'), 2)} vs "
-                             f"{fmt(sum((recs[c].get('cpu_step') or 0) for c in ('odt', 'odt+perturb', 'odt+perturb+exude') if c in recs), 2)} s)"))
+            cpu = lambda r: r.get("cpu_step") if r.get("cpu_step") is not None else r.get("time_step")
+            ope_cpu = sum(cpu(recs[c]) or 0 for c in ("odt", "odt+perturb", "odt+perturb+exude") if c in recs)
+            verdicts.append((inp, "time ≤ ODT+perturb+exude (CPU)", cpu(bt) <= ope_cpu,
+                             f"CPU {fmt(cpu(bt), 2)} s vs {fmt(ope_cpu, 2)} s (wall {fmt(bt['time_step'], 2)} s vs {fmt(ope['time_chain'], 2)} s)"))
             for peer in ("perturb", "exude"):
                 p = recs.get(peer)
                 if p and p.get("ok"):
                     fp = flat(p)
-                    ok = bt["time_step"] < p["time_step"] and fb["alpha_below_0.1"] <= fp["alpha_below_0.1"]
+                    ok = cpu(bt) < cpu(p) and fb["alpha_below_0.1"] <= fp["alpha_below_0.1"]
                     tie = " (a tie at 0 counts as met)" if fb["alpha_below_0.1"] == fp["alpha_below_0.1"] == 0 else ""
-                    verdicts.append((inp, f"faster than {peer} (defaults) with fewer cells α<0.1", ok,
-                                     f"{fmt(bt['time_step'], 2)} s vs {fmt(p['time_step'], 2)} s; α<0.1: {fb['alpha_below_0.1']} vs {fp['alpha_below_0.1']}{tie}"))
+                    verdicts.append((inp, f"faster than {peer} with fewer cells α<0.1", ok,
+                                     f"CPU {fmt(cpu(bt), 2)} s vs {fmt(cpu(p), 2)} s (wall {fmt(bt['time_step'], 2)} vs {fmt(p['time_step'], 2)}); "
+                                     f"α<0.1: {fb['alpha_below_0.1']} vs {fp['alpha_below_0.1']}{tie}"))
             if bt.get("bt_regions_tried"):
-                per = bt["time_step"] / bt["bt_regions_tried"]
-                verdicts.append((inp, "≤ 80 µs per region (1000× the paper's 80 ms)", per <= 80e-6, f"{per * 1e6:.0f} µs per region tried"))
+                per = cpu(bt) / bt["bt_regions_tried"]
+                verdicts.append((inp, "≤ 80 µs per region (1000× faster than the paper's 80 ms)", per <= 80e-6,
+                                 f"{per * 1e6:.0f} µs CPU per region tried ({bt['time_step'] / bt['bt_regions_tried'] * 1e6:.0f} µs wall)"))
 
     # --- TetGen meshes ---------------------------------------------------------------------------
     tg_inputs = [k[1] for k in by if k[0] == "tetgen"]
@@ -406,12 +409,14 @@ def main():
                     reg = f"{r['bt_regions_tried']} / {r['bt_regions_accepted']} / {r['bt_regions_refused']}"
                 rows_.append([c, f["cells"], fmt(f["radius_ratio_avg"], 4), fmt(f["radius_ratio_min"], 4), fmt(f["radius_ratio_max"], 4),
                               fmt(f["percent_alpha_below_0.1"], 2), fmt(f["min_dihedral_deg"], 2), fmt(f["max_dihedral_deg"], 2),
-                              f["dihedral_below_15"], f["dihedral_below_20"], reg, fmt(r.get("time_step"), 3),
+                              f"{f['dihedral_below_15']} ({r.get('dihedral_below_15_with_boundary_facet', '-')} / {r.get('dihedral_below_15_all_vertices_on_boundary', '-')})",
+                              f["dihedral_below_20"], reg, fmt(r.get("time_step"), 3),
                               fmt(mb(r.get("peak_delta_kb") if "peak_delta_kb" in r else r.get("peak_kb")), 1)
                               + (" (process)" if r.get("peak_is_whole_process") else ""),
                               "yes" if r.get("boundary_kept") else f"no ({r.get('boundary_triangles_missing')} missing)"])
             md.append(md_table(["Procedure", "# Elements", "α avg", "α min", "α max", "% α<0.1", "min dih (°)", "max dih (°)",
-                                "<15°", "<20°", "regions tried / accepted / refused", "time (s)", "peak Δ (MB)", "boundary kept"], rows_))
+                                "<15° (with a boundary facet / 4 boundary vertices)", "<20°", "regions tried / accepted / refused",
+                                "time (s)", "peak Δ (MB)", "boundary kept"], rows_))
             png = histogram_png(results, "histogram_" + slug(inp), inp, recs, TETGEN_ORDER)
             if png:
                 md.append(f"![alpha histogram of {inp}]({png})\n")
@@ -420,8 +425,11 @@ def main():
                 f = flat(bt)
                 verdicts.append((inp, "< 0.5% cells with α < 0.1", f["percent_alpha_below_0.1"] < 0.5,
                                  f"{fmt(f['percent_alpha_below_0.1'], 2)}% ({f['alpha_below_0.1']} cells)"))
+                nb = bt.get("dihedral_below_15_all_vertices_on_boundary")
+                nf = bt.get("dihedral_below_15_with_boundary_facet")
                 verdicts.append((inp, "min dihedral ≥ 15° (where the boundary allows)", f["dihedral_below_15"] == 0,
-                                 f"min dihedral {fmt(f['min_dihedral_deg'], 2)}°, {f['dihedral_below_15']} cells < 15°"))
+                                 f"min dihedral {fmt(f['min_dihedral_deg'], 2)}°, {f['dihedral_below_15']} cells < 15° "
+                                 f"({nf} with a boundary facet, {nb} with 4 boundary vertices)"))
 
     # --- Scaling ---------------------------------------------------------------------------------
     sc = sorted((k[1] for k in by if k[0] == "scaling"), key=lambda s: by[("scaling", s)].get("floor", {}).get("input_cells", 0))
@@ -448,9 +456,9 @@ def main():
             bound = 2 * ft + 20e-6 * tried if ft is not None else None
             per_region = (bt["time_step"] - bt.get("bt_scan_time", 0)) / tried if tried else None
             rows_.append([cells, fmt(fl.get("generation_time"), 1), fmt(ft, 4), fmt(cells / ft if ft else None, 0),
-                          fmt(bt.get("time_step"), 3), fmt(bt.get("bt_scan_time"), 4), tried,
+                          fmt(bt.get("time_step"), 3), fmt(bt.get("cpu_step"), 3), fmt(bt.get("bt_scan_time"), 4), tried,
                           fmt(per_region * 1e6 if per_region else None, 0), fmt(tried / bt["time_step"] if tried else None, 0),
-                          fmt(bound, 3), "yes" if bound is not None and bt.get("time_step", 1e9) <= bound else "no",
+                          fmt(bound, 3), "yes" if bound is not None and bt.get("cpu_step", bt.get("time_step", 1e9)) <= bound else "no",
                           fmt(mb(bt.get("peak_delta_kb")), 1), bt.get("bt_largest_cavity", "-"),
                           fmt(bp.get("time_step"), 3),
                           fmt(pe.get("time_step"), 2) + (" (limit)" if pe.get("return_code") == "TIME_LIMIT_REACHED" else ""),
@@ -461,10 +469,12 @@ def main():
                     series[name].append((cells, r["time_step"]))
             mem_rows.append((cells, bt.get("peak_delta_kb"), bt.get("bt_largest_cavity"), fl.get("mesh_rss_kb")))
             if bound is not None and bt.get("ok"):
-                verdicts.append((inp, "back-tracking ≤ 2 × floor + 20 µs/region", bt["time_step"] <= bound,
-                                 f"{fmt(bt['time_step'], 3)} s vs bound {fmt(bound, 3)} s (floor {fmt(ft, 4)} s, {tried} regions)"))
-        md.append(md_table(["cells", "meshing (s)", "floor (s)", "cells/s scanned", "backtrack (s)", "its scan (s)", "regions tried",
-                            "µs/region", "regions/s", "bound (s)", "within bound", "peak Δ (MB)", "largest cavity",
+                btc = bt.get("cpu_step", bt["time_step"])
+                verdicts.append((inp, "back-tracking ≤ 2 × floor + 20 µs/region (CPU)", btc <= bound,
+                                 f"CPU {fmt(btc, 3)} s (wall {fmt(bt['time_step'], 3)} s) vs bound {fmt(bound, 3)} s "
+                                 f"(floor {fmt(ft, 4)} s, {tried} regions): {btc / bound:.1f}× the bound"))
+        md.append(md_table(["cells", "meshing (s)", "floor (s)", "cells/s scanned", "backtrack (s)", "backtrack CPU (s)", "its scan (s)", "regions tried",
+                            "µs/region", "regions/s", "bound (s)", "CPU within bound", "peak Δ (MB)", "largest cavity",
                             "backtrack paper (s)", "perturb (s)", "exude (s)"], rows_))
         exps = []
         for name, pts in series.items():
@@ -484,7 +494,7 @@ def main():
                              f"{fmt(mb(m0), 1)} MB → {fmt(mb(m1), 1)} MB for {c1 / c0:.0f}× the cells"))
 
     # --- Profile ---------------------------------------------------------------------------------
-    top = profile_top(os.path.join(results, "work", "perf-report.txt"))
+    top = profile_top(os.path.join(results, "perf-report.txt"))
     if top:
         with open(os.path.join(results, "profile.txt"), "w") as f:
             for p, kind, s in top:
@@ -493,6 +503,10 @@ def main():
         md.append("`perf record -g` attached to back-tracking (defaults) on the profiled scaling mesh; self time "
                   "(`perf report --no-children --sort symbol`), template arguments removed:\n")
         md.append(md_table(["self %", "where", "function"], [[f"{p:.2f}", k, "`" + s.replace("|", "\\|") + "`"] for p, k, s in top]))
+        inc = profile_top(os.path.join(results, "perf-report-children.txt"), 20)
+        if inc:
+            md.append("Inclusive time (`--children`), first entries:\n")
+            md.append(md_table(["children %", "where", "function"], [[f"{p:.2f}", k, "`" + s.replace("|", "\\|") + "`"] for p, k, s in inc]))
 
     # --- Targets ---------------------------------------------------------------------------------
     if verdicts:

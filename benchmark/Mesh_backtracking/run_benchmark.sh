@@ -105,7 +105,7 @@ else
   scaling_sizes=(0.123 0.0572 0.0266)
   [ $with_4m = 1 ] && scaling_sizes+=(0.0168)
   scaling_limits=(--perturb-time-limit 60 --exude-time-limit 60)
-  profile_size=0.0266
+  profile_size=0.0572
   tetgen_inputs=(elephant pinion fandisk)
 fi
 
@@ -139,10 +139,11 @@ for h in "${scaling_sizes[@]}"; do
     2>&1 | tee -a "$results/log.txt"
 done
 if [ -f "$results/work/perf.data" ]; then
-  perf report -i "$results/work/perf.data" --no-children --sort symbol -g none --stdio 2>/dev/null \
-    > "$results/work/perf-report.txt" || true
-  perf report -i "$results/work/perf.data" --children --sort symbol -g none --stdio 2>/dev/null \
-    > "$results/work/perf-report-children.txt" || true
+  # The first entries only (template names are long).
+  { perf report -i "$results/work/perf.data" --no-children --sort symbol -g none --stdio 2>/dev/null || true; } \
+    | head -n 80 > "$results/perf-report.txt"
+  { perf report -i "$results/work/perf.data" --children --sort symbol -g none --stdio 2>/dev/null || true; } \
+    | head -n 80 > "$results/perf-report-children.txt"
 fi
 
 # --- Report ------------------------------------------------------------------------------------
