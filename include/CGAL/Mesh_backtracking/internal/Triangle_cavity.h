@@ -13,6 +13,7 @@
 #include <CGAL/Mesh_backtracking/Statistics.h>
 #include <CGAL/Mesh_backtracking/internal/Cavity_3.h> // Cavity_options
 #include <CGAL/Mesh_backtracking/parameters.h>
+#include <CGAL/Mesh_backtracking/triangle_parameters.h>
 #include <CGAL/Mesh_backtracking/quality_measures.h>
 #include <CGAL/Named_function_parameters.h>
 #include <CGAL/assertions.h>
@@ -24,25 +25,20 @@
 #include <cstddef>
 #include <limits>
 #include <memory>
+#include <type_traits>
 #include <utility>
 #include <vector>
 
 namespace CGAL {
 namespace Mesh_backtracking {
 
-/// \ingroup PkgMeshBacktrackingQuality
-/// The default quality threshold of the triangle optimizers (`backtrack_optimize_mesh_2()`,
-/// `backtrack_optimize_surface_mesh()`), on `Triangle_radius_ratio`: 0.3. A triangle is then
-/// ill-shaped when it is a needle with a smallest angle below about 9.3 degrees (isosceles) or a
-/// cap with a largest angle above about 133 degrees (isosceles); the triangles that
-/// `CGAL::refine_Delaunay_mesh_2()` guarantees with its default bound (20.7 degrees) are all
-/// above 0.24, most above 0.5. Like the paper's threshold on tetrahedra (30 times the optimal
-/// gamma), it singles out the elements that really are ill-shaped, and it is the bound under which
-/// a new element counts as ill-shaped in the acceptance rule, so that a region is not re-meshed
-/// into many mediocre triangles.
-inline double default_triangle_quality_threshold() { return 0.3; }
 
 namespace internal {
+
+template <class P, class = void>
+struct Point_dimension : std::integral_constant<int, 2> {};
+template <class P>
+struct Point_dimension<P, std::void_t<decltype(std::declval<const P&>().z())>> : std::integral_constant<int, 3> {};
 
 /*
   The cavity machinery for triangles, shared by the 2D triangulations and the triangle surface
@@ -132,7 +128,18 @@ public:
   // ------------------------------------------------------------------ helpers
   double face_quality(Face f) const
   {
-    return m_q(m_ad.point(m_ad.vertex(f, 0)), m_ad.point(m_ad.vertex(f, 1)), m_ad.point(m_ad.vertex(f, 2)));
+    return quality(m_ad.point(m_ad.vertex(f, 0)), m_ad.point(m_ad.vertex(f, 1)), m_ad.point(m_ad.vertex(f, 2)));
+  }
+
+  // The quality of the triangle (a, b, c), counter-clockwise, evaluated from its lexicographically
+  // smallest vertex: a triangle gets the same value whatever vertex it is read from, so that a
+  // star that rebuilds a triangle of the cavity is never "better" by a rounding error (two
+  // triangulations of the same polygon would otherwise replace each other forever).
+  double quality(const Point& a, const Point& b, const Point& c) const
+  {
+    if(less_point(b, a) && !less_point(c, b)) return m_q(b, c, a);
+    if(less_point(c, a) && less_point(c, b)) return m_q(c, a, b);
+    return m_q(a, b, c);
   }
 
   // Exposed for tests: the cavity of the last refused or accepted region.
@@ -140,6 +147,16 @@ public:
 
 private:
   enum Shape { DISK, NOT_SIMPLE, NOT_DISK };
+
+  static bool less_point(const Point& p, const Point& q)
+  {
+    const double px = CGAL::to_double(p.x()), qx = CGAL::to_double(q.x());
+    if(px != qx) return px < qx;
+    const double py = CGAL::to_double(p.y()), qy = CGAL::to_double(q.y());
+    if(py != qy) return py < qy;
+    if constexpr(Point_dimension<Point>::value == 3) return CGAL::to_double(p.z()) < CGAL::to_double(q.z());
+    else return false;
+  }
 
   bool in_cavity(Face f) const { return std::find(m_faces.begin(), m_faces.end(), f) != m_faces.end(); }
   void add(Face f) { m_faces.push_back(f); }
@@ -330,21 +347,30 @@ private:
   }
 
   // Evaluates the star of `p` (new vertex, apex < 0) or of the cycle vertex `apex`: every
-  // triangle strictly counter-clockwise in the plane (exact), winding once (the fan of a boundary
-  // vertex turns by less than a full turn), the adaptor's own checks; then the worst quality and
-  // the number of ill-shaped triangles.
-  bool evaluate_star(const Point& p, const Point_2& p2, int apex, double& worst, std::size_t& ill)
+  // triangle strictly counter-clockwise in the plane (exact), better than `bar`, winding once (the
+  // fan of a boundary vertex turns by less than a full turn), no duplicated edge, and the
+  // adaptor's own checks (the costly ones, last). Gives the worst quality and the number of
+  // ill-shaped triangles.
+  bool evaluate_star(const Point& p, const Point_2& p2, int apex, double bar, double& worst, std::size_t& ill)
   {
     const std::size_t B = m_cycle.size();
     m_star.clear();
-    double turn = 0.;
     for(std::size_t j = 0; j < B; ++j) {
       if(apex >= 0 && (j == static_cast<std::size_t>(apex) || (j + 1) % B == static_cast<std::size_t>(apex))) continue;
       if(!sees(j, p2)) return false;
-      turn += angle_at(p2, m_cpts2[j], m_cpts2[(j + 1) % B]);
       m_star.push_back(static_cast<int>(j));
     }
     if(m_star.empty()) return false;
+    worst = (std::numeric_limits<double>::max)();
+    ill = 0;
+    for(int j : m_star) {
+      const double q = quality(p, m_cpts[j], m_cpts[(j + 1) % B]);
+      if(q <= bar) return false;
+      worst = (std::min)(worst, q);
+      if(q < m_opt.threshold) ++ill;
+    }
+    double turn = 0.;
+    for(int j : m_star) turn += angle_at(p2, m_cpts2[j], m_cpts2[(j + 1) % B]);
     if(!(turn < (apex >= 0 ? 2. : 3.) * CGAL_PI)) return false;
     if(apex >= 0)
       for(std::size_t j = 0; j < B; ++j) {
@@ -352,51 +378,42 @@ private:
         if(j == a || j == (a + 1) % B || (j + 1) % B == a) continue;
         if(!m_ad.can_connect(m_cycle_vertices[a], m_cycle_vertices[j], m_faces)) return false;
       }
-    if(!m_ad.is_star_valid(p, p2, m_cpts, m_cpts2, m_star)) return false;
-    worst = (std::numeric_limits<double>::max)();
-    ill = 0;
-    for(int j : m_star) {
-      const double q = m_q(p, m_cpts[j], m_cpts[(j + 1) % B]);
-      worst = (std::min)(worst, q);
-      if(q < m_opt.threshold) ++ill;
-    }
-    return true;
+    return m_ad.is_star_valid(p, p2, m_cpts, m_cpts2, m_star);
   }
 
   // Local search in the plane for a valid point that maximizes the worst new triangle, from the
-  // point `p` (valid). Every candidate is realized and checked like the first one.
+  // valid point `p`: a compass search over 8 directions with a shrinking step, as in 3D. Every
+  // candidate is realized and checked like the first one.
   void optimize_point(Point& p, Point_2& p2, double& best, std::size_t& best_ill)
   {
     double h = (std::numeric_limits<double>::max)();
-    for(const Point_2& q : m_cpts2)
-      h = (std::min)(h, std::sqrt(CGAL::to_double(CGAL::squared_distance(p2, q))));
-    h *= 0.25;
-    static const double dirs[8][2] = {{1, 0}, {-1, 0}, {0, 1}, {0, -1}, {0.7071067811865476, 0.7071067811865476},
-                                      {-0.7071067811865476, -0.7071067811865476},
-                                      {0.7071067811865476, -0.7071067811865476},
-                                      {-0.7071067811865476, 0.7071067811865476}};
-    for(int iter = 0; iter < 60 && h > 0; ++iter) {
+    for(const Point_2& q : m_cpts2) h = (std::min)(h, CGAL::to_double(CGAL::squared_distance(p2, q)));
+    h = 0.25 * std::sqrt(h);
+    const double h_min = h / 64;
+    static const double a = 0.70710678118654752;
+    static const double dirs[8][2] = {{1, 0}, {-1, 0}, {0, 1}, {0, -1}, {a, a}, {-a, -a}, {a, -a}, {-a, a}};
+    int last = 0;
+    for(int iter = 0; iter < 48 && h >= h_min; ++iter) {
       bool improved = false;
-      for(int d = 0; d < 8; ++d) {
+      for(int t = 0; t < 8; ++t) {
+        const int d = (last + t) % 8;
         const Point_2 c(CGAL::to_double(p2.x()) + h * dirs[d][0], CGAL::to_double(p2.y()) + h * dirs[d][1]);
         Point cp;
         Point_2 cp2;
         if(!m_ad.realize(c, cp, cp2)) continue;
         double w;
         std::size_t ill;
-        if(evaluate_star(cp, cp2, -1, w, ill) && w > best) {
+        if(evaluate_star(cp, cp2, -1, best, w, ill)) {
           best = w;
           best_ill = ill;
           p = cp;
           p2 = cp2;
+          last = d;
           improved = true;
           break;
         }
       }
-      if(!improved) {
-        h *= 0.5;
-        if(iter > 40) break;
-      }
+      if(!improved) h *= 0.5;
     }
   }
 
@@ -432,7 +449,25 @@ private:
       m_failing.clear();
       for(std::size_t j = 0; j < m_cycle.size(); ++j)
         if(!sees(j, p2)) m_failing.push_back(j);
-      if(m_failing.empty()) return decide(p, p2, info);
+      if(m_failing.empty()) {
+        const std::pair<bool, Refusal_reason> res = decide(p, p2, info);
+        if(res.first || !m_opt.expand_when_not_better || expansions >= m_opt.maximum_number_of_expansions)
+          return res;
+        // Not better: grow behind the edges of the worst new triangles, worst first.
+        m_order.clear();
+        for(std::size_t j = 0; j < m_cycle.size(); ++j)
+          m_order.emplace_back(quality(m_point, m_cpts[j], m_cpts[(j + 1) % m_cycle.size()]), j);
+        std::sort(m_order.begin(), m_order.end());
+        Face next = m_ad.null_face();
+        for(const auto& e : m_order) {
+          const Face n = m_ad.opposite_face(m_cycle[e.second]);
+          if(is_addable(n, r)) { next = n; break; }
+        }
+        if(next == m_ad.null_face()) return res;
+        add(next);
+        ++expansions;
+        continue;
+      }
       if(expansions >= m_opt.maximum_number_of_expansions)
         return std::make_pair(false, Refusal_reason::STEP_CAP_REACHED);
 
@@ -484,7 +519,7 @@ private:
     Point_2 p2 = p20;
     double worst_new = 0.;
     std::size_t ill_new = 0;
-    const bool valid = evaluate_star(p, p2, -1, worst_new, ill_new);
+    const bool valid = evaluate_star(p, p2, -1, -(std::numeric_limits<double>::max)(), worst_new, ill_new);
     if(valid && m_opt.vertex_placement == Vertex_placement::OPTIMIZED) optimize_point(p, p2, worst_new, ill_new);
     m_apex = -1;
     m_point = p;
@@ -497,8 +532,8 @@ private:
       for(std::size_t a = 0; a < m_cycle.size(); ++a) {
         double w;
         std::size_t ill;
-        if(!evaluate_star(m_cpts[a], m_cpts2[a], static_cast<int>(a), w, ill)) continue;
-        if(w > best_w && ill <= ill_old) { best_w = w; best_a = static_cast<int>(a); }
+        if(!evaluate_star(m_cpts[a], m_cpts2[a], static_cast<int>(a), best_w, w, ill)) continue;
+        if(ill <= ill_old) { best_w = w; best_a = static_cast<int>(a); }
       }
       if(best_a >= 0) {
         m_apex = best_a;
@@ -535,6 +570,7 @@ private:
   std::vector<std::size_t> m_failing;
   std::vector<std::pair<Face, int>> m_behind;
   std::vector<int> m_star;
+  std::vector<std::pair<double, std::size_t>> m_order;
   int m_apex = -1;
   Point m_point;
 
@@ -555,13 +591,22 @@ struct Engine_factory_triangles
   }
 };
 
-// The shared reader of the options (`run_backtracking()`) falls back to the tetrahedron threshold;
-// the triangle optimizers put their own default in front of the pack when none is given.
+template <class Measure>
+auto has_default_threshold_test(int) -> decltype(Measure::default_threshold(), std::true_type());
+template <class Measure>
+std::false_type has_default_threshold_test(long);
+
+// The shared reader of the options (`run_backtracking()`) takes the measure's
+// `default_threshold()`, or 0.1 if it has none; for the triangle measures that have none, the
+// triangle optimizers put `default_triangle_quality_threshold()` in front of the pack.
 template <class NamedParameters>
 auto with_triangle_defaults(const NamedParameters& np)
 {
+  typedef typename CGAL::internal_np::Lookup_named_param_def<Mesh_backtracking::internal_np::quality_measure_t,
+                                                             NamedParameters, Triangle_radius_ratio>::type Measure;
   if constexpr(CGAL::parameters::is_default_parameter<NamedParameters,
-                                                      Mesh_backtracking::internal_np::quality_threshold_t>::value)
+                                                      Mesh_backtracking::internal_np::quality_threshold_t>::value &&
+               !decltype(has_default_threshold_test<Measure>(0))::value)
     return Mesh_backtracking::parameters::extend(np).quality_threshold(default_triangle_quality_threshold());
   else
     return np;

@@ -1,0 +1,264 @@
+// Copyright (c) 2026 The Mesh_backtracking project.
+// All rights reserved.
+//
+// This file is part of the Mesh_backtracking package for CGAL.
+//
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// Author(s)     : The Mesh_backtracking developers
+
+#ifndef CGAL_BACKTRACK_OPTIMIZE_SURFACE_MESH_H
+#define CGAL_BACKTRACK_OPTIMIZE_SURFACE_MESH_H
+
+#include <CGAL/backtrack_optimize_mesh_3.h> // run_backtracking(), shared by every mesh kind
+#include <CGAL/Mesh_backtracking/Statistics.h>
+#include <CGAL/Mesh_backtracking/internal/Surface_cavity.h>
+#include <CGAL/Mesh_backtracking/internal/Triangle_cavity.h>
+#include <CGAL/Mesh_backtracking/parameters.h>
+#include <CGAL/Mesh_backtracking/quality_measures.h>
+#include <CGAL/Mesh_backtracking/triangle_parameters.h>
+#include <CGAL/Mesh_optimization_return_code.h>
+#include <CGAL/Named_function_parameters.h>
+#include <CGAL/assertions.h>
+#include <CGAL/boost/graph/helpers.h>
+#include <CGAL/boost/graph/named_params_helper.h>
+#include <CGAL/property_map.h>
+
+#include <boost/graph/graph_traits.hpp>
+
+#include <type_traits>
+
+namespace CGAL {
+namespace Mesh_backtracking {
+
+/// \ingroup PkgMeshBacktrackingRef
+/// The largest angle, in degrees, between the normal of a new triangle and the normals of the
+/// surface it replaces in `backtrack_optimize_surface_mesh()`: 30.
+constexpr double surface_maximum_normal_deviation = 30.;
+
+namespace internal {
+
+template <class TriangleMesh, class NamedParameters>
+Mesh_optimization_return_code backtrack_surface_mesh(TriangleMesh& tm, const NamedParameters& np)
+{
+  using CGAL::parameters::choose_parameter;
+  using CGAL::parameters::get_parameter;
+  using CGAL::parameters::is_default_parameter;
+  namespace cnp = CGAL::internal_np;
+  typedef boost::graph_traits<TriangleMesh> Graph_traits;
+  typedef typename Graph_traits::vertex_descriptor vertex_descriptor;
+  typedef typename Graph_traits::edge_descriptor edge_descriptor;
+  typedef typename Graph_traits::face_descriptor face_descriptor;
+
+  CGAL_precondition(CGAL::is_triangle_mesh(tm));
+
+  typedef typename CGAL::GetVertexPointMap<TriangleMesh, NamedParameters>::type VPM;
+  VPM vpm = choose_parameter(get_parameter(np, cnp::vertex_point), get_property_map(CGAL::vertex_point, tm));
+  typedef typename CGAL::GetGeomTraits<TriangleMesh, NamedParameters>::type GT;
+  GT gt = choose_parameter<GT>(get_parameter(np, cnp::geom_traits));
+
+  auto edges = choose_parameter(get_parameter(np, cnp::edge_is_constrained),
+                                CGAL::Constant_property_map<edge_descriptor, bool>(false));
+  auto vertices = choose_parameter(get_parameter(np, cnp::vertex_is_constrained),
+                                   CGAL::Constant_property_map<vertex_descriptor, bool>(false));
+  auto patches = choose_parameter(get_parameter(np, cnp::face_patch),
+                                  CGAL::Constant_property_map<face_descriptor, int>(0));
+  const bool has_vertices = !is_default_parameter<NamedParameters, cnp::vertex_is_constrained_t>::value;
+
+  typedef Surface_mesh_adaptor<TriangleMesh, VPM, GT, decltype(edges), decltype(vertices), decltype(patches)> Adaptor;
+  Adaptor adaptor(tm, vpm, gt, edges, vertices, patches, has_vertices, surface_maximum_normal_deviation);
+  return run_backtracking(Engine_factory_triangles<Adaptor>{&adaptor}, with_triangle_defaults(np));
+}
+
+} // namespace internal
+} // namespace Mesh_backtracking
+
+/*!
+\ingroup PkgMeshBacktrackingRef
+
+Improves the quality of a triangle surface mesh by back-tracking (Pirzadeh's and Ito's procedure
+on a surface): every ill-shaped triangle is deleted with its neighbours, the cavity (a topological
+disk around the triangle) is grown until its centre sees every boundary edge, and the cavity is
+re-meshed by connecting the centre to its boundary. A change is kept only if every new triangle is
+strictly better than the worst triangle it replaces (and the new triangles have no more
+ill-shaped triangles than the old ones); otherwise the region is left exactly as it was (nothing
+is modified before that decision). The defaults are the package's recommended settings (the same as `CGAL::backtrack_optimize_mesh_3()`'s);
+`CGAL::Mesh_backtracking::parameters::triangle_paper_settings()` gives the paper's procedure. The
+name reads next to `backtrack_optimize_mesh_3()` and
+`backtrack_optimize_mesh_2()`, as `CGAL::Polygon_mesh_processing` functions read next to Mesh_3's:
+the argument is a surface mesh rather than a triangulation.
+
+On a surface, visibility is decided in a local plane: the plane through the average of the
+cavity's vertices orthogonal to its area-weighted average normal. The points are projected onto
+it in double precision and the exact `Orientation_2` of the traits decides on the projected
+coordinates. The new vertex is the area centroid of the projected cavity, lifted back to 3D and
+moved to the closest point of the input surface (an AABB tree of a copy of the input); it is
+tested again after the move, on the projection of its final coordinates. Moreover the normal of
+every new triangle must be within `CGAL::Mesh_backtracking::surface_maximum_normal_deviation` (30
+degrees) of the local plane's normal and of the average normal of the replaced triangles it
+overlaps in the plane (weighted by the overlapping area), and a cavity whose normals are too spread
+out for a plane is left alone: no fold-over, no flipped triangle, no flattened feature. Every new
+vertex lies on the input surface, so the one-sided Hausdorff distance from the result to the input
+is at most the largest distance of a new triangle's interior to the input, a fraction of the size
+of the cavities for a surface that is smooth at that scale; a planar region stays in its plane
+(its area is kept).
+
+Border edges, the edges of `edge_is_constrained_map`, the edges between faces of different
+`face_patch_map` values, and their vertices, are never removed or moved; a cavity never spans two
+patches; the vertices of `vertex_is_constrained_map` are never removed. The interior vertices of
+an accepted cavity are removed. The genus and the borders of the mesh are kept. The mesh is
+modified with the low-level halfedge operations of `MutableFaceGraph`; the faces, edges and
+vertices of a `Surface_mesh` are only marked as removed (call `collect_garbage()` to compact it).
+Property maps other than the ones below are not updated for new elements.
+
+@tparam TriangleMesh a model of `MutableFaceGraph` whose faces are triangles, for example
+        `CGAL::Surface_mesh` or `CGAL::Polyhedron_3`
+@tparam NamedParameters a sequence of \ref bgl_namedparameters "Named Parameters"
+
+@param tm the triangle mesh, modified in place
+@param np an optional sequence of named parameters among the ones listed below; the package's own
+          names are in `CGAL::Mesh_backtracking::parameters`, which also holds CGAL's names so that a
+          chain can mix both in any order
+
+@pre `CGAL::is_triangle_mesh(tm)`, and `tm` has no non-manifold vertex
+
+\cgalNamedParamsBegin
+  \cgalParamNBegin{quality_measure}
+    \cgalParamDescription{the triangle quality measure, larger is better}
+    \cgalParamType{a model of `TriangleQualityMeasure` on 3D points}
+    \cgalParamDefault{`CGAL::Mesh_backtracking::Triangle_radius_ratio()`}
+  \cgalParamNEnd
+  \cgalParamNBegin{quality_threshold}
+    \cgalParamDescription{a triangle is ill-shaped when its quality is below this value}
+    \cgalParamType{`double`}
+    \cgalParamDefault{the measure's `default_threshold()` if it has one, else
+                      `CGAL::Mesh_backtracking::default_triangle_quality_threshold()`, 0.3}
+  \cgalParamNEnd
+  \cgalParamNBegin{maximum_number_of_expansions}
+    \cgalParamDescription{the step cap: the maximum number of triangles added to a cavity after
+                          the initial region before the region is given up}
+    \cgalParamType{`std::size_t`}
+    \cgalParamDefault{10, as in the paper}
+  \cgalParamNEnd
+  \cgalParamNBegin{initial_region}
+    \cgalParamDescription{the initial region around an ill-shaped triangle: the triangle alone,
+                          with the triangles sharing an edge with it, or with the triangles
+                          sharing a vertex with it}
+    \cgalParamType{`CGAL::Mesh_backtracking::Initial_region`}
+    \cgalParamDefault{`Initial_region::FACET_NEIGHBORS` (the triangles sharing an edge, as in the paper's 2D
+                      procedure): smaller cavities, stars of lower valence}
+  \cgalParamNEnd
+  \cgalParamNBegin{vertex_placement}
+    \cgalParamDescription{where the new vertex goes inside the star-shaped cavity, in the local
+                          plane (then moved onto the input surface)}
+    \cgalParamType{`CGAL::Mesh_backtracking::Vertex_placement`}
+    \cgalParamDefault{`Vertex_placement::OPTIMIZED`; `CENTROID` (the area centroid) is the paper's}
+  \cgalParamNEnd
+  \cgalParamNBegin{do_remesh_from_boundary_vertex}
+    \cgalParamDescription{also try to re-mesh each star-shaped cavity as a fan from one of its
+                          boundary vertices (no new vertex), keeping the better one}
+    \cgalParamType{`bool`}
+    \cgalParamDefault{`true`}
+  \cgalParamNEnd
+  \cgalParamNBegin{do_expand_when_not_better}
+    \cgalParamDescription{when a star-shaped cavity gives no better star, keep growing it (within
+                          the step cap) behind the edge of its worst new triangle instead of giving up}
+    \cgalParamType{`bool`}
+    \cgalParamDefault{`true`}
+  \cgalParamNEnd
+  \cgalParamNBegin{number_of_iterations}
+    \cgalParamDescription{the maximum number of passes; after the first, every triangle still
+                          ill-shaped is queued again, as long as the previous pass changed something}
+    \cgalParamType{`std::size_t`}
+    \cgalParamDefault{2 (the paper makes one)}
+  \cgalParamNEnd
+  \cgalParamNBegin{do_requeue_new_elements}
+    \cgalParamDescription{queue again, within the same pass, the new triangles that are still ill-shaped}
+    \cgalParamType{`bool`}
+    \cgalParamDefault{`true` (the paper examines each ill-shaped triangle of the original mesh once)}
+  \cgalParamNEnd
+  \cgalParamNBegin{maximum_running_time}
+    \cgalParamDescription{a time limit in seconds; 0 means none}
+    \cgalParamType{`double`}
+    \cgalParamDefault{0}
+  \cgalParamNEnd
+  \cgalParamNBegin{visitor}
+    \cgalParamDescription{told of every attempted, accepted and refused region; can stop the run}
+    \cgalParamType{a model of `BacktrackingVisitor`, possibly through `std::ref`}
+    \cgalParamDefault{`CGAL::Mesh_backtracking::Default_visitor()`}
+  \cgalParamNEnd
+  \cgalParamNBegin{statistics}
+    \cgalParamDescription{where the run's statistics are written}
+    \cgalParamType{`CGAL::Mesh_backtracking::Backtracking_statistics*`}
+    \cgalParamDefault{`nullptr` (none written)}
+  \cgalParamNEnd
+  \cgalParamNBegin{verbose}
+    \cgalParamDescription{print progress and statistics to `std::cerr`}
+    \cgalParamType{`bool`}
+    \cgalParamDefault{`false`}
+  \cgalParamNEnd
+  \cgalParamNBegin{vertex_point_map}
+    \cgalParamDescription{a property map associating points to the vertices of `tm`}
+    \cgalParamType{a class model of `ReadWritePropertyMap` with
+                   `boost::graph_traits<TriangleMesh>::%vertex_descriptor` as key type and
+                   `%Point_3` as value type}
+    \cgalParamDefault{`boost::get(CGAL::vertex_point, tm)`}
+    \cgalParamExtra{new vertices get their point through it}
+  \cgalParamNEnd
+  \cgalParamNBegin{geom_traits}
+    \cgalParamDescription{an instance of a geometric traits class}
+    \cgalParamType{a CGAL kernel (it must provide `Point_2`, an exact `Orientation_2`, `Point_3`,
+                   `Triangle_3` and what `CGAL::AABB_tree` needs)}
+    \cgalParamDefault{a \cgal kernel deduced from the point type, using `CGAL::Kernel_traits`}
+  \cgalParamNEnd
+  \cgalParamNBegin{edge_is_constrained_map}
+    \cgalParamDescription{the constrained edges (e.g. the sharp edges found by
+                          `CGAL::Polygon_mesh_processing::detect_sharp_edges()`): never removed,
+                          never interior to a cavity}
+    \cgalParamType{a class model of `ReadablePropertyMap` with
+                   `boost::graph_traits<TriangleMesh>::%edge_descriptor` as key type and `bool` as
+                   value type}
+    \cgalParamDefault{no edge is constrained besides the border edges and the patch boundaries}
+    \cgalParamExtra{the map is read during the run and not written; the new edges must read as
+                    not constrained (which is the default value of the dynamic and `Surface_mesh`
+                    property maps)}
+  \cgalParamNEnd
+  \cgalParamNBegin{vertex_is_constrained_map}
+    \cgalParamDescription{vertices that must not be removed}
+    \cgalParamType{a class model of `ReadablePropertyMap` with
+                   `boost::graph_traits<TriangleMesh>::%vertex_descriptor` as key type and `bool`
+                   as value type}
+    \cgalParamDefault{none besides the vertices of border edges, constrained edges and patch
+                      boundaries, which are never removed}
+  \cgalParamNEnd
+  \cgalParamNBegin{face_patch_map}
+    \cgalParamDescription{a property map with the patch id of each face; a cavity never spans two
+                          patches and the new faces get the patch id of their cavity}
+    \cgalParamType{a class model of `ReadWritePropertyMap` with
+                   `boost::graph_traits<TriangleMesh>::%face_descriptor` as key type and the
+                   patch id (equality comparable) as value type}
+    \cgalParamDefault{every face in the same patch}
+  \cgalParamNEnd
+\cgalNamedParamsEnd
+
+\return `CGAL::BOUND_REACHED` if no triangle is left below the threshold;
+        `CGAL::TIME_LIMIT_REACHED` if the time limit was reached or the visitor stopped the run;
+        `CGAL::MAX_ITERATION_NUMBER_REACHED` if ill-shaped triangles are left after
+        `number_of_iterations` (greater than 1) passes; `CGAL::CANT_IMPROVE_ANYMORE` if ill-shaped
+        triangles are left and a pass could not change any more of them.
+
+\sa `CGAL::backtrack_optimize_mesh_2()`, `CGAL::backtrack_optimize_mesh_3()`,
+    `CGAL::Polygon_mesh_processing::isotropic_remeshing()`,
+    `CGAL::Polygon_mesh_processing::detect_sharp_edges()`
+*/
+template <class TriangleMesh, class NamedParameters = Mesh_backtracking::parameters::Default_named_parameters>
+Mesh_optimization_return_code
+backtrack_optimize_surface_mesh(TriangleMesh& tm,
+                                const NamedParameters& np = Mesh_backtracking::parameters::default_values())
+{
+  return Mesh_backtracking::internal::backtrack_surface_mesh(tm, np);
+}
+
+} // namespace CGAL
+
+#endif // CGAL_BACKTRACK_OPTIMIZE_SURFACE_MESH_H

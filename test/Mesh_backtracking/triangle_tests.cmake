@@ -1,0 +1,13 @@
+# Copyright (c) 2026 The Mesh_backtracking project.
+# SPDX-License-Identifier: GPL-3.0-or-later
+#
+# Tests of the triangle optimizers (backtrack_optimize_mesh_2, backtrack_optimize_surface_mesh),
+# included by the CMakeLists.txt of this folder. One translation unit each.
+
+# 2D triangulations: Mesh_2 output (polygon with holes, polygon with a polyline constraint) and
+# jittered grids triangulated without Delaunay. Needs no data file.
+mesh_backtracking_add_test(test_mesh_2 LABELS optimizer triangles TIMEOUT 600)
+
+# Triangle surface meshes from Debian's libcgal-demo data: cow, man, elephant, fandisk with sharp
+# edges, elephant with holes, and a planar grid; Surface_mesh and Polyhedron_3.
+mesh_backtracking_add_test(test_surface_mesh LABELS optimizer triangles NEEDS_DATA TIMEOUT 900)
