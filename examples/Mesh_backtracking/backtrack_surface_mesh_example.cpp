@@ -1,6 +1,6 @@
-// Back-tracking on a triangle surface mesh with sharp edges: the edges whose dihedral angle is
-// sharper than 60 degrees are found by CGAL::Polygon_mesh_processing::detect_sharp_edges() and kept
-// (named parameter `edge_is_constrained_map`), then the ill-shaped triangles are removed by
+// Back-tracking on a triangle surface mesh with sharp edges: the edges where the normals of the two
+// faces differ by more than 60 degrees are found by CGAL::Polygon_mesh_processing::detect_sharp_edges()
+// and kept (named parameter `edge_is_constrained_map`), then the ill-shaped triangles are removed by
 // CGAL::backtrack_optimize_surface_mesh(). New vertices are placed on the input surface. The
 // default input, CGAL's rotor.off, is a CAD part with many needles and caps.
 //
