@@ -22,3 +22,4 @@ mesh_backtracking_add_test(test_c3t3_polyhedral LABELS optimizer NEEDS_DATA TIME
 # Other mesh kinds, registered by their own files.
 include("${CMAKE_CURRENT_LIST_DIR}/triangulation_3_tests.cmake" OPTIONAL)
 include("${CMAKE_CURRENT_LIST_DIR}/triangle_tests.cmake" OPTIONAL)
+include("${CMAKE_CURRENT_LIST_DIR}/doc_and_example_tests.cmake" OPTIONAL)
