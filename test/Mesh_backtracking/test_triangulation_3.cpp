@@ -640,10 +640,34 @@ void test_tool_on(const std::string& tool, const std::string& path, const std::s
   const Medit_tr before(in);
   const auto facets_before = constrained_facets(before);
 
+  // The library's defaults take a minute or two on the larger TetGen meshes: they are run on the
+  // first (small) mesh, the paper's settings on the others.
   std::vector<std::vector<std::string>> option_sets = {{}};
-  if(heavy)
-    option_sets.push_back({"--passes", "3", "--measure", "alpha", "--threshold", "0.1", "--requeue",
-                           "--from-boundary-vertex", "--max-expansions", "20"});
+  if(!heavy) option_sets[0] = {"--paper"};
+  if(heavy) {
+    option_sets.push_back({"--paper"});
+    option_sets.push_back({"--measure", "alpha", "--threshold", "0.1", "--passes", "3", "--max-expansions", "20",
+                           "--placement", "centroid", "--initial-region", "edge", "--no-requeue",
+                           "--no-from-boundary-vertex", "--no-expand-when-not-better"});
+  }
+  // What the library itself writes with its defaults and with paper_settings(): the program
+  // must write the same bytes without options and with --paper.
+  auto library_output = [&in](const auto& np) {
+    Medit_tr t(in);
+    CGAL::backtrack_optimize_mesh_3(t.triangulation(), np.facet_is_constrained_map(t.facet_is_constrained_map())
+                                                         .edge_is_constrained_map(t.edge_is_constrained_map())
+                                                         .vertex_is_constrained_map(t.vertex_is_constrained_map()));
+    std::ostringstream os;
+    MIO::write_medit(os, t.to_medit());
+    return os.str();
+  };
+  std::vector<std::string> expected(option_sets.size());
+  if(heavy) {
+    expected[0] = library_output(params::default_values());
+    expected[1] = library_output(params::paper_settings());
+  } else {
+    expected[0] = library_output(params::paper_settings());
+  }
   for(std::size_t k = 0; k < option_sets.size(); ++k) {
     const std::string out1 = work + "/" + name + ".out" + std::to_string(k) + "a.mesh";
     const std::string out2 = work + "/" + name + ".out" + std::to_string(k) + "b.mesh";
@@ -653,6 +677,11 @@ void test_tool_on(const std::string& tool, const std::string& path, const std::s
     args[2] = out2;
     MB_CHECK(run_tool(tool, args) == 0);
     MB_CHECK_MSG(read_bytes(out1) == read_bytes(out2), "two runs with the same options differ: " << out1 << " " << out2);
+    if(!expected[k].empty())
+      MB_CHECK_MSG(read_bytes(out1) == expected[k],
+                   out1 << " differs from the library's output with "
+                        << (option_sets[k].empty() ? "its default parameters: the program's defaults are not the library's"
+                                                   : "paper_settings(): the program's --paper is not the library's"));
 
     const MIO::Medit_mesh out = MIO::read_medit_file(out1);
     const Medit_tr after(out);
@@ -663,12 +692,12 @@ void test_tool_on(const std::string& tool, const std::string& path, const std::s
     MB_CHECK(listed_edges(out) == listed_edges(in));
     MB_CHECK(corner_points(out) == corner_points(in));
     check_same_volumes(volumes_by_reference(in), volumes_by_reference(out));
-    std::cout << name << " through the program" << (k == 0 ? "" : " (all options)") << ": " << in.tetrahedra.size()
+    std::cout << name << " through the program (options set " << k << "): " << in.tetrahedra.size()
               << " -> " << out.tetrahedra.size() << " tetrahedra, boundary kept" << std::endl;
   }
   // VTU output and reports.
   const std::string vtu = work + "/" + name + ".vtu";
-  MB_CHECK(run_tool(tool, {path, "-o", vtu, "--quiet", "--report-json", work + "/" + name + ".json"}) == 0);
+  MB_CHECK(run_tool(tool, {path, "-o", vtu, "--quiet", "--paper", "--report-json", work + "/" + name + ".json"}) == 0);
   const std::string text = read_bytes(vtu);
   MB_CHECK(text.compare(0, 5, "<?xml") == 0);
   MB_CHECK(text.find("</VTKFile>") != std::string::npos);

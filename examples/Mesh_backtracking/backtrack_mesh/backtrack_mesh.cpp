@@ -59,25 +59,87 @@ const char* const program = "backtrack_mesh";
 // Options
 // ---------------------------------------------------------------------------------------------
 
-enum class Measure { GAMMA, ALPHA, DIHEDRAL, MEAN_RATIO };
+enum class Measure { DIHEDRAL_ALPHA, GAMMA, ALPHA, DIHEDRAL, MEAN_RATIO };
+
+// The optimizer's settings. Every value is passed to the library explicitly; the two presets are
+// the library's defaults (the documented defaults of backtrack_optimize_mesh_3()) and the paper's
+// settings (parameters::paper_settings()). The tests check that both give the same meshes as the
+// library's own defaults and paper_settings(), so that a change of the library shows up there.
+struct Settings
+{
+  Measure measure;
+  std::size_t max_expansions;
+  std::size_t passes;
+  MB::Vertex_placement placement;
+  MB::Initial_region initial_region;
+  bool requeue;
+  bool from_boundary_vertex;
+  bool expand_when_not_better;
+};
+
+Settings library_defaults()
+{
+  return Settings{Measure::DIHEDRAL_ALPHA, 10, 2, MB::Vertex_placement::OPTIMIZED,
+                  MB::Initial_region::FACET_NEIGHBORS, true, true, true};
+}
+
+Settings paper_settings()
+{
+  return Settings{Measure::GAMMA, 10, 1, MB::Vertex_placement::CENTROID,
+                  MB::Initial_region::FACET_AND_EDGE_NEIGHBORS, false, false, false};
+}
+
+// The default threshold of a measure: the library's (the measure's default_threshold()).
+double default_threshold(Measure m)
+{
+  switch(m) {
+  case Measure::DIHEDRAL_ALPHA: return MB::Dihedral_and_radius_ratio_3::default_threshold();
+  case Measure::GAMMA: return MB::Normalized_gamma_3::default_threshold();
+  case Measure::ALPHA: return MB::Radius_ratio_3::default_threshold();
+  case Measure::DIHEDRAL: return MB::Minimum_dihedral_angle_3::default_threshold();
+  case Measure::MEAN_RATIO: return MB::Mean_ratio_3::default_threshold();
+  }
+  return 0.1;
+}
+
+// An option given on the command line, or not.
+template <class T>
+struct Given
+{
+  bool given = false;
+  T value{};
+  void set(const T& v) { given = true; value = v; }
+  T or_default(const T& d) const { return given ? value : d; }
+};
 
 struct Options
 {
   std::string input;
   bool demo = false;
   std::string output;
-  Measure measure = Measure::GAMMA;
-  double threshold = MB::default_gamma_threshold();
-  std::size_t max_expansions = 10;
+  bool paper = false;
+  Given<Measure> measure;
+  Given<double> threshold;
+  Given<std::size_t> max_expansions, passes;
   double time_limit = 0.;
-  std::size_t passes = 1;
-  MB::Vertex_placement placement = MB::Vertex_placement::CENTROID;
-  MB::Initial_region initial_region = MB::Initial_region::FACET_AND_EDGE_NEIGHBORS;
-  bool requeue = false;
-  bool from_boundary_vertex = false;
+  Given<MB::Vertex_placement> placement;
+  Given<MB::Initial_region> initial_region;
+  Given<bool> requeue, from_boundary_vertex, expand_when_not_better;
   bool reorient = false;
   bool quiet = false;
   std::string report_json, report_csv, histogram;
+
+  // The settings of the run: the preset, then the options given.
+  Settings settings() const
+  {
+    const Settings base = paper ? paper_settings() : library_defaults();
+    return Settings{measure.or_default(base.measure), max_expansions.or_default(base.max_expansions),
+                    passes.or_default(base.passes), placement.or_default(base.placement),
+                    initial_region.or_default(base.initial_region), requeue.or_default(base.requeue),
+                    from_boundary_vertex.or_default(base.from_boundary_vertex),
+                    expand_when_not_better.or_default(base.expand_when_not_better)};
+  }
+  double run_threshold() const { return threshold.or_default(default_threshold(settings().measure)); }
 };
 
 struct Usage_error : std::runtime_error
@@ -88,6 +150,7 @@ struct Usage_error : std::runtime_error
 const char* measure_name(Measure m)
 {
   switch(m) {
+  case Measure::DIHEDRAL_ALPHA: return "dihedral-alpha";
   case Measure::GAMMA: return "gamma";
   case Measure::ALPHA: return "alpha";
   case Measure::DIHEDRAL: return "dihedral";
@@ -109,9 +172,15 @@ const char* region_name(MB::Initial_region r)
   return "?";
 }
 
+std::string on_off(bool b) { return b ? "on" : "off"; }
+
 void print_help(std::ostream& os)
 {
-  const Options d;
+  const Settings d = library_defaults(), p = paper_settings();
+  auto both = [&](const std::string& a, const std::string& b) { return "(default: " + a + "; --paper: " + b + ")"; };
+  std::ostringstream thresholds;
+  for(Measure m : {Measure::DIHEDRAL_ALPHA, Measure::GAMMA, Measure::ALPHA, Measure::DIHEDRAL, Measure::MEAN_RATIO})
+    thresholds << (m == Measure::DIHEDRAL_ALPHA ? "" : ", ") << measure_name(m) << " " << default_threshold(m);
   os << "Usage: " << program << " INPUT.mesh [-o OUTPUT] [options]\n"
      << "       " << program << " --demo [-o OUTPUT] [options]\n"
      << "\n"
@@ -139,23 +208,33 @@ void print_help(std::ostream& os)
      << "  --quiet                print nothing but errors\n"
      << "  -h, --help             print this help\n"
      << "\n"
-     << "Optimizer (defaults are the library's):\n"
-     << "  --measure M            quality measure: gamma (normalized gamma), alpha (radius ratio),\n"
-     << "                         dihedral (minimum dihedral angle / 70.53 deg), mean-ratio\n"
-     << "                         (default: " << measure_name(d.measure) << ")\n"
+     << "Optimizer (the defaults are the library's; --paper starts from the paper's settings,\n"
+     << "parameters::paper_settings(), and the options below override either):\n"
+     << "  --paper                the settings of Pirzadeh's and Ito's paper\n"
+     << "  --measure M            quality measure: dihedral-alpha (the smaller of the minimum dihedral\n"
+     << "                         angle / 70.53 deg and the radius ratio), gamma (normalized gamma),\n"
+     << "                         alpha (radius ratio), dihedral (minimum dihedral angle / 70.53 deg),\n"
+     << "                         mean-ratio " << both(measure_name(d.measure), measure_name(p.measure)) << "\n"
      << "  --threshold T          a tetrahedron is ill-shaped when its quality is below T, T >= 0\n"
-     << "                         (default: " << d.threshold
-     << ", default_gamma_threshold(), whatever the measure)\n"
+     << "                         (default: the measure's: " << thresholds.str() << ")\n"
      << "  --max-expansions N     step cap: cells added to a cavity before it is given up\n"
-     << "                         (default: " << d.max_expansions << ")\n"
-     << "  --passes N             maximum number of passes, N >= 1 (default: " << d.passes << ")\n"
-     << "  --time-limit S         stop after S seconds, 0 for none (default: " << d.time_limit << ")\n"
-     << "  --placement P          new vertex: centroid or optimized (default: " << placement_name(d.placement) << ")\n"
-     << "  --initial-region R     cell, facet (and facet neighbours) or edge (and facet and edge\n"
-     << "                         neighbours) (default: " << region_name(d.initial_region) << ")\n"
-     << "  --requeue              queue again the new cells still ill-shaped (default: off)\n"
-     << "  --from-boundary-vertex also try to re-mesh each cavity from one of its boundary\n"
-     << "                         vertices, without a new vertex (default: off)\n"
+     << "                         " << both(std::to_string(d.max_expansions), std::to_string(p.max_expansions)) << "\n"
+     << "  --passes N             maximum number of passes, N >= 1 "
+     << both(std::to_string(d.passes), std::to_string(p.passes)) << "\n"
+     << "  --time-limit S         stop after S seconds, 0 for none (default: 0)\n"
+     << "  --placement P          new vertex: centroid or optimized "
+     << both(placement_name(d.placement), placement_name(p.placement)) << "\n"
+     << "  --initial-region R     cell, facet (and its facet neighbours) or edge (and its facet and\n"
+     << "                         edge neighbours) " << both(region_name(d.initial_region), region_name(p.initial_region)) << "\n"
+     << "  --requeue, --no-requeue\n"
+     << "                         queue again the new cells still ill-shaped "
+     << both(on_off(d.requeue), on_off(p.requeue)) << "\n"
+     << "  --from-boundary-vertex, --no-from-boundary-vertex\n"
+     << "                         also try to re-mesh each cavity from one of its boundary vertices,\n"
+     << "                         without a new vertex " << both(on_off(d.from_boundary_vertex), on_off(p.from_boundary_vertex)) << "\n"
+     << "  --expand-when-not-better, --no-expand-when-not-better\n"
+     << "                         keep growing a star-shaped cavity whose star is not better\n"
+     << "                         " << both(on_off(d.expand_when_not_better), on_off(p.expand_when_not_better)) << "\n"
      << "\n"
      << "Exit status: 0 on success, 1 on a bad input or a failed output, 2 on a bad command line,\n"
      << "130 when interrupted. A failure or an interruption never leaves a partial output file.\n";
@@ -244,22 +323,25 @@ Options parse_options(int argc, char** argv, bool& help)
       o.output = need_value();
       if(o.output.empty()) throw Usage_error(arg + ": empty file name");
     }
+    else if(arg == "--paper") { no_value(); o.paper = true; }
     else if(arg == "--measure") {
       const std::string m = need_value();
-      if(m == "gamma") o.measure = Measure::GAMMA;
-      else if(m == "alpha") o.measure = Measure::ALPHA;
-      else if(m == "dihedral") o.measure = Measure::DIHEDRAL;
-      else if(m == "mean-ratio") o.measure = Measure::MEAN_RATIO;
-      else throw Usage_error("--measure: unknown measure '" + m + "' (gamma, alpha, dihedral or mean-ratio)");
+      if(m == "dihedral-alpha") o.measure.set(Measure::DIHEDRAL_ALPHA);
+      else if(m == "gamma") o.measure.set(Measure::GAMMA);
+      else if(m == "alpha") o.measure.set(Measure::ALPHA);
+      else if(m == "dihedral") o.measure.set(Measure::DIHEDRAL);
+      else if(m == "mean-ratio") o.measure.set(Measure::MEAN_RATIO);
+      else throw Usage_error("--measure: unknown measure '" + m + "' (dihedral-alpha, gamma, alpha, dihedral or mean-ratio)");
     }
     else if(arg == "--threshold") {
-      o.threshold = parse_number(arg, need_value());
-      if(o.threshold < 0.) throw Usage_error("--threshold: negative value '" + std::string(argv[i]) + "'");
+      const std::string v = need_value();
+      o.threshold.set(parse_number(arg, v));
+      if(o.threshold.value < 0.) throw Usage_error("--threshold: negative value '" + v + "'");
     }
-    else if(arg == "--max-expansions") o.max_expansions = parse_count(arg, need_value());
+    else if(arg == "--max-expansions") o.max_expansions.set(parse_count(arg, need_value()));
     else if(arg == "--passes") {
-      o.passes = parse_count(arg, need_value());
-      if(o.passes == 0) throw Usage_error("--passes: must be at least 1");
+      o.passes.set(parse_count(arg, need_value()));
+      if(o.passes.value == 0) throw Usage_error("--passes: must be at least 1");
     }
     else if(arg == "--time-limit") {
       o.time_limit = parse_number(arg, need_value());
@@ -267,19 +349,23 @@ Options parse_options(int argc, char** argv, bool& help)
     }
     else if(arg == "--placement") {
       const std::string p = need_value();
-      if(p == "centroid") o.placement = MB::Vertex_placement::CENTROID;
-      else if(p == "optimized") o.placement = MB::Vertex_placement::OPTIMIZED;
+      if(p == "centroid") o.placement.set(MB::Vertex_placement::CENTROID);
+      else if(p == "optimized") o.placement.set(MB::Vertex_placement::OPTIMIZED);
       else throw Usage_error("--placement: unknown placement '" + p + "' (centroid or optimized)");
     }
     else if(arg == "--initial-region") {
       const std::string r = need_value();
-      if(r == "cell") o.initial_region = MB::Initial_region::ELEMENT_ONLY;
-      else if(r == "facet") o.initial_region = MB::Initial_region::FACET_NEIGHBORS;
-      else if(r == "edge") o.initial_region = MB::Initial_region::FACET_AND_EDGE_NEIGHBORS;
+      if(r == "cell") o.initial_region.set(MB::Initial_region::ELEMENT_ONLY);
+      else if(r == "facet") o.initial_region.set(MB::Initial_region::FACET_NEIGHBORS);
+      else if(r == "edge") o.initial_region.set(MB::Initial_region::FACET_AND_EDGE_NEIGHBORS);
       else throw Usage_error("--initial-region: unknown region '" + r + "' (cell, facet or edge)");
     }
-    else if(arg == "--requeue") { no_value(); o.requeue = true; }
-    else if(arg == "--from-boundary-vertex") { no_value(); o.from_boundary_vertex = true; }
+    else if(arg == "--requeue") { no_value(); o.requeue.set(true); }
+    else if(arg == "--no-requeue") { no_value(); o.requeue.set(false); }
+    else if(arg == "--from-boundary-vertex") { no_value(); o.from_boundary_vertex.set(true); }
+    else if(arg == "--no-from-boundary-vertex") { no_value(); o.from_boundary_vertex.set(false); }
+    else if(arg == "--expand-when-not-better") { no_value(); o.expand_when_not_better.set(true); }
+    else if(arg == "--no-expand-when-not-better") { no_value(); o.expand_when_not_better.set(false); }
     else if(arg == "--reorient") { no_value(); o.reorient = true; }
     else if(arg == "--quiet") { no_value(); o.quiet = true; }
     else if(arg == "--report-json") o.report_json = need_value();
@@ -438,16 +524,19 @@ void write_json(std::ostream& os, const Options& o, const std::string& input_nam
     }
     return out;
   };
+  const Settings x = o.settings();
   os << "{\n"
      << "  \"input\": " << json_escape(input_name) << ",\n"
      << "  \"output\": " << (o.output.empty() ? std::string("null") : json_escape(o.output)) << ",\n"
-     << "  \"options\": {\"measure\": " << json_escape(measure_name(o.measure))
-     << ", \"threshold\": " << number(o.threshold) << ", \"max_expansions\": " << o.max_expansions
-     << ", \"passes\": " << o.passes << ", \"time_limit\": " << number(o.time_limit)
-     << ", \"placement\": " << json_escape(placement_name(o.placement))
-     << ", \"initial_region\": " << json_escape(region_name(o.initial_region))
-     << ", \"requeue\": " << (o.requeue ? "true" : "false")
-     << ", \"from_boundary_vertex\": " << (o.from_boundary_vertex ? "true" : "false")
+     << "  \"options\": {\"paper\": " << (o.paper ? "true" : "false")
+     << ", \"measure\": " << json_escape(measure_name(x.measure))
+     << ", \"threshold\": " << number(o.run_threshold()) << ", \"max_expansions\": " << x.max_expansions
+     << ", \"passes\": " << x.passes << ", \"time_limit\": " << number(o.time_limit)
+     << ", \"placement\": " << json_escape(placement_name(x.placement))
+     << ", \"initial_region\": " << json_escape(region_name(x.initial_region))
+     << ", \"requeue\": " << (x.requeue ? "true" : "false")
+     << ", \"from_boundary_vertex\": " << (x.from_boundary_vertex ? "true" : "false")
+     << ", \"expand_when_not_better\": " << (x.expand_when_not_better ? "true" : "false")
      << ", \"reorient\": " << (o.reorient ? "true" : "false") << "},\n"
      << "  \"result\": " << json_escape(result) << ",\n"
      << "  \"statistics\": {";
@@ -638,28 +727,45 @@ template <class Measure_type>
 CGAL::Mesh_optimization_return_code optimize(Medit_tr& mt, const Options& o, const Measure_type& measure,
                                              MB::Backtracking_statistics& st, Progress_visitor& visitor)
 {
+  const Settings x = o.settings();
+  const double threshold = o.run_threshold();
   // The ill-shaped cells of the first pass, for the progress bar.
   visitor.total = 0;
   for(auto c = mt.triangulation().finite_cells_begin(); c != mt.triangulation().finite_cells_end(); ++c)
     if(c->subdomain_index() != 0 &&
-       measure(c->vertex(0)->point(), c->vertex(1)->point(), c->vertex(2)->point(), c->vertex(3)->point()) < o.threshold)
+       measure(c->vertex(0)->point(), c->vertex(1)->point(), c->vertex(2)->point(), c->vertex(3)->point()) < threshold)
       ++visitor.total;
   return CGAL::backtrack_optimize_mesh_3(
     mt.triangulation(),
     params::quality_measure(measure)
-      .quality_threshold(o.threshold)
-      .maximum_number_of_expansions(o.max_expansions)
-      .number_of_iterations(o.passes)
+      .quality_threshold(threshold)
+      .maximum_number_of_expansions(x.max_expansions)
+      .number_of_iterations(x.passes)
       .maximum_running_time(o.time_limit)
-      .vertex_placement(o.placement)
-      .initial_region(o.initial_region)
-      .do_requeue_new_elements(o.requeue)
-      .do_remesh_from_boundary_vertex(o.from_boundary_vertex)
+      .vertex_placement(x.placement)
+      .initial_region(x.initial_region)
+      .do_requeue_new_elements(x.requeue)
+      .do_remesh_from_boundary_vertex(x.from_boundary_vertex)
+      .do_expand_when_not_better(x.expand_when_not_better)
       .visitor(std::ref(visitor))
       .statistics(&st)
       .facet_is_constrained_map(mt.facet_is_constrained_map())
       .edge_is_constrained_map(mt.edge_is_constrained_map())
       .vertex_is_constrained_map(mt.vertex_is_constrained_map()));
+}
+
+// The options of a run, as a command line.
+std::string settings_line(const Options& o)
+{
+  const Settings x = o.settings();
+  std::ostringstream os;
+  os << "--measure " << measure_name(x.measure) << " --threshold " << o.run_threshold() << " --max-expansions "
+     << x.max_expansions << " --passes " << x.passes << " --time-limit " << o.time_limit << " --placement "
+     << placement_name(x.placement) << " --initial-region " << region_name(x.initial_region)
+     << (x.requeue ? " --requeue" : " --no-requeue")
+     << (x.from_boundary_vertex ? " --from-boundary-vertex" : " --no-from-boundary-vertex")
+     << (x.expand_when_not_better ? " --expand-when-not-better" : " --no-expand-when-not-better");
+  return os.str();
 }
 
 int run(const Options& o)
@@ -702,11 +808,7 @@ int run(const Options& o)
         << mt.number_of_listed_constrained_triangles() << " listed triangles of non-zero reference, "
         << mt.number_of_constrained_edges() << " edges, " << mt.number_of_constrained_vertices()
         << " corners (besides the boundary and the interfaces)\n"
-        << "options: --measure " << measure_name(o.measure) << " --threshold " << o.threshold
-        << " --max-expansions " << o.max_expansions << " --passes " << o.passes << " --time-limit "
-        << o.time_limit << " --placement " << placement_name(o.placement) << " --initial-region "
-        << region_name(o.initial_region) << (o.requeue ? " --requeue" : "")
-        << (o.from_boundary_vertex ? " --from-boundary-vertex" : "") << "\n"
+        << "options" << (o.paper ? " (--paper)" : "") << ": " << settings_line(o) << "\n"
         << std::endl;
   }
 
@@ -716,7 +818,8 @@ int run(const Options& o)
   visitor.draw = verbose && stderr_is_terminal();
   g_optimizing = 1;
   CGAL::Mesh_optimization_return_code code = CGAL::BOUND_REACHED;
-  switch(o.measure) {
+  switch(o.settings().measure) {
+  case Measure::DIHEDRAL_ALPHA: code = optimize(mt, o, MB::Dihedral_and_radius_ratio_3(), st, visitor); break;
   case Measure::GAMMA: code = optimize(mt, o, MB::Normalized_gamma_3(), st, visitor); break;
   case Measure::ALPHA: code = optimize(mt, o, MB::Radius_ratio_3(), st, visitor); break;
   case Measure::DIHEDRAL: code = optimize(mt, o, MB::Minimum_dihedral_angle_3(), st, visitor); break;
@@ -749,7 +852,8 @@ int run(const Options& o)
   if(histogram_file)
     draw_histogram(*histogram_file, "radius ratio (alpha) of the tetrahedra of " +
                                       std::filesystem::path(input_name).filename().string() + ", --measure " +
-                                      measure_name(o.measure) + " --threshold " + number(o.threshold),
+                                      measure_name(o.settings().measure) + " --threshold " +
+                                      number(o.run_threshold()),
                    before, after);
   for(MIO::Atomic_output_file* f : {mesh_file.get(), json_file.get(), csv_file.get(), histogram_file.get()})
     if(f != nullptr) {

@@ -179,7 +179,7 @@ elseif(CASE STREQUAL "negative_threshold")
 elseif(CASE STREQUAL "unknown_measure")
   file(WRITE "${in}" "${H}${V}${T}End\n")
   list(APPEND args --measure beauty)
-  set(expect "--measure: unknown measure 'beauty' \\(gamma, alpha, dihedral or mean-ratio\\)$")
+  set(expect "--measure: unknown measure 'beauty' \\(dihedral-alpha, gamma, alpha, dihedral or mean-ratio\\)$")
 elseif(CASE STREQUAL "missing_argument")
   file(WRITE "${in}" "${H}${V}${T}End\n")
   list(APPEND args --threshold)
@@ -272,9 +272,10 @@ if(good)
     message(FATAL_ERROR "${CASE}: no output file ${out}")
   endif()
   if(CASE STREQUAL "help")
-    foreach(option --demo --output --reorient --report-json --report-csv --histogram --quiet --help --measure
-                   --threshold --max-expansions --passes --time-limit --placement --initial-region --requeue
-                   --from-boundary-vertex)
+    foreach(option --demo --output --reorient --report-json --report-csv --histogram --quiet --help --paper
+                   --measure --threshold --max-expansions --passes --time-limit --placement --initial-region
+                   --requeue --no-requeue --from-boundary-vertex --no-from-boundary-vertex
+                   --expand-when-not-better --no-expand-when-not-better)
       string(FIND "${stdout}" "${option}" at)
       if(at LESS 0)
         message(FATAL_ERROR "--help does not mention ${option}")
