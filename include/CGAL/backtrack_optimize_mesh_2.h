@@ -77,7 +77,9 @@ have), and the cavity is re-meshed by connecting the centre to its boundary. A c
 only if every new face is strictly better than the worst face it replaces (and the new faces have
 no more ill-shaped faces than the old ones); otherwise the region is left exactly as it was
 (nothing is modified before that decision). The interior vertices of an accepted cavity are
-removed.
+removed, so a triangulation full of bad faces loses vertices (a third of them for a Delaunay
+triangulation of jittered grid points with a third of its edges flipped to bad ones); no vertex
+moves.
 
 The ill-shaped faces found by an initial scan are examined worst first; faces removed by an earlier
 region are skipped. The defaults are the package's recommended settings (the same as

@@ -82,33 +82,42 @@ disk around the triangle) is grown until its centre sees every boundary edge, an
 re-meshed by connecting the centre to its boundary. A change is kept only if every new triangle is
 strictly better than the worst triangle it replaces (and the new triangles have no more
 ill-shaped triangles than the old ones); otherwise the region is left exactly as it was (nothing
-is modified before that decision). The defaults are the package's recommended settings (the same as `CGAL::backtrack_optimize_mesh_3()`'s);
-`CGAL::Mesh_backtracking::parameters::triangle_paper_settings()` gives the paper's procedure. The
-name reads next to `backtrack_optimize_mesh_3()` and
-`backtrack_optimize_mesh_2()`, as `CGAL::Polygon_mesh_processing` functions read next to Mesh_3's:
-the argument is a surface mesh rather than a triangulation.
+is modified before that decision). The defaults are the package's recommended settings (the same
+as `CGAL::backtrack_optimize_mesh_3()`'s); `CGAL::Mesh_backtracking::parameters::triangle_paper_settings()`
+gives the paper's procedure. The name reads next to `backtrack_optimize_mesh_3()` and
+`backtrack_optimize_mesh_2()`: the argument is a surface mesh rather than a triangulation, as in
+`CGAL::Polygon_mesh_processing`, whose functions it can follow (e.g. after
+`isotropic_remeshing()` or on a mesh read from a file).
 
 On a surface, visibility is decided in a local plane: the plane through the average of the
 cavity's vertices orthogonal to its area-weighted average normal. The points are projected onto
 it in double precision and the exact `Orientation_2` of the traits decides on the projected
-coordinates. The new vertex is the area centroid of the projected cavity, lifted back to 3D and
+coordinates. The new vertex is the area centroid of the projected cavity (or, with the default
+`Vertex_placement::OPTIMIZED`, the best point of a compass search from it), lifted back to 3D and
 moved to the closest point of the input surface (an AABB tree of a copy of the input); it is
 tested again after the move, on the projection of its final coordinates. Moreover the normal of
 every new triangle must be within `CGAL::Mesh_backtracking::surface_maximum_normal_deviation` (30
 degrees) of the local plane's normal and of the average normal of the replaced triangles it
 overlaps in the plane (weighted by the overlapping area), and a cavity whose normals are too spread
-out for a plane is left alone: no fold-over, no flipped triangle, no flattened feature. Every new
-vertex lies on the input surface, so the one-sided Hausdorff distance from the result to the input
-is at most the largest distance of a new triangle's interior to the input, a fraction of the size
-of the cavities for a surface that is smooth at that scale; a planar region stays in its plane
-(its area is kept).
+out for a plane (the area-weighted average of its unit normals is shorter than the cosine of that
+angle) is left alone: no fold-over, no flipped triangle, no flattened feature.
+
+Distance to the input: every new vertex lies on the input surface and no other vertex moves, so
+the result deviates from the input only inside the new triangles, by about their sagitta (the
+triangles are at most as large as the cavities, whose normals are within 30 degrees of each other).
+A planar region stays in its plane and keeps its area. On CGAL's test surfaces (cow, man,
+elephant, fandisk, elephant with holes) the one-sided Hausdorff distance from the result to the
+input, measured with `CGAL::Polygon_mesh_processing::approximate_Hausdorff_distance()`, is at most
+0.35 times the mean edge length of the input (man.off) and about 0.5% of the bounding-box diagonal
+(cow.off); the test checks half the mean edge length.
 
 Border edges, the edges of `edge_is_constrained_map`, the edges between faces of different
 `face_patch_map` values, and their vertices, are never removed or moved; a cavity never spans two
 patches; the vertices of `vertex_is_constrained_map` are never removed. The interior vertices of
 an accepted cavity are removed. The genus and the borders of the mesh are kept. The mesh is
 modified with the low-level halfedge operations of `MutableFaceGraph`; the faces, edges and
-vertices of a `Surface_mesh` are only marked as removed (call `collect_garbage()` to compact it).
+vertices of a `Surface_mesh` are only marked as removed (call `collect_garbage()` to compact it;
+until then `num_vertices()` and the like count the removed elements too).
 Property maps other than the ones below are not updated for new elements.
 
 @tparam TriangleMesh a model of `MutableFaceGraph` whose faces are triangles, for example

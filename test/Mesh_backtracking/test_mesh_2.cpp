@@ -22,10 +22,14 @@
 
 #include <CGAL/backtrack_optimize_mesh_2.h>
 
+#include <boost/property_map/function_property_map.hpp>
+
+#include <cmath>
 #include <cstdlib>
 #include <functional>
 #include <iostream>
 #include <list>
+#include <set>
 #include <vector>
 
 typedef CGAL::Exact_predicates_inexact_constructions_kernel K;
@@ -166,6 +170,32 @@ void grid_degeneracies()
   T2 s;
   for(const Point& p : {Point(0, 0), Point(2, 0), Point(2, 2), Point(0, 2), Point(1, 1)}) s.insert(p);
   run_and_check(s, MB::Triangle_radius_ratio(), 1.01, params::quality_threshold(1.01), "square and centre");
+  // The same with the centre moved by one unit in the last place, off the diagonals.
+  T2 e;
+  for(const Point& p : {Point(0, 0), Point(2, 0), Point(2, 2), Point(0, 2), Point(1, std::nextafter(1., 2.))}) e.insert(p);
+  run_and_check(e, MB::Triangle_radius_ratio(), 1.01, params::quality_threshold(1.01), "square and centre moved by one ulp");
+}
+
+// Vertices of a vertex_is_constrained_map are never removed.
+void pinned_vertices()
+{
+  T2 t = mb_test::flipped_delaunay<K>(jittered_grid(20, 0.3), 0.35, CGAL::get_default_random());
+  std::set<T2::Vertex_handle> pinned;
+  std::vector<Point> pinned_points;
+  CGAL::Random rnd(11);
+  for(auto v = t.finite_vertices_begin(); v != t.finite_vertices_end(); ++v)
+    if(rnd.get_double() < 0.3) {
+      pinned.insert(v);
+      pinned_points.push_back(v->point());
+    }
+  auto is_pinned = [&pinned](T2::Vertex_handle v) { return pinned.count(v) > 0; };
+  auto map = boost::make_function_property_map<T2::Vertex_handle>(is_pinned);
+  const MB::Backtracking_statistics st = run_and_check(t, MB::Triangle_radius_ratio(), MB::default_triangle_quality_threshold(),
+                                                       params::vertex_is_constrained_map(map), "flipped Delaunay grid, pinned vertices");
+  MB_CHECK(st.number_of_vertices_removed > 0);
+  std::set<std::pair<double, double>> left;
+  for(auto v = t.finite_vertices_begin(); v != t.finite_vertices_end(); ++v) left.emplace(v->point().x(), v->point().y());
+  for(const Point& p : pinned_points) MB_CHECK_MSG(left.count(std::make_pair(p.x(), p.y())) == 1, "a pinned vertex was removed");
 }
 
 int main()
@@ -267,6 +297,7 @@ int main()
     MB_CHECK(t.number_of_vertices() == 2);
   }
   grid_degeneracies();
+  pinned_vertices();
   std::cout << "done" << std::endl;
   return EXIT_SUCCESS;
 }
