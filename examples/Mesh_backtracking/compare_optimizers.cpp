@@ -5,7 +5,7 @@
 //
 //   compare_optimizers [cell_size] [time_limit]
 //
-// `cell_size` bounds the facets and cells (default 0.07: about 25,000 cells); `time_limit`, in
+// `cell_size` bounds the facets and cells (default 0.07: about 40,000 cells); `time_limit`, in
 // seconds, is given to each of Mesh_3's optimizers (default 30).
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
