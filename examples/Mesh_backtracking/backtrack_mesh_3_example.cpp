@@ -46,6 +46,7 @@ int main(int argc, char* argv[])
   }
   Mesh_domain domain(polyhedron);
 
+  //! [usage]
   // Delaunay refinement only (no perturbation, no exudation): the slivers are left to back-tracking.
   Mesh_criteria criteria(Mesh_criteria::Facet_criteria(25, size, size / 10), // angle, size, distance
                          Mesh_criteria::Cell_criteria(3, size));             // radius-edge ratio, size
@@ -59,6 +60,7 @@ int main(int argc, char* argv[])
 
   std::ofstream out(output);
   c3t3.output_to_medit(out);
+  //! [usage]
   std::cout << "Wrote " << output << "\n";
   return out ? EXIT_SUCCESS : EXIT_FAILURE;
 }

@@ -6,6 +6,8 @@
 #
 #   doc_build_without_warnings   builds the documentation with Doxygen into
 #                                <build>/doc/Mesh_backtracking/html and fails on any warning
+#   doc_readme_usage_example     the usage example of README.md is the code of the example
+#                                backtrack_mesh_3_example.cpp
 #   example_<name>               runs the example <name> of examples/Mesh_backtracking on a small
 #                                input (the examples are built by the build, not by the test)
 #
@@ -31,6 +33,15 @@ if(MESH_BACKTRACKING_DOXYGEN)
 else()
   message(STATUS "Mesh_backtracking: doxygen not found, the documentation is not tested")
 endif()
+
+# --- The usage example of README.md is the code of backtrack_mesh_3_example.cpp (between its
+#     `//! [usage]` markers); skipped while the README has no <!-- usage-example --> block ---
+add_test(NAME doc_readme_usage_example
+  COMMAND "${CMAKE_COMMAND}" "-DREADME=${_mb_de_root}/README.md"
+          "-DEXAMPLE=${_mb_de_root}/examples/Mesh_backtracking/backtrack_mesh_3_example.cpp"
+          -P "${_mb_de_root}/doc/Mesh_backtracking/check_readme_example.cmake")
+set_tests_properties(doc_readme_usage_example PROPERTIES
+  SKIP_REGULAR_EXPRESSION "SKIPPED: " TIMEOUT 30 LABELS "Mesh_backtracking;doc;readme")
 
 # --- The examples, on small inputs ---
 if(MESH_BACKTRACKING_STANDALONE_TESTS OR NOT MESH_BACKTRACKING_BUILD_EXAMPLES)
