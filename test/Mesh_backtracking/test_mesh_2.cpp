@@ -159,11 +159,11 @@ void grid_degeneracies()
   for(MB::Initial_region ir : {MB::Initial_region::ELEMENT_ONLY, MB::Initial_region::FACET_NEIGHBORS,
                                MB::Initial_region::FACET_AND_EDGE_NEIGHBORS}) {
     T2 g = t;
-    MB::Backtracking_statistics st;
-    run_and_check(g, MB::Triangle_radius_ratio(), 1.01,
+    const MB::Backtracking_statistics st = run_and_check(g, MB::Triangle_radius_ratio(), 1.01,
                   params::quality_threshold(1.01).initial_region(ir).do_remesh_from_boundary_vertex(true),
                   "grid, every face ill");
     MB_CHECK(g.number_of_faces() > 0);
+    MB_CHECK(st.number_of_regions_tried > 0);
   }
   // The square split by one diagonal, plus its centre: four faces; the centre is the centroid of
   // the two-face cavity of every face and lies exactly on the diagonals.
