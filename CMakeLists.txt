@@ -116,14 +116,14 @@ if(MESH_BACKTRACKING_BUILD_BENCHMARK AND EXISTS "${PROJECT_SOURCE_DIR}/benchmark
 endif()
 
 # The set-up commands of README.md match the build (and .ci/run runs the second one).
-if(MESH_BACKTRACKING_BUILD_TESTS AND BUILD_TESTING AND TARGET mesh_quality_report
+if(MESH_BACKTRACKING_BUILD_TESTS AND BUILD_TESTING AND TARGET backtrack_mesh
    AND EXISTS "${PROJECT_SOURCE_DIR}/README.md")
   add_test(NAME test_readme_commands
     COMMAND "${CMAKE_COMMAND}"
       "-DREADME=${PROJECT_SOURCE_DIR}/README.md"
       "-DCI_SCRIPT=${PROJECT_SOURCE_DIR}/.ci/run"
       "-DBUILD_DIR=${PROJECT_BINARY_DIR}"
-      "-DMAIN_PROGRAM=$<TARGET_FILE:mesh_quality_report>"
+      "-DMAIN_PROGRAM=$<TARGET_FILE:backtrack_mesh>"
       -P "${PROJECT_SOURCE_DIR}/cmake/check_readme_commands.cmake")
   set_tests_properties(test_readme_commands PROPERTIES TIMEOUT 30 LABELS "Mesh_backtracking;readme")
 endif()
