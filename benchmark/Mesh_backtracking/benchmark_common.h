@@ -21,6 +21,7 @@
 #include <array>
 #include <chrono>
 #include <cmath>
+#include <cstdint>
 #include <csignal>
 #include <cstdio>
 #include <cstdlib>
@@ -37,6 +38,7 @@
 
 #include <fcntl.h>
 #include <spawn.h>
+#include <sys/mman.h>
 #include <sys/resource.h>
 #include <sys/time.h>
 #include <sys/types.h>
@@ -262,16 +264,33 @@ inline std::string run_in_child(const std::function<void()>& body)
   return std::string();
 }
 
-// Writes every cell and vertex of the triangulation (the same values), so that a child process
-// owns its pages before a step is timed: otherwise the first write to each page of the mesh
-// inherited from the parent costs a copy-on-write page fault and a TLB flush, which would be
-// charged to the optimizer.
-template <class Triangulation>
-void own_mesh_pages(Triangulation& tr)
+// Writes (the same value) to every resident page of every private writable mapping of this
+// process, so that a forked child owns its pages before a step is timed: otherwise the first
+// write to each page inherited from the parent (the mesh, and the free slots of its containers
+// that new cells reuse) costs a copy-on-write fault and a TLB flush, charged to the optimizer.
+inline void own_all_pages()
 {
-  auto& tds = tr.tds();
-  for(auto c = tds.cells().begin(); c != tds.cells().end(); ++c) c->set_neighbor(0, c->neighbor(0));
-  for(auto v = tds.vertices().begin(); v != tds.vertices().end(); ++v) v->set_cell(v->cell());
+  std::ifstream maps("/proc/self/maps");
+  std::string line;
+  std::vector<std::pair<std::uintptr_t, std::uintptr_t>> ranges;
+  while(std::getline(maps, line)) {
+    unsigned long lo = 0, hi = 0;
+    char perms[8] = {0};
+    if(std::sscanf(line.c_str(), "%lx-%lx %7s", &lo, &hi, perms) != 3) continue;
+    if(perms[0] == 'r' && perms[1] == 'w' && perms[3] == 'p') ranges.emplace_back(lo, hi);
+  }
+  const std::size_t page = static_cast<std::size_t>(::sysconf(_SC_PAGESIZE));
+  std::vector<unsigned char> resident;
+  for(const auto& r : ranges) {
+    const std::size_t n = (r.second - r.first) / page;
+    resident.assign(n, 0);
+    if(::mincore(reinterpret_cast<void*>(r.first), r.second - r.first, resident.data()) != 0) continue;
+    for(std::size_t i = 0; i < n; ++i)
+      if(resident[i] & 1) {
+        volatile char* p = reinterpret_cast<volatile char*>(r.first + i * page);
+        *p = *p;
+      }
+  }
 }
 
 // Runs an external program; fills its wall-clock time and peak RSS (kB). Returns its exit status

@@ -204,7 +204,7 @@ void run_tree(C3T3& c3t3, const Domain& domain, const std::vector<Node>& nodes, 
       rec.add("group", ctx.group).add("input", ctx.input).add("config", node.config).add("steps", steps)
         .add("parameters", parameters).add("criteria", ctx.criteria).add("input_cells", ctx.input_cells)
         .add("generation_time", ctx.generation_time);
-      own_mesh_pages(c3t3.triangulation());
+      own_all_pages();
       Memory_probe mem;
       mem.start();
       const double c0 = cpu_time();
@@ -449,7 +449,7 @@ int run_scaling_benchmark(const Arguments& args)
       }
       return best;
     };
-    own_mesh_pages(c3t3.triangulation());
+    own_all_pages();
     std::size_t below = 0, below_gamma = 0, below_dihedral = 0;
     const double t = scan(MB::Dihedral_and_radius_ratio_3(), MB::Dihedral_and_radius_ratio_3::default_threshold(), below);
     const double t_gamma = scan(MB::Normalized_gamma_3(), MB::Normalized_gamma_3::default_threshold(), below_gamma);
@@ -476,7 +476,7 @@ int run_scaling_benchmark(const Arguments& args)
   if(args.has("perf-output")) {
     const std::string perf_error = run_in_child([&] {
       MB::Backtracking_statistics st;
-      own_mesh_pages(c3t3.triangulation());
+      own_all_pages();
       Perf_session perf(args.get("perf-output"));
       CGAL::backtrack_optimize_mesh_3(c3t3, params::default_values().statistics(&st));
       std::cerr << "  profiled back-tracking: " << st.time << " s" << std::endl;

@@ -187,7 +187,7 @@ void run_backtracking(Medit_tr& mt, const Context& ctx, bool paper)
   const std::string error = run_in_child([&] {
     Record rec = base_record(ctx, config, parameters);
     MB::Backtracking_statistics st;
-    own_mesh_pages(mt.triangulation());
+    own_all_pages();
     Memory_probe mem;
     mem.start();
     const double c0 = cpu_time();

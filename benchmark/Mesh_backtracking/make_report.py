@@ -130,7 +130,7 @@ def histogram_png(results, stem, title, recs, order):
     png = stem + ".png"
     cols = len(configs)
     gp = f"""
-set terminal pngcairo size 1500,1000 font "DejaVu Sans,10"
+set terminal pngcairo size 1500,1000 font "DejaVu Sans,10" noenhanced
 set output "{os.path.join(results, png)}"
 {PALETTE}
 set multiplot layout 2,1 title "{title}: number of tetrahedra per range of alpha (radius ratio)"
@@ -165,14 +165,14 @@ def scaling_png(results, series):
             f.write("\n\n")
     png = "scaling.png"
     gp = f"""
-set terminal pngcairo size 1100,750 font "DejaVu Sans,11"
+set terminal pngcairo size 1100,750 font "DejaVu Sans,11" noenhanced
 set output "{os.path.join(results, png)}"
 set logscale xy
 set grid
 set key top left
 set xlabel "tetrahedra"
 set ylabel "time (s)"
-set title "Scaling on the implicit sphere (wall-clock time of the optimization step alone)"
+set title "Scaling on the implicit sphere: CPU time of the optimization step alone (floor: best of 3, wall-clock)"
 plot for [i=0:{len(names) - 1}] "{dat}" index i using 1:2 with linespoints lw 2 pt 7 title columnheader(1)
 """
     subprocess.run(["gnuplot"], input=gp, text=True, check=True)
@@ -282,6 +282,7 @@ def main():
               "when the load average exceeds the 2 cores; the CPU column is less sensitive to that.\n")
 
     verdicts = []  # (target, met, figure)
+    volume_checks = []  # (input, back-tracking configuration, relative change of the subdomain volumes)
 
     # --- Mesh_3 inputs ---------------------------------------------------------------------------
     mesh3_inputs = [k[1] for k in by if k[0] == "mesh3"]
@@ -325,6 +326,13 @@ def main():
                 ent = "-"
             t2.append([c, ent, fmt(r.get("time_step"), 3), fmt(r.get("time_chain"), 3)])
         md.append(f"Table II ({inp}): entities and time\n\n" + md_table(["Procedure", "# Entities", "Time (s)", "Chain time (s)"], t2))
+        def volume_change(r):
+            v0 = q(base, "volume_per_subdomain") or {}
+            v1 = q(r, "volume_per_subdomain") or {}
+            total = sum(abs(v) for v in v0.values()) or 1.0
+            keys_ = set(v0) | set(v1)
+            return max((abs(v1.get(k, 0.0) - v0.get(k, 0.0)) for k in keys_), default=0.0) / total
+
         t3 = []
         for c in MESH3_ORDER + MESH3_EXTRA:
             r = recs.get(c)
@@ -338,10 +346,20 @@ def main():
                        fmt(f["percent_alpha_below_0.1"], 3), fmt(f["min_dihedral_deg"], 2), fmt(f["max_dihedral_deg"], 2),
                        f["dihedral_below_10"], f["dihedral_below_15"], f["dihedral_below_20"], reg,
                        fmt(r.get("time_step"), 3), fmt(r.get("cpu_step"), 3), fmt(mb(r.get("peak_delta_kb")), 1),
-                       r.get("return_code", "-")])
+                       f"{volume_change(r):.1e}", r.get("return_code", "-")])
+            if c in BT_CONFIGS:
+                prev = {"backtrack (paper settings)": "none", "backtrack (defaults)": "none",
+                        "perturb+exude+backtrack": "perturb+exude", "odt+perturb+exude+backtrack": "odt+perturb+exude"}[c]
+                if prev in recs and recs[prev].get("ok"):
+                    v0 = q(recs[prev], "volume_per_subdomain") or {}
+                    v1 = q(r, "volume_per_subdomain") or {}
+                    tot = sum(abs(v) for v in v0.values()) or 1.0
+                    d = max((abs(v1.get(k, 0.0) - v0.get(k, 0.0)) for k in set(v0) | set(v1)), default=0.0) / tot
+                    volume_checks.append((inp, c, d))
         md.append(f"Extra figures ({inp})\n\n" + md_table(
             ["Configuration", "cells", "% α<0.1", "min dih (°)", "max dih (°)", "<10°", "<15°", "<20°",
-             "regions tried / accepted / refused", "time (s)", "CPU (s)", "peak Δ (MB)", "return code"], t3))
+             "regions tried / accepted / refused", "time (s)", "CPU (s)", "peak Δ (MB)",
+             "volume change per subdomain (of the total)", "return code"], t3))
         png = histogram_png(results, "histogram_" + slug(inp), inp, recs, MESH3_ORDER)
         if png:
             md.append(f"![alpha histogram of {inp}]({png})\n")
@@ -375,6 +393,11 @@ def main():
                 per = cpu(bt) / bt["bt_regions_tried"]
                 verdicts.append((inp, "≤ 80 µs per region (1000× faster than the paper's 80 ms)", per <= 80e-6,
                                  f"{per * 1e6:.0f} µs CPU per region tried ({bt['time_step'] / bt['bt_regions_tried'] * 1e6:.0f} µs wall)"))
+
+    if volume_checks:
+        worst = max(volume_checks, key=lambda x: x[2])
+        verdicts.append(("all Mesh_3 inputs", "back-tracking keeps the volume of every subdomain", worst[2] < 1e-9,
+                         f"largest relative change {worst[2]:.1e} ({worst[0]}, {worst[1]})"))
 
     # --- TetGen meshes ---------------------------------------------------------------------------
     tg_inputs = [k[1] for k in by if k[0] == "tetgen"]
@@ -466,8 +489,10 @@ def main():
             for name, r in (("floor (quality of every cell)", fl), ("backtrack (defaults)", bt), ("backtrack (paper settings)", bp),
                             ("perturb_mesh_3", pe), ("exude_mesh_3", ex)):
                 if r.get("ok") and r.get("time_step"):
-                    series[name].append((cells, r["time_step"]))
-            mem_rows.append((cells, bt.get("peak_delta_kb"), bt.get("bt_largest_cavity"), fl.get("mesh_rss_kb")))
+                    series[name].append((cells, r.get("cpu_step") or r["time_step"]))
+            grown = (q(bt, "number_of_elements") or 0) - (bt.get("input_cells") or 0)
+            mem_rows.append((cells, bt.get("peak_delta_kb"), bt.get("bt_largest_cavity"), fl.get("mesh_rss_kb"),
+                             grown, bt.get("bt_ill_before")))
             if bound is not None and bt.get("ok"):
                 btc = bt.get("cpu_step", bt["time_step"])
                 verdicts.append((inp, "back-tracking ≤ 2 × floor + 20 µs/region (CPU)", btc <= bound,
@@ -480,18 +505,24 @@ def main():
         for name, pts in series.items():
             e = fit_exponent(pts)
             exps.append([name, fmt(e, 2) if e is not None else "-", len(pts)])
-        md.append("Exponent of time vs cells (least squares on log-log):\n\n" + md_table(["step", "exponent", "points"], exps))
+        md.append("Exponent of CPU time vs cells (least squares on log-log; floor: wall-clock, best of 3):\n\n" + md_table(["step", "exponent", "points"], exps))
         png = scaling_png(results, {k: v for k, v in series.items() if v})
         md.append(f"![scaling]({png})\n")
         # Memory target: compare the smallest and largest runs.
         mem_rows = [m for m in mem_rows if m[1] is not None]
         if len(mem_rows) >= 2:
-            (c0, m0, l0, r0), (c1, m1, l1, r1) = mem_rows[0], mem_rows[-1]
-            md.append(f"Extra memory of back-tracking: {fmt(mb(m0), 1)} MB at {c0} cells (mesh {fmt(mb(r0), 0)} MB), "
-                      f"{fmt(mb(m1), 1)} MB at {c1} cells (mesh {fmt(mb(r1), 0)} MB); largest cavities {l0} and {l1} cells.\n")
-            verdicts.append(("scaling", "extra memory bounded by the largest cavity (10k vs largest run)",
+            lines_ = []
+            for c, m, l, r, g, ill in mem_rows:
+                per = f", {m * 1024 / g:.0f} bytes per net new cell" if g and g > 0 else ""
+                lines_.append(f"- {c} cells (mesh {fmt(mb(r), 0)} MB): peak Δ {fmt(mb(m), 1)} MB; largest cavity {l} cells; "
+                              f"{ill} ill-shaped cells queued; {g:+d} cells{per}")
+            md.append("Extra memory of back-tracking (peak Δ includes the new cells, which Compact_container allocates in "
+                      "blocks that grow with the container):\n\n" + "\n".join(lines_) + "\n")
+            (c0, m0, l0, r0, g0, i0), (c1, m1, l1, r1, g1, i1) = mem_rows[0], mem_rows[-1]
+            verdicts.append(("scaling", "extra memory bounded by the largest cavity (smallest vs largest run)",
                              m1 is not None and m0 is not None and m1 <= max(4 * m0, m0 + 4096),
-                             f"{fmt(mb(m0), 1)} MB → {fmt(mb(m1), 1)} MB for {c1 / c0:.0f}× the cells"))
+                             f"{fmt(mb(m0), 1)} MB → {fmt(mb(m1), 1)} MB for {c1 / c0:.0f}× the cells (largest cavity {l0} → {l1}; "
+                             f"the growth follows the {i1} queued cells and {g1:+d} new cells)"))
 
     # --- Profile ---------------------------------------------------------------------------------
     top = profile_top(os.path.join(results, "perf-report.txt"))
