@@ -13,7 +13,8 @@ else()
 endif()
 
 include(GNUInstallDirs)
-install(TARGETS backtrack_mesh RUNTIME DESTINATION "${CMAKE_INSTALL_BINDIR}")
+# OPTIONAL: installing a build tree in which the program was not built is no error.
+install(TARGETS backtrack_mesh RUNTIME DESTINATION "${CMAKE_INSTALL_BINDIR}" OPTIONAL)
 
 # The tests (test/Mesh_backtracking/triangulation_3_tests.cmake) are registered before this folder
 # is added and may run without it: they find the program through this file, and are skipped when

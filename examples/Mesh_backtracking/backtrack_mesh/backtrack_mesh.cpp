@@ -509,6 +509,13 @@ std::string number(double v)
   return os.str();
 }
 
+std::string short_number(double v)
+{
+  std::ostringstream os;
+  os << v;
+  return os.str();
+}
+
 void write_json(std::ostream& os, const Options& o, const std::string& input_name, const char* result,
                 const MB::Quality_report& before, const MB::Quality_report& after,
                 const MB::Backtracking_statistics& st)
@@ -853,7 +860,7 @@ int run(const Options& o)
     draw_histogram(*histogram_file, "radius ratio (alpha) of the tetrahedra of " +
                                       std::filesystem::path(input_name).filename().string() + ", --measure " +
                                       measure_name(o.settings().measure) + " --threshold " +
-                                      number(o.run_threshold()),
+                                      short_number(o.run_threshold()),
                    before, after);
   for(MIO::Atomic_output_file* f : {mesh_file.get(), json_file.get(), csv_file.get(), histogram_file.get()})
     if(f != nullptr) {
