@@ -74,7 +74,7 @@ Mesh_optimization_return_code run_backtracking(Engine_factory make_engine, const
 
   Cavity_options copt;
   copt.threshold = dopt.threshold;
-  copt.maximum_number_of_expansions = choose_parameter(get_parameter(np, mnp::maximum_number_of_expansions), 10);
+  copt.maximum_number_of_expansions = choose_parameter(get_parameter(np, mnp::maximum_number_of_expansions), 20);
   copt.initial_region = choose_parameter(get_parameter(np, mnp::initial_region), Initial_region::FACET_NEIGHBORS);
   copt.vertex_placement = choose_parameter(get_parameter(np, mnp::vertex_placement), Vertex_placement::OPTIMIZED);
   copt.remesh_from_boundary_vertex = choose_parameter(get_parameter(np, mnp::do_remesh_from_boundary_vertex), true);
@@ -217,7 +217,9 @@ not be called afterwards: run those optimizers before back-tracking.
     \cgalParamDescription{the step cap: the maximum number of cells added to a cavity after the
                           initial region before the region is given up}
     \cgalParamType{`std::size_t`}
-    \cgalParamDefault{10, as in the paper}
+    \cgalParamDefault{20 (the paper uses 10): with the growth of regions that are star-shaped but
+                      not better, a larger cap repairs more cells, and on meshes full of slivers it is
+                      also faster, fewer regions being given up and tried again}
   \cgalParamNEnd
   \cgalParamNBegin{initial_region}
     \cgalParamDescription{the initial region around an ill-shaped cell}

@@ -41,12 +41,13 @@ namespace params = CGAL::Mesh_backtracking::parameters;
 
 FT sphere_function(const Point& p) { return CGAL::squared_distance(p, Point(CGAL::ORIGIN)) - 1; }
 
-// Two subdomains: the inner ball (label 1) and the shell (label 2).
+// Two subdomains: an inner ball off the centre (label 1) and the rest of the unit ball (label 2).
+// (With both balls centred at the origin, Mesh_3's initial points all land on the inner sphere and
+// only one subdomain gets meshed.)
 int two_balls_label(const Point& p)
 {
-  const FT d = CGAL::squared_distance(p, Point(CGAL::ORIGIN));
-  if(d < 0.36) return 1;
-  if(d < 1.) return 2;
+  if(CGAL::squared_distance(p, Point(0.4, 0.1, 0.05)) < 0.16) return 1;
+  if(CGAL::squared_distance(p, Point(CGAL::ORIGIN)) < 1.) return 2;
   return 0;
 }
 
@@ -214,7 +215,11 @@ int main()
   }
   {
     C3t3 c3t3 = mesh_two_balls(0.12);
-    MB_CHECK(c3t3.number_of_cells_in_complex() > 0);
+    std::set<int> labels;
+    for(auto c = c3t3.cells_in_complex_begin(); c != c3t3.cells_in_complex_end(); ++c)
+      labels.insert(static_cast<int>(c3t3.subdomain_index(c)));
+    std::cout << "two subdomains: " << labels.size() << " subdomains meshed" << std::endl;
+    MB_CHECK(labels.size() == 2);
     run_and_check(c3t3, MB::Normalized_gamma_3(), thr, params::paper_settings(), "two subdomains (paper settings)");
     run_and_check(c3t3, MB::Dihedral_and_radius_ratio_3(), MB::Dihedral_and_radius_ratio_3::default_threshold(),
                   params::default_values(), "two subdomains (defaults)");

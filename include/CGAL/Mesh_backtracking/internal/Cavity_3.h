@@ -636,10 +636,16 @@ private:
     }
     m_ad.after_insert(new_vertex ? apex : Vertex_handle(), m_new_cells, m_new_outside, r);
 #ifdef CGAL_MESH_BACKTRACKING_CHECK_EXPENSIVE
-    if(!tds.is_valid(true)) {
-      std::cerr << "invalid TDS after a region of " << m_cells.size() << " cells, " << m_boundary.size()
-                << " boundary facets, " << m_interior.size() << " interior vertices, new vertex " << new_vertex << std::endl;
-      CGAL_error();
+    // Local checks of the new cells (a global `is_valid()` would also test the Euler relation
+    // of the whole TDS, which fails on triangulations of domains that are not balls).
+    for(Cell_handle nc : m_new_cells) {
+      for(int k = 0; k < 4; ++k) {
+        Cell_handle n = nc->neighbor(k);
+        CGAL_assertion(n != Cell_handle() && n->has_neighbor(nc));
+        CGAL_assertion(n->neighbor(n->index(nc)) == nc);
+        CGAL_assertion(nc->vertex(k)->cell()->has_vertex(nc->vertex(k)));
+      }
+      CGAL_assertion(m_tr.is_infinite(nc) || orientation_with(nc, 0, point(nc->vertex(0))) == CGAL::POSITIVE);
     }
 #endif
   }
