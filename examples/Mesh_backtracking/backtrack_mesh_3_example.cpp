@@ -24,6 +24,11 @@
 #include <iostream>
 #include <string>
 
+// CGAL's data files (`meshes/*.off`): the build of the examples gives their folder.
+#ifndef MESH_BACKTRACKING_DATA_DIR
+#define MESH_BACKTRACKING_DATA_DIR "data"
+#endif
+
 typedef CGAL::Exact_predicates_inexact_constructions_kernel K;
 typedef CGAL::Polyhedron_3<K> Polyhedron;
 typedef CGAL::Polyhedral_mesh_domain_3<Polyhedron, K> Mesh_domain;

@@ -18,6 +18,11 @@
 #include <iostream>
 #include <string>
 
+// CGAL's data files (`meshes/*.off`): the build of the examples gives their folder.
+#ifndef MESH_BACKTRACKING_DATA_DIR
+#define MESH_BACKTRACKING_DATA_DIR "data"
+#endif
+
 typedef CGAL::Exact_predicates_inexact_constructions_kernel K;
 typedef CGAL::Surface_mesh<K::Point_3> Mesh;
 typedef boost::graph_traits<Mesh>::edge_descriptor edge_descriptor;
