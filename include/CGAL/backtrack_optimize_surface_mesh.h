@@ -36,6 +36,14 @@ namespace Mesh_backtracking {
 /// surface it replaces in `backtrack_optimize_surface_mesh()`: 30.
 constexpr double surface_maximum_normal_deviation = 30.;
 
+/// \ingroup PkgMeshBacktrackingRef
+/// The largest distance from the input surface, relative to its size, of a new triangle in
+/// `backtrack_optimize_surface_mesh()`: 0.1 (its centroid within 10% of its longest edge, the
+/// midpoint of each new edge within 10% of the edge's length). On CGAL's surfaces full of bad
+/// triangles, 0.05 leaves twice as many triangles under radius ratio 0.1 as 0.1 does; 0.1 leaves
+/// about as many as no bound, and stops the new triangles from cutting across creases.
+constexpr double surface_maximum_relative_deviation = 0.1;
+
 namespace internal {
 
 template <class TriangleMesh, class NamedParameters>
@@ -66,7 +74,8 @@ Mesh_optimization_return_code backtrack_surface_mesh(TriangleMesh& tm, const Nam
   const bool has_vertices = !is_default_parameter<NamedParameters, cnp::vertex_is_constrained_t>::value;
 
   typedef Surface_mesh_adaptor<TriangleMesh, VPM, GT, decltype(edges), decltype(vertices), decltype(patches)> Adaptor;
-  Adaptor adaptor(tm, vpm, gt, edges, vertices, patches, has_vertices, surface_maximum_normal_deviation);
+  Adaptor adaptor(tm, vpm, gt, edges, vertices, patches, has_vertices, surface_maximum_normal_deviation,
+                  surface_maximum_relative_deviation);
   return run_backtracking(Engine_factory_triangles<Adaptor>{&adaptor}, with_triangle_defaults(np));
 }
 
@@ -102,14 +111,16 @@ overlaps in the plane (weighted by the overlapping area), and a cavity whose nor
 out for a plane (the area-weighted average of its unit normals is shorter than the cosine of that
 angle) is left alone: no fold-over, no flipped triangle, no flattened feature.
 
-Distance to the input: every new vertex lies on the input surface and no other vertex moves, so
-the result deviates from the input only inside the new triangles, by about their sagitta (the
-triangles are at most as large as the cavities, whose normals are within 30 degrees of each other).
-A planar region stays in its plane and keeps its area. On CGAL's test surfaces (cow, man,
-elephant, fandisk, elephant with holes) the one-sided Hausdorff distance from the result to the
-input, measured with `CGAL::Polygon_mesh_processing::approximate_Hausdorff_distance()`, is at most
-0.35 times the mean edge length of the input (man.off) and about 0.5% of the bounding-box diagonal
-(cow.off); the test checks half the mean edge length.
+Distance to the input: every new vertex lies on the input surface and no other vertex moves; the
+centroid of every new triangle and the midpoint of every new edge are within
+`CGAL::Mesh_backtracking::surface_maximum_relative_deviation` (10%) of the triangle's longest edge
+(of the edge's length) of the input surface. So the one-sided Hausdorff distance from the result
+to the input is about a tenth of the longest edge of the new triangles at most (the deviation is
+only sampled at those points; the test checks a fifth). A planar region stays in its plane and
+keeps its area. On CGAL's test surfaces (cow, man, elephant, fandisk, elephant with holes) the
+one-sided Hausdorff distance measured with
+`CGAL::Polygon_mesh_processing::approximate_Hausdorff_distance()` is at most 0.35 times the mean
+edge length of the input (man.off) and about 0.5% of the bounding-box diagonal (cow.off).
 
 Border edges, the edges of `edge_is_constrained_map`, the edges between faces of different
 `face_patch_map` values, and their vertices, are never removed or moved; a cavity never spans two

@@ -9,7 +9,8 @@
 //
 // Without arguments it runs the test; `test_surface_mesh file.off [threshold [sharp_angle]]`
 // prints the before/after figures of one file with the default options (sharp edges detected at
-// `sharp_angle` degrees and constrained, if given and positive).
+// `sharp_angle` degrees and constrained, if given and positive), with the same checks, the
+// Hausdorff distance against the documented bound only.
 #include "surface_mesh_invariants.h"
 #include "triangle_makers.h"
 #include "test_check.h"
@@ -80,10 +81,9 @@ struct Result
   double hausdorff = 0.;
 };
 
-// The Hausdorff bound of the test: half the mean edge length of the input (every new vertex is on
-// the input surface; a new triangle deviates from it by about its sagitta, and its normal is within
-// 30 degrees of the surface it replaces). Measured: at most a third of the mean edge length, half a
-// percent of the bounding-box diagonal.
+// The Hausdorff bound of the test on its own inputs, besides the documented one (a fifth of the
+// longest new edge, always checked): half the mean edge length of the input. Measured: at most 0.35
+// (man.off), half a percent of the bounding-box diagonal.
 const double hausdorff_fraction_of_edge = 0.5;
 
 template <class TM, class Measure, class EdgeMap, class PatchMap, class NP>
@@ -93,6 +93,7 @@ Result run_and_check(TM& tm, const char* name, const Measure& m, double threshol
   const TM input = tm;
   mb_test::Surface_snapshot<TM, Measure> before(tm, m, threshold, ecm, fpm, opt.check_self_intersections);
   if(opt.hausdorff_bound == 0.) opt.hausdorff_bound = hausdorff_fraction_of_edge * mean_edge_length(tm);
+  if(opt.hausdorff_bound < 0.) opt.hausdorff_bound = 0.; // only the documented bound
   Result res;
   CGAL::Real_timer timer;
   timer.start();
@@ -111,8 +112,8 @@ Result run_and_check(TM& tm, const char* name, const Measure& m, double threshol
             << " re-meshed (refused: step cap " << res.st.number_of_regions_refused_step_cap << ", constraints "
             << res.st.number_of_regions_refused_constraints << ", not a disk " << res.st.number_of_regions_refused_not_a_ball
             << ", not better " << res.st.number_of_regions_refused_not_better << "), Hausdorff " << res.hausdorff
-            << " (" << res.hausdorff / bbox_diagonal(input) << " of the diagonal, bound " << opt.hausdorff_bound
-            << "), " << timer.time() << " s" << std::endl;
+            << " (" << res.hausdorff / bbox_diagonal(input) << " of the diagonal, " << res.hausdorff / mean_edge_length(input)
+            << " of the mean edge), " << timer.time() << " s" << std::endl;
   return res;
 }
 
@@ -136,7 +137,8 @@ typename boost::property_map<TM, CGAL::dynamic_face_property_t<int>>::type singl
 // Runs the defaults on one file and checks that they repair at least half of the triangles under
 // radius ratio 0.1.
 template <class TM>
-Result run_file(const std::string& file, double threshold, double sharp_angle, bool require_repair)
+Result run_file(const std::string& file, double threshold, double sharp_angle, bool require_repair,
+                bool mean_edge_bound = true)
 {
   TM tm;
   MB_CHECK(read_mesh(file, tm));
@@ -144,8 +146,10 @@ Result run_file(const std::string& file, double threshold, double sharp_angle, b
   auto fpm = single_patch(tm);
   std::ostringstream name;
   name << file << " (threshold " << threshold << (sharp_angle > 0 ? ", sharp edges constrained" : "") << ")";
+  mb_test::Surface_check_options opt;
+  if(!mean_edge_bound) opt.hausdorff_bound = -1.;
   const Result r = run_and_check(tm, name.str().c_str(), MB::Triangle_radius_ratio(), threshold, ecm, fpm,
-                                 params::quality_threshold(threshold));
+                                 params::quality_threshold(threshold), opt);
   if(require_repair)
     MB_CHECK_MSG(2 * r.below_01_after <= r.below_01_before,
                  "fewer than half of the triangles under 0.1 repaired: " << r.below_01_before << " -> " << r.below_01_after);
@@ -191,7 +195,7 @@ int main(int argc, char** argv)
   if(argc > 1) {
     const double threshold = argc > 2 ? std::atof(argv[2]) : thr;
     const double angle = argc > 3 ? std::atof(argv[3]) : 0.;
-    run_file<SM>(argv[1], threshold, angle, false);
+    run_file<SM>(argv[1], threshold, angle, false, false);
     return EXIT_SUCCESS;
   }
 

@@ -83,6 +83,7 @@ template <class TM, class Measure>
 struct Surface_snapshot
 {
   std::set<std::array<P3s, 2>> kept_edges;
+  std::set<std::array<P3s, 3>> face_keys;
   std::set<P3s> positions;
   std::size_t n_faces = 0, n_vertices = 0, n_edges = 0, borders = 0, ill = 0, below_01 = 0, below_03 = 0;
   double worst = (std::numeric_limits<double>::max)(), min_angle = 180., area = 0.;
@@ -112,6 +113,9 @@ struct Surface_snapshot
     for(auto f : faces(tm)) {
       const auto h = halfedge(f, tm);
       const auto &a = get(vpm, source(h, tm)), &b = get(vpm, target(h, tm)), &c = get(vpm, target(next(h, tm), tm));
+      std::array<P3s, 3> key = {p3(a), p3(b), p3(c)};
+      std::sort(key.begin(), key.end());
+      face_keys.insert(key);
       const double q = canonical_quality(m, a, b, c);
       worst = (std::min)(worst, q);
       if(q < threshold) ++ill;
@@ -135,6 +139,26 @@ struct Surface_snapshot
     return os.str();
   }
 };
+
+// The longest edge of the faces of `tm` that are not faces of the snapshot.
+template <class TM, class Snapshot>
+double longest_new_edge(const TM& tm, const Snapshot& before)
+{
+  auto vpm = get(CGAL::vertex_point, tm);
+  double longest = 0.;
+  for(auto f : faces(tm)) {
+    const auto h = halfedge(f, tm);
+    const P3s a = p3(get(vpm, source(h, tm))), b = p3(get(vpm, target(h, tm))), c = p3(get(vpm, target(next(h, tm), tm)));
+    std::array<P3s, 3> key = {a, b, c};
+    std::sort(key.begin(), key.end());
+    if(before.face_keys.count(key)) continue;
+    auto d2 = [](const P3s& p, const P3s& q) {
+      return (p[0] - q[0]) * (p[0] - q[0]) + (p[1] - q[1]) * (p[1] - q[1]) + (p[2] - q[2]) * (p[2] - q[2]);
+    };
+    longest = (std::max)(longest, std::sqrt((std::max)(d2(a, b), (std::max)(d2(b, c), d2(a, c)))));
+  }
+  return longest;
+}
 
 struct Surface_check_options
 {
@@ -170,11 +194,17 @@ Surface_snapshot<TM, Measure> check_after_surface(const TM& tm, const TM& input,
   if(opt.planar)
     MB_CHECK_MSG(std::abs(after.area - before.area) <= 1e-12 * before.area,
                  "area changed: " << before.area << " -> " << after.area);
-  if(opt.hausdorff_bound > 0) {
+  {
+    // The documented bound: a tenth of the longest edge of the new triangles (sampled at their
+    // centroids and new edge midpoints), checked with a margin: a fifth. Plus the caller's bound.
     const double d = CGAL::Polygon_mesh_processing::approximate_Hausdorff_distance<CGAL::Sequential_tag>(
       tm, input, CGAL::parameters::number_of_points_per_area_unit(4e5 / (std::max)(after.area, 1e-300)));
     if(hausdorff) *hausdorff = d;
-    MB_CHECK_MSG(d <= opt.hausdorff_bound, "Hausdorff distance to the input " << d << " > " << opt.hausdorff_bound);
+    const double longest = longest_new_edge(tm, before);
+    MB_CHECK_MSG(d <= 0.2 * longest + 1e-12 * (1. + longest),
+                 "Hausdorff distance to the input " << d << " > a fifth of the longest new edge " << longest);
+    if(opt.hausdorff_bound > 0)
+      MB_CHECK_MSG(d <= opt.hausdorff_bound, "Hausdorff distance to the input " << d << " > " << opt.hausdorff_bound);
   }
   if(!opt.check_statistics) return after;
   MB_CHECK_EQUAL(st.number_of_elements_scanned, before.n_faces);

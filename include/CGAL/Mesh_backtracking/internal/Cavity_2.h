@@ -142,6 +142,8 @@ public:
     return true;
   }
 
+  bool is_star_close(const Point&, const std::vector<Point>&, const std::vector<int>&) const { return true; }
+
   // In the plane, a diagonal of a simple polygon cannot already be an edge outside of it.
   bool can_connect(Vertex, Vertex, const std::vector<Face>&) const { return true; }
 

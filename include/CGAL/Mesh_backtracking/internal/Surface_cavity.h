@@ -66,7 +66,10 @@ template <class H, class G> bool bgl_is_border(H h, const G& g) { return is_bord
   copy of the input triangles); its image in the plane is computed again from its final
   coordinates. Each new triangle's normal must be within the maximum angle of the plane's normal
   and of the average normal of the replaced triangles it overlaps in the plane (weighted by the
-  overlapping area), so that the star neither folds over nor tilts away from the surface.
+  overlapping area), so that the star neither folds over nor tilts away from the surface; and the
+  centroid of each new triangle and the midpoint of each new edge must be within the maximum
+  relative deviation times the triangle's longest edge (the edge's length) of the input surface,
+  so that the star does not cut across a curved or creased part of it.
 
   The star is built by halfedge surgery: the inner halfedges of the cavity's boundary cycle are
   kept and become halfedges of the new triangles; new edges are created for the spokes (or the
@@ -130,9 +133,11 @@ private:
 
 public:
   Surface_mesh_adaptor(TriangleMesh& tm, VertexPointMap vpm, const GeomTraits& gt, EdgeMap edges, VertexMap vertices,
-                       PatchMap patches, bool has_vertices, double maximum_normal_angle_degrees)
+                       PatchMap patches, bool has_vertices, double maximum_normal_angle_degrees,
+                       double maximum_relative_deviation)
     : m_tm(tm), m_vpm(vpm), m_gt(gt), m_edges(edges), m_vertices(vertices), m_patches(patches),
       m_has_vertices(has_vertices), m_cos_max(std::cos(maximum_normal_angle_degrees * CGAL_PI / 180.)),
+      m_max_deviation(maximum_relative_deviation),
       m_slots_map(get(CGAL::dynamic_face_property_t<Face_slot*>(), tm))
   {
     for(Face f : faces(m_tm)) {
@@ -277,6 +282,25 @@ public:
     return true;
   }
 
+  bool is_star_close(const Point& apex, const std::vector<Point>& ring, const std::vector<int>& triangles) const
+  {
+    const std::size_t B = ring.size();
+    const V3 pa = v3(apex);
+    // Distance to the input surface: the centroid of every new triangle, and the midpoint of its
+    // edge from the apex, within a fraction of the triangle's (the edge's) length.
+    const double k2 = m_max_deviation * m_max_deviation;
+    for(int j : triangles) {
+      const std::size_t j1 = (static_cast<std::size_t>(j) + 1) % B;
+      const V3 a = v3(ring[j]), b = v3(ring[j1]);
+      const double la = dot(sub(a, pa), sub(a, pa)), lb = dot(sub(b, pa), sub(b, pa)), lab = dot(sub(a, b), sub(a, b));
+      const Point c((pa.x + a.x + b.x) / 3., (pa.y + a.y + b.y) / 3., (pa.z + a.z + b.z) / 3.);
+      if(CGAL::to_double(m_tree.squared_distance(c)) > k2 * (std::max)(la, (std::max)(lb, lab))) return false;
+      const Point m((pa.x + a.x) / 2., (pa.y + a.y) / 2., (pa.z + a.z) / 2.);
+      if(CGAL::to_double(m_tree.squared_distance(m)) > k2 * la) return false;
+    }
+    return true;
+  }
+
   // A diagonal a-b of the fan must not duplicate an edge kept outside the cavity.
   bool can_connect(Vertex a, Vertex b, const std::vector<Face>& cavity) const
   {
@@ -409,6 +433,7 @@ private:
   PatchMap m_patches;
   bool m_has_vertices;
   double m_cos_max;
+  double m_max_deviation;
 
   std::deque<Face_slot> m_slots;
   Slot_map m_slots_map;

@@ -73,6 +73,8 @@ struct Point_dimension<P, std::void_t<decltype(std::declval<const P&>().z())>> :
     bool is_star_valid(const Point& apex, const Point_2& apex_2, const std::vector<Point>& ring,
                        const std::vector<Point_2>& ring_2, const std::vector<int>& triangles);
         // further geometric checks of the star {apex, ring[j], ring[j+1]} (surface normals)
+    bool is_star_close(const Point& apex, const std::vector<Point>& ring, const std::vector<int>& triangles);
+        // the costly checks, made only on the star that would be kept (distance to the surface)
     bool can_connect(Vertex a, Vertex b, const std::vector<Face>& cavity);  // no other a-b edge
     void commit(const std::vector<Face>& cavity, const std::vector<Edge>& cycle,
                 const std::vector<Vertex>& interior, const Point& new_point, int apex,
@@ -351,16 +353,29 @@ private:
   // fan of a boundary vertex turns by less than a full turn), no duplicated edge, and the
   // adaptor's own checks (the costly ones, last). Gives the worst quality and the number of
   // ill-shaped triangles.
-  bool evaluate_star(const Point& p, const Point_2& p2, int apex, double bar, double& worst, std::size_t& ill)
+  // The boundary edges of the star's triangles: all of them, or those not incident to `apex`.
+  void star_triangles(int apex)
   {
     const std::size_t B = m_cycle.size();
     m_star.clear();
-    for(std::size_t j = 0; j < B; ++j) {
-      if(apex >= 0 && (j == static_cast<std::size_t>(apex) || (j + 1) % B == static_cast<std::size_t>(apex))) continue;
-      if(!sees(j, p2)) return false;
-      m_star.push_back(static_cast<int>(j));
-    }
+    for(std::size_t j = 0; j < B; ++j)
+      if(apex < 0 || (j != static_cast<std::size_t>(apex) && (j + 1) % B != static_cast<std::size_t>(apex)))
+        m_star.push_back(static_cast<int>(j));
+  }
+
+  bool is_close(const Point& p, int apex)
+  {
+    star_triangles(apex);
+    return m_ad.is_star_close(p, m_cpts, m_star);
+  }
+
+  bool evaluate_star(const Point& p, const Point_2& p2, int apex, double bar, double& worst, std::size_t& ill)
+  {
+    const std::size_t B = m_cycle.size();
+    star_triangles(apex);
     if(m_star.empty()) return false;
+    for(int j : m_star)
+      if(!sees(static_cast<std::size_t>(j), p2)) return false;
     worst = (std::numeric_limits<double>::max)();
     ill = 0;
     for(int j : m_star) {
@@ -519,8 +534,25 @@ private:
     Point_2 p2 = p20;
     double worst_new = 0.;
     std::size_t ill_new = 0;
-    const bool valid = evaluate_star(p, p2, -1, -(std::numeric_limits<double>::max)(), worst_new, ill_new);
-    if(valid && m_opt.vertex_placement == Vertex_placement::OPTIMIZED) optimize_point(p, p2, worst_new, ill_new);
+    bool valid = evaluate_star(p, p2, -1, -(std::numeric_limits<double>::max)(), worst_new, ill_new);
+    if(valid && m_opt.vertex_placement == Vertex_placement::OPTIMIZED) {
+      Point q = p;
+      Point_2 q2 = p2;
+      double wq = worst_new;
+      std::size_t iq = ill_new;
+      optimize_point(q, q2, wq, iq);
+      // The costly checks only on the point that would be kept: the optimized one, else the first.
+      if(wq > worst_new && is_close(q, -1)) {
+        p = q;
+        p2 = q2;
+        worst_new = wq;
+        ill_new = iq;
+      } else {
+        valid = is_close(p, -1);
+      }
+    } else if(valid) {
+      valid = is_close(p, -1);
+    }
     m_apex = -1;
     m_point = p;
     bool ok = valid && worst_new > worst_old && ill_new <= ill_old;
@@ -533,7 +565,7 @@ private:
         double w;
         std::size_t ill;
         if(!evaluate_star(m_cpts[a], m_cpts2[a], static_cast<int>(a), best_w, w, ill)) continue;
-        if(ill <= ill_old) { best_w = w; best_a = static_cast<int>(a); }
+        if(ill <= ill_old && is_close(m_cpts[a], static_cast<int>(a))) { best_w = w; best_a = static_cast<int>(a); }
       }
       if(best_a >= 0) {
         m_apex = best_a;
