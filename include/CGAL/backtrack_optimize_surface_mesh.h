@@ -39,9 +39,10 @@ constexpr double surface_maximum_normal_deviation = 30.;
 /// \ingroup PkgMeshBacktrackingRef
 /// The largest distance from the input surface, relative to its size, of a new triangle in
 /// `backtrack_optimize_surface_mesh()`: 0.1 (its centroid within 10% of its longest edge, the
-/// midpoint of each new edge within 10% of the edge's length). On CGAL's surfaces full of bad
-/// triangles, 0.05 leaves twice as many triangles under radius ratio 0.1 as 0.1 does; 0.1 leaves
-/// about as many as no bound, and stops the new triangles from cutting across creases.
+/// midpoint of each new edge within 10% of the edge's length). It stops the new triangles from
+/// cutting across creases and curved parts; on CGAL's surfaces full of bad triangles it costs
+/// little: with no bound, 3 triangles under radius ratio 0.1 are left on cow.off (5 with 0.1, 11
+/// with 0.05), 159 on man.off (164 with 0.1, 212 with 0.05).
 constexpr double surface_maximum_relative_deviation = 0.1;
 
 namespace internal {

@@ -29,9 +29,10 @@ guarantees with its default angle bound (20.7 degrees) is above 0.24, almost all
 Like the paper's threshold on tetrahedra (30 times the optimal gamma), it singles out the elements
 that really are ill-shaped; it is also the bound under which a new triangle counts as ill-shaped in
 the acceptance rule (no more ill-shaped triangles than the cavity had), so a higher threshold
-also protects the fair triangles around a bad one, at the cost of more regions tried: on CGAL's
-surfaces full of bad triangles, 0.3 repairs as many of the triangles under 0.1 as 0.5 does, in a
-fraction of the time (see the user manual).
+also protects the fair triangles around a bad one, at the cost of more regions tried and more
+vertices removed: on CGAL's surfaces full of bad triangles (cow.off, man.off), 0.5 repairs a few
+more of the triangles under 0.1 than 0.3 does, in about three times the time, and removes about
+three times as many triangles.
 */
 inline double default_triangle_quality_threshold() { return 0.3; }
 
