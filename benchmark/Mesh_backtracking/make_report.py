@@ -460,8 +460,8 @@ def main():
         md.append("## Scaling (implicit sphere)\n")
         md.append("The unit sphere meshed by `make_mesh_3` (no perturbation, no exudation) at several sizes. *Floor*: one "
                   "pass computing the default quality measure (`Dihedral_and_radius_ratio_3`) of every cell in the complex "
-                  "(best of 3). *Bound*: 2 × floor + 20 µs per region tried. *µs/region*: (time − initial scan) / regions "
-                  "tried. perturb and exude are time-limited (see the parameters in `results.csv`).\n")
+                  "(best of 3). *Bound*: 2 × floor + 20 µs per region tried. *µs/region*: (wall time − initial scan) / regions "
+                  "tried; the CPU time is in its own column. perturb and exude are time-limited (see the parameters in `results.csv`).\n")
         rows_ = []
         series = {"floor (quality of every cell)": [], "backtrack (defaults)": [], "backtrack (paper settings)": [],
                   "perturb_mesh_3": [], "exude_mesh_3": []}
@@ -499,7 +499,7 @@ def main():
                                  f"CPU {fmt(btc, 3)} s (wall {fmt(bt['time_step'], 3)} s) vs bound {fmt(bound, 3)} s "
                                  f"(floor {fmt(ft, 4)} s, {tried} regions): {btc / bound:.1f}× the bound"))
         md.append(md_table(["cells", "meshing (s)", "floor (s)", "cells/s scanned", "backtrack (s)", "backtrack CPU (s)", "its scan (s)", "regions tried",
-                            "µs/region", "regions/s", "bound (s)", "CPU within bound", "peak Δ (MB)", "largest cavity",
+                            "µs/region (wall)", "regions/s (wall)", "bound (s)", "CPU within bound", "peak Δ (MB)", "largest cavity",
                             "backtrack paper (s)", "perturb (s)", "exude (s)"], rows_))
         exps = []
         for name, pts in series.items():
@@ -534,10 +534,7 @@ def main():
         md.append("`perf record -g` attached to back-tracking (defaults) on the profiled scaling mesh; self time "
                   "(`perf report --no-children --sort symbol`), template arguments removed:\n")
         md.append(md_table(["self %", "where", "function"], [[f"{p:.2f}", k, "`" + s.replace("|", "\\|") + "`"] for p, k, s in top]))
-        inc = profile_top(os.path.join(results, "perf-report-children.txt"), 20)
-        if inc:
-            md.append("Inclusive time (`--children`), first entries:\n")
-            md.append(md_table(["children %", "where", "function"], [[f"{p:.2f}", k, "`" + s.replace("|", "\\|") + "`"] for p, k, s in inc]))
+        md.append("(The program is built without frame pointers, so inclusive times are not reliable and are not shown.)\n")
 
     # --- Targets ---------------------------------------------------------------------------------
     if verdicts:

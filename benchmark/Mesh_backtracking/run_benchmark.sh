@@ -142,8 +142,6 @@ if [ -f "$results/work/perf.data" ]; then
   # The first entries only (template names are long).
   { perf report -i "$results/work/perf.data" --no-children --sort symbol -g none --stdio 2>/dev/null || true; } \
     | head -n 80 > "$results/perf-report.txt"
-  { perf report -i "$results/work/perf.data" --children --sort symbol -g none --stdio 2>/dev/null || true; } \
-    | head -n 80 > "$results/perf-report-children.txt"
 fi
 
 # --- Report ------------------------------------------------------------------------------------
