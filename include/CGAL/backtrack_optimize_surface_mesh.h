@@ -159,7 +159,7 @@ Property maps other than the ones below are not updated for new elements.
     \cgalParamDescription{the step cap: the maximum number of triangles added to a cavity after
                           the initial region before the region is given up}
     \cgalParamType{`std::size_t`}
-    \cgalParamDefault{10, as in the paper}
+    \cgalParamDefault{20 (the paper uses 10), as for `backtrack_optimize_mesh_3()`}
   \cgalParamNEnd
   \cgalParamNBegin{initial_region}
     \cgalParamDescription{the initial region around an ill-shaped triangle: the triangle alone,
