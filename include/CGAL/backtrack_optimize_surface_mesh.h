@@ -120,7 +120,7 @@ to the input is about a tenth of the longest edge of the new triangles at most (
 only sampled at those points; the test checks a fifth). A planar region stays in its plane and
 keeps its area. On CGAL's test surfaces (cow, man, elephant, fandisk, elephant with holes) the
 one-sided Hausdorff distance measured with
-`CGAL::Polygon_mesh_processing::approximate_Hausdorff_distance()` is at most 0.35 times the mean
+`CGAL::Polygon_mesh_processing::approximate_Hausdorff_distance()` is below 0.4 times the mean
 edge length of the input (man.off) and about 0.5% of the bounding-box diagonal (cow.off).
 
 Border edges, the edges of `edge_is_constrained_map`, the edges between faces of different

@@ -82,7 +82,7 @@ struct Result
 };
 
 // The Hausdorff bound of the test on its own inputs, besides the documented one (a fifth of the
-// longest new edge, always checked): half the mean edge length of the input. Measured: at most 0.35
+// longest new edge, always checked): half the mean edge length of the input. Measured: below 0.4
 // (man.off), half a percent of the bounding-box diagonal.
 const double hausdorff_fraction_of_edge = 0.5;
 
