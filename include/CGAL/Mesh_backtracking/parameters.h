@@ -24,10 +24,11 @@ enum class Initial_region
 {
   /// the element alone
   ELEMENT_ONLY,
-  /// the element and the elements that share a facet (an edge in 2D) with it
+  /// the element and the elements that share a facet (an edge in 2D) with it (the default for
+  /// tetrahedra)
   FACET_NEIGHBORS,
   /// the element and the elements that share a facet or an edge (a vertex in 2D) with it
-  /// (the paper's choice, the default)
+  /// (the paper's choice for tetrahedra, used by `paper_settings()`)
   FACET_AND_EDGE_NEIGHBORS
 };
 

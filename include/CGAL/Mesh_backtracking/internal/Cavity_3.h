@@ -90,7 +90,25 @@ public:
 
   double quality(Cell_handle c) const
   {
-    return m_q(point(c->vertex(0)), point(c->vertex(1)), point(c->vertex(2)), point(c->vertex(3)));
+    std::array<Bare_point, 4> pts = {point(c->vertex(0)), point(c->vertex(1)), point(c->vertex(2)),
+                                     point(c->vertex(3))};
+    return evaluate(pts);
+  }
+
+  // The measure evaluated on the points in a canonical order (sorted, then an even permutation
+  // so that the orientation is kept), so that a cell gets the same value whatever the order of
+  // its vertices: a star and the cells it replaces are compared without rounding noise, and two
+  // configurations can never replace each other back and forth.
+  double evaluate(std::array<Bare_point, 4> p) const
+  {
+    bool odd = false;
+    for(int i = 1; i < 4; ++i)
+      for(int j = i; j > 0 && CGAL::compare_xyz(p[j], p[j - 1]) == CGAL::SMALLER; --j) {
+        std::swap(p[j], p[j - 1]);
+        odd = !odd;
+      }
+    if(odd) std::swap(p[2], p[3]);
+    return m_q(p[0], p[1], p[2], p[3]);
   }
 
   std::size_t number_of_elements_deleted() const { return m_cells_deleted; }
@@ -132,7 +150,7 @@ public:
   {
     std::array<Bare_point, 4> pts;
     for(int k = 0; k < 4; ++k) pts[k] = (k == i) ? p : point(c->vertex(k));
-    return m_q(pts[0], pts[1], pts[2], pts[3]);
+    return evaluate(pts);
   }
 
   // Exposed for tests: the cavity of the last refused or accepted region.
@@ -288,7 +306,7 @@ private:
   {
     std::array<Bare_point, 4> pts = m_fpts[b];
     pts[m_boundary[b].second] = p;
-    return m_q(pts[0], pts[1], pts[2], pts[3]);
+    return evaluate(pts);
   }
 
   // The worst new cell of the star of `p`; stops as soon as a cell is not better than `bar`.
