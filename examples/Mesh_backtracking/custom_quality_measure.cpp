@@ -85,13 +85,13 @@ int main(int argc, char* argv[])
   const MB::Quality_report before = MB::compute_quality_report_triangulation_3(tr);
 
   // Its own measure, its threshold (a largest dihedral angle of 160 degrees rather than the
-  // default 150) and a larger step cap than the default 10.
+  // default 150) and a larger step cap than the default 20.
   const Largest_dihedral_angle_measure measure;
   const double threshold = (180. - 160.) / (180. - MB::regular_tetrahedron_dihedral_angle);
   MB::Backtracking_statistics statistics;
   CGAL::backtrack_optimize_mesh_3(tr, params::quality_measure(measure)
                                         .quality_threshold(threshold)
-                                        .maximum_number_of_expansions(20)
+                                        .maximum_number_of_expansions(30)
                                         .statistics(&statistics));
   // From now on `tr` is a valid triangulation but no longer a Delaunay one: no insert() or
   // remove() on it.
