@@ -21,8 +21,11 @@ Requirements beyond the operations below:
   negatively oriented tetrahedra, on which the optimizer evaluates candidate positions of a new
   vertex. Returning a value no larger than 0 for them, as the measures of the package do, keeps
   them from ever looking better than a valid cell;
-- it orders tetrahedra consistently: the same four points in any even permutation give the same
-  value (the optimizer does not fix the order in which a cell's vertices are passed).
+- it depends on the tetrahedron only, not on the order of its vertices: the same four points in
+  any even permutation should give the same value, as for the measures of the package. (The
+  optimizer itself always passes the points of a tetrahedron in one canonical order, sorted
+  lexicographically up to an even permutation, so that a cell and a candidate star are compared
+  without rounding noise; quality reports and user code pass them in the order of the cell.)
 
 The measure does not need to be scale invariant, but a threshold is easier to choose for one that
 is (1 for the regular tetrahedron, as for every measure of the package).
