@@ -241,8 +241,8 @@ void check_after(const Tr& tr, const Snapshot<Tr, Measure>& before, const Measur
   MB_CHECK_EQUAL(st.number_of_vertices_created + st.number_of_regions_remeshed_without_new_vertex,
                  st.number_of_regions_remeshed);
   MB_CHECK(st.worst_quality_after >= st.worst_quality_before);
-  MB_CHECK_CLOSE(st.worst_quality_before, before.worst, 0.);
-  MB_CHECK_CLOSE(st.worst_quality_after, after.worst, 0.);
+  MB_CHECK_CLOSE(st.worst_quality_before, before.worst, 1e-12); // the optimizer evaluates cells in a canonical vertex order
+  MB_CHECK_CLOSE(st.worst_quality_after, after.worst, 1e-12);
 }
 
 struct No_listed
