@@ -146,15 +146,6 @@ public:
     return m_tr.geom_traits().orientation_3_object()(pts[0], pts[1], pts[2], pts[3]);
   }
 
-  double quality_with(Cell_handle c, int i, const Bare_point& p) const
-  {
-    std::array<Bare_point, 4> pts;
-    for(int k = 0; k < 4; ++k) pts[k] = (k == i) ? p : point(c->vertex(k));
-    return evaluate(pts);
-  }
-
-  // Exposed for tests: the cavity of the last refused or accepted region.
-  const std::vector<Cell_handle>& cavity() const { return m_cells; }
 
 private:
   bool in_cavity(Cell_handle c) const { return c->tds_data().is_in_conflict(); }
@@ -419,9 +410,6 @@ private:
     if(components != 1) return false;
     // Vertex links are single cycles: around each vertex, count the facets (= link edges) and
     // walk the link; a pinched vertex has a link made of several cycles.
-    m_vdeg.assign(V, 0);
-    for(int t = 0; t < F; ++t)
-      for(int a = 0; a < 3; ++a) ++m_vdeg[m_tris[t][a]];
     for(int v = 0; v < V; ++v) {
       m_link.clear();
       for(int t = 0; t < F; ++t)
@@ -711,7 +699,7 @@ private:
   std::vector<std::pair<Cell_handle, int>> m_behind, m_outside;
   std::vector<Vertex_handle> m_bverts, m_interior;
   std::vector<std::array<int, 3>> m_tris, m_edges;
-  std::vector<int> m_uf, m_vdeg;
+  std::vector<int> m_uf;
   std::vector<std::pair<int, int>> m_link;
   std::vector<Face_entry> m_faces;
   std::vector<std::array<Bare_point, 4>> m_fpts;
