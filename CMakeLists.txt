@@ -34,6 +34,21 @@ set(CMAKE_CXX_EXTENSIONS OFF)
 option(MESH_BACKTRACKING_BUILD_TESTS "Build the tests of Mesh_backtracking" ${MESH_BACKTRACKING_IS_TOP_LEVEL})
 option(MESH_BACKTRACKING_BUILD_EXAMPLES "Build the examples of Mesh_backtracking" ${MESH_BACKTRACKING_IS_TOP_LEVEL})
 option(MESH_BACKTRACKING_BUILD_BENCHMARK "Build the benchmarks of Mesh_backtracking" OFF)
+option(MESH_BACKTRACKING_SANITIZE
+  "Build everything with AddressSanitizer and UndefinedBehaviorSanitizer, the C++ library's \
+assertions and the package's expensive checks (GCC or Clang)" OFF)
+
+# The sanitizer build (.ci/sanitize): every target, the tests included, is instrumented; any
+# report ends the program with a non-zero status (no recovery), so a test with a report fails.
+if(MESH_BACKTRACKING_SANITIZE)
+  if(MSVC)
+    message(FATAL_ERROR "MESH_BACKTRACKING_SANITIZE needs GCC or Clang")
+  endif()
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined -fno-sanitize-recover=all)
+  add_compile_definitions(_GLIBCXX_ASSERTIONS CGAL_MESH_BACKTRACKING_CHECK_EXPENSIVE)
+  message(STATUS "Mesh_backtracking: sanitizer build (address, undefined), expensive checks on")
+endif()
 
 # CTest before CGAL: CGAL's CMake files would otherwise default BUILD_TESTING to OFF.
 if(MESH_BACKTRACKING_IS_TOP_LEVEL)

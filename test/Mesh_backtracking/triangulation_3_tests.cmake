@@ -69,3 +69,14 @@ add_test(NAME backtrack_mesh_demo
           -P "${_mb_t3_list_dir}/cli/demo.cmake")
 set_tests_properties(backtrack_mesh_demo PROPERTIES
   SKIP_REGULAR_EXPRESSION "SKIPPED: " TIMEOUT 600 LABELS "Mesh_backtracking;tool")
+
+# --- Robustness: near-degenerate geometry, random property tests, interruption (one program) ---
+mesh_backtracking_add_test(test_robustness_3
+  SOURCES "${_mb_t3_list_dir}/test_robustness_3.cpp"
+  ARGS degenerate
+  LABELS "triangulation_3;robustness"
+  TIMEOUT 900)
+add_test(NAME test_robustness_3_random COMMAND test_robustness_3 random 300 1)
+add_test(NAME test_robustness_3_interrupt COMMAND test_robustness_3 interrupt 100 1000)
+set_tests_properties(test_robustness_3_random test_robustness_3_interrupt PROPERTIES
+  TIMEOUT 900 LABELS "Mesh_backtracking;triangulation_3;robustness")

@@ -8,6 +8,8 @@
 #include <CGAL/Mesh_backtracking/Statistics.h>
 #include <CGAL/Mesh_backtracking/quality_measures.h>
 #include <CGAL/Exact_predicates_exact_constructions_kernel.h>
+#include <CGAL/Exact_rational.h>
+#include <CGAL/Simple_cartesian.h>
 
 #include <array>
 #include <cmath>
@@ -34,6 +36,20 @@ double cell_volume(const Tr& tr, CH c)
   auto cp = tr.geom_traits().construct_point_3_object();
   return CGAL::to_double(CGAL::volume(cp(c->vertex(0)->point()), cp(c->vertex(1)->point()),
                                       cp(c->vertex(2)->point()), cp(c->vertex(3)->point())));
+}
+
+// The volume of a cell, exactly (the coordinates are converted without rounding).
+template <class Tr, class CH>
+CGAL::Exact_rational exact_cell_volume(const Tr& tr, CH c)
+{
+  typedef CGAL::Simple_cartesian<CGAL::Exact_rational> QK;
+  auto cp = tr.geom_traits().construct_point_3_object();
+  std::array<QK::Point_3, 4> p;
+  for(int k = 0; k < 4; ++k) {
+    const auto q = cp(c->vertex(k)->point());
+    p[k] = QK::Point_3(CGAL::to_double(q.x()), CGAL::to_double(q.y()), CGAL::to_double(q.z()));
+  }
+  return CGAL::volume(p[0], p[1], p[2], p[3]);
 }
 
 template <class Tr, class CH, class Measure>

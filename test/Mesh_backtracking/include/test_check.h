@@ -16,6 +16,9 @@
 //                                   e.g. `"n = " << n`)
 //   MB_CHECK_CLOSE(a, b, tol)       fails unless |a - b| <= tol (fails on NaN), prints a and b
 //   MB_CHECK_EQUAL(a, b)            fails unless a == b, prints a and b
+//
+// `CGAL::Mesh_backtracking::test::failure_context() = "..."` names what the test is doing
+// (e.g. the seed of a random case); a failed check prints it too.
 
 #ifndef CGAL_MESH_BACKTRACKING_TEST_CHECK_H
 #define CGAL_MESH_BACKTRACKING_TEST_CHECK_H
@@ -25,15 +28,24 @@
 #include <iomanip>
 #include <iostream>
 #include <limits>
+#include <string>
 
 namespace CGAL {
 namespace Mesh_backtracking {
 namespace test {
 
+// What the test is doing (e.g. the seed of a random case), printed with a failed check.
+inline std::string& failure_context()
+{
+  static std::string context;
+  return context;
+}
+
 [[noreturn]] inline void check_failed(const char* file, int line, const char* expression)
 {
   std::cerr << std::flush;
   std::cerr << file << ":" << line << ": check failed: " << expression << std::endl;
+  if(!failure_context().empty()) std::cerr << "  while: " << failure_context() << std::endl;
   std::exit(EXIT_FAILURE);
 }
 

@@ -246,35 +246,53 @@ private:
         if(!in_cavity(c->neighbor(i))) m_boundary.push_back(Facet(c, i));
   }
 
-  // Volume centroid of the cavity (vertex average if the cavity has no volume).
+  // Volume centroid of the cavity (vertex average if the cavity has no volume). It is computed
+  // in coordinates relative to a vertex of the cavity and divided by the cavity's extent, so
+  // that volumes neither underflow (coordinates around 1e-200) nor overflow (around 1e+200) and
+  // keep their precision far from the origin.
   Bare_point centroid() const
   {
-    double sx = 0, sy = 0, sz = 0, sv = 0;
-    for(Cell_handle c : m_cells) {
-      std::array<Bare_point, 4> p;
-      for(int k = 0; k < 4; ++k) p[k] = point(c->vertex(k));
-      const double v = std::abs(CGAL::to_double(m_tr.geom_traits().compute_volume_3_object()(p[0], p[1], p[2], p[3])));
-      double cx = 0, cy = 0, cz = 0;
+    const Bare_point o = point(m_cells.front()->vertex(0));
+    const double ox = CGAL::to_double(o.x()), oy = CGAL::to_double(o.y()), oz = CGAL::to_double(o.z());
+    double extent = 0;
+    for(Cell_handle c : m_cells)
       for(int k = 0; k < 4; ++k) {
-        cx += CGAL::to_double(p[k].x());
-        cy += CGAL::to_double(p[k].y());
-        cz += CGAL::to_double(p[k].z());
+        const Bare_point q = point(c->vertex(k));
+        extent = (std::max)({extent, std::abs(CGAL::to_double(q.x()) - ox), std::abs(CGAL::to_double(q.y()) - oy),
+                             std::abs(CGAL::to_double(q.z()) - oz)});
       }
-      sx += v * cx / 4; sy += v * cy / 4; sz += v * cz / 4; sv += v;
+    if(extent > 0 && std::isfinite(extent)) {
+      double sx = 0, sy = 0, sz = 0, sv = 0;
+      for(Cell_handle c : m_cells) {
+        std::array<std::array<double, 3>, 4> u;
+        for(int k = 0; k < 4; ++k) {
+          const Bare_point q = point(c->vertex(k));
+          u[k] = {(CGAL::to_double(q.x()) - ox) / extent, (CGAL::to_double(q.y()) - oy) / extent,
+                  (CGAL::to_double(q.z()) - oz) / extent};
+        }
+        double e[3][3];
+        for(int k = 0; k < 3; ++k)
+          for(int d = 0; d < 3; ++d) e[k][d] = u[k + 1][d] - u[0][d];
+        const double v = std::abs(e[0][0] * (e[1][1] * e[2][2] - e[1][2] * e[2][1]) -
+                                  e[0][1] * (e[1][0] * e[2][2] - e[1][2] * e[2][0]) +
+                                  e[0][2] * (e[1][0] * e[2][1] - e[1][1] * e[2][0]));
+        sx += v * (u[0][0] + u[1][0] + u[2][0] + u[3][0]) / 4;
+        sy += v * (u[0][1] + u[1][1] + u[2][1] + u[3][1]) / 4;
+        sz += v * (u[0][2] + u[1][2] + u[2][2] + u[3][2]) / 4;
+        sv += v;
+      }
+      if(sv > 0) return Bare_point(ox + sx / sv * extent, oy + sy / sv * extent, oz + sz / sv * extent);
     }
-    if(sv > 0 && std::isfinite(sx / sv) && std::isfinite(sy / sv) && std::isfinite(sz / sv))
-      return Bare_point(sx / sv, sy / sv, sz / sv);
-    // Degenerate cavity: average of the vertices of the boundary.
-    double n = 0;
-    sx = sy = sz = 0;
+    // Degenerate cavity: average of the vertices of the boundary (relative to `o`, as above).
+    double n = 0, sx = 0, sy = 0, sz = 0;
     for(const Facet& f : m_boundary)
       for(int k = 0; k < 4; ++k)
         if(k != f.second) {
           const Bare_point p = point(f.first->vertex(k));
-          sx += CGAL::to_double(p.x()); sy += CGAL::to_double(p.y()); sz += CGAL::to_double(p.z());
+          sx += CGAL::to_double(p.x()) - ox; sy += CGAL::to_double(p.y()) - oy; sz += CGAL::to_double(p.z()) - oz;
           n += 1;
         }
-    return Bare_point(sx / n, sy / n, sz / n);
+    return Bare_point(ox + sx / n, oy + sy / n, oz + sz / n);
   }
 
   // Every boundary facet strictly visible from `p` (positive orientation of the new cell).
@@ -327,10 +345,17 @@ private:
   {
     Bare_point p = p0;
     best = worst_new_quality(p);
+    // The initial step: a quarter of the distance to the nearest boundary vertex (std::hypot
+    // neither underflows nor overflows, whatever the scale of the coordinates).
     double h = (std::numeric_limits<double>::max)();
-    for(Vertex_handle v : m_bverts)
-      h = (std::min)(h, CGAL::to_double(CGAL::squared_distance(p, point(v))));
-    h = 0.25 * std::sqrt(h);
+    for(Vertex_handle v : m_bverts) {
+      const Bare_point q = point(v);
+      h = (std::min)(h, std::hypot(CGAL::to_double(q.x()) - CGAL::to_double(p.x()),
+                                   CGAL::to_double(q.y()) - CGAL::to_double(p.y()),
+                                   CGAL::to_double(q.z()) - CGAL::to_double(p.z())));
+    }
+    if(!(h > 0) || !std::isfinite(h)) return p;
+    h *= 0.25;
     const double h_min = h / 64;
     static const double a = 0.57735026918962573;
     static const double dirs[14][3] = {{1, 0, 0}, {-1, 0, 0}, {0, 1, 0}, {0, -1, 0}, {0, 0, 1},
@@ -520,7 +545,13 @@ private:
       // A star from an existing boundary vertex that sees every facet not incident to it.
       Vertex_handle best_v;
       double best_w = ok ? worst_new : worst_old;
-      for(Vertex_handle v : m_bverts) {
+      // Candidates in the lexicographic order of their points, not of their addresses, so that
+      // ties are broken the same way whatever the memory layout of the triangulation.
+      m_candidates.assign(m_bverts.begin(), m_bverts.end());
+      std::sort(m_candidates.begin(), m_candidates.end(), [this](Vertex_handle a, Vertex_handle b) {
+        return m_tr.geom_traits().compare_xyz_3_object()(point(a), point(b)) == CGAL::SMALLER;
+      });
+      for(Vertex_handle v : m_candidates) {
         const Bare_point pv = point(v);
         double w = (std::numeric_limits<double>::max)();
         std::size_t ill = 0;
@@ -697,7 +728,7 @@ private:
   std::vector<Cell_handle> m_cells, m_walk, m_new_cells;
   std::vector<Facet> m_boundary, m_failing, m_new_outside, m_outside_faces;
   std::vector<std::pair<Cell_handle, int>> m_behind, m_outside;
-  std::vector<Vertex_handle> m_bverts, m_interior;
+  std::vector<Vertex_handle> m_bverts, m_interior, m_candidates;
   std::vector<std::array<int, 3>> m_tris, m_edges;
   std::vector<int> m_uf;
   std::vector<std::pair<int, int>> m_link;
