@@ -34,6 +34,8 @@ set(CMAKE_CXX_EXTENSIONS OFF)
 option(MESH_BACKTRACKING_BUILD_TESTS "Build the tests of Mesh_backtracking" ${MESH_BACKTRACKING_IS_TOP_LEVEL})
 option(MESH_BACKTRACKING_BUILD_EXAMPLES "Build the examples of Mesh_backtracking" ${MESH_BACKTRACKING_IS_TOP_LEVEL})
 option(MESH_BACKTRACKING_BUILD_BENCHMARK "Build the benchmarks of Mesh_backtracking" OFF)
+option(MESH_BACKTRACKING_BUILD_FUZZERS
+  "Build the libFuzzer programs of the tests (needs Clang; see test/Mesh_backtracking/fuzz)" OFF)
 option(MESH_BACKTRACKING_SANITIZE
   "Build everything with AddressSanitizer and UndefinedBehaviorSanitizer, the C++ library's \
 assertions and the package's expensive checks (GCC or Clang)" OFF)

@@ -5,6 +5,7 @@
 #
 #   mesh_backtracking_add_test(<name> [<source>...]
 #                              [SOURCES <source>...]      # default: <name>.cpp
+#                              [TEST_NAME <test>]         # the ctest name, default: <name>
 #                              [ARGS <arg>...]            # command-line arguments of the test
 #                              [TIMEOUT <seconds>]        # default: MESH_BACKTRACKING_TEST_TIMEOUT
 #                              [LABELS <label>...]        # added to the label `Mesh_backtracking`
@@ -27,7 +28,7 @@ set(MESH_BACKTRACKING_TEST_TIMEOUT 300 CACHE STRING
 function(mesh_backtracking_add_test name)
   cmake_parse_arguments(PARSE_ARGV 1 MBT
     "NEEDS_DATA;WILL_FAIL"
-    "TIMEOUT;WORKING_DIRECTORY"
+    "TIMEOUT;WORKING_DIRECTORY;TEST_NAME"
     "SOURCES;ARGS;LABELS;ENVIRONMENT;LIBRARIES;DEFINITIONS")
 
   set(sources ${MBT_UNPARSED_ARGUMENTS} ${MBT_SOURCES})
@@ -62,12 +63,15 @@ function(mesh_backtracking_add_test name)
 
   set(labels Mesh_backtracking ${MBT_LABELS})
   set(environment "MESH_BACKTRACKING_DATA_DIR=${MESH_BACKTRACKING_DATA_DIR}" ${MBT_ENVIRONMENT})
-  add_test(NAME ${name} COMMAND ${name} ${MBT_ARGS} WORKING_DIRECTORY "${MBT_WORKING_DIRECTORY}")
-  set_tests_properties(${name} PROPERTIES
+  if(NOT MBT_TEST_NAME)
+    set(MBT_TEST_NAME ${name})
+  endif()
+  add_test(NAME ${MBT_TEST_NAME} COMMAND ${name} ${MBT_ARGS} WORKING_DIRECTORY "${MBT_WORKING_DIRECTORY}")
+  set_tests_properties(${MBT_TEST_NAME} PROPERTIES
     TIMEOUT ${MBT_TIMEOUT}
     LABELS "${labels}"
     ENVIRONMENT "${environment}")
   if(MBT_WILL_FAIL)
-    set_tests_properties(${name} PROPERTIES WILL_FAIL TRUE)
+    set_tests_properties(${MBT_TEST_NAME} PROPERTIES WILL_FAIL TRUE)
   endif()
 endfunction()

@@ -73,3 +73,21 @@ endif()
 # The tests of the optimizer are registered in optimizer_tests.cmake (same folder), with
 # mesh_backtracking_add_test(...).
 include("${CMAKE_CURRENT_SOURCE_DIR}/optimizer_tests.cmake" OPTIONAL)
+
+# --- Fuzz targets: the corpus and the regression inputs replayed; the libFuzzer programs with
+#     MESH_BACKTRACKING_BUILD_FUZZERS ---
+include("${CMAKE_CURRENT_SOURCE_DIR}/fuzz/fuzz_tests.cmake")
+
+# --- Slower builds (sanitizers, debug): every timeout multiplied ---
+set(MESH_BACKTRACKING_TEST_TIMEOUT_FACTOR 1 CACHE STRING
+    "Factor applied to the timeout of every Mesh_backtracking test (e.g. 4 for a sanitizer build)")
+if(NOT MESH_BACKTRACKING_TEST_TIMEOUT_FACTOR EQUAL 1)
+  get_property(_mb_all_tests DIRECTORY PROPERTY TESTS)
+  foreach(_mb_t IN LISTS _mb_all_tests)
+    get_test_property(${_mb_t} TIMEOUT _mb_timeout)
+    if(_mb_timeout)
+      math(EXPR _mb_timeout "${_mb_timeout} * ${MESH_BACKTRACKING_TEST_TIMEOUT_FACTOR}")
+      set_tests_properties(${_mb_t} PROPERTIES TIMEOUT ${_mb_timeout})
+    endif()
+  endforeach()
+endif()

@@ -1,0 +1,44 @@
+#!/usr/bin/env bash
+# Copyright (c) 2026 The Mesh_backtracking project.
+# SPDX-License-Identifier: GPL-3.0-or-later
+#
+# Runs each libFuzzer program of the package for a bounded time, on a copy of the committed
+# corpus and regression inputs (the repository is not modified), and prints the number of
+# executions of each. Exits non-zero when a target fails: the failing input is then in
+# BUILD_DIR/fuzz-run/<target>/artifacts/ and belongs in regressions/<target>/.
+#
+#   run_fuzzers.sh BUILD_DIR [SECONDS_PER_TARGET]     (default 60)
+#
+# BUILD_DIR is a build configured with Clang and -DMESH_BACKTRACKING_BUILD_FUZZERS=ON, where
+# the targets fuzz_medit_reader and fuzz_optimizer were built.
+set -euo pipefail
+
+build="${1:?usage: run_fuzzers.sh BUILD_DIR [SECONDS_PER_TARGET]}"
+seconds="${2:-60}"
+here="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
+work="$build/fuzz-run"
+rm -rf "$work"
+status=0
+for target in medit_reader optimizer; do
+  exe="$(find "$build" -type f -name "fuzz_$target" -perm -u+x | head -n 1)"
+  if [ -z "$exe" ]; then
+    echo "run_fuzzers: fuzz_$target not found in $build" >&2
+    exit 2
+  fi
+  dir="$work/$target"
+  mkdir -p "$dir/corpus" "$dir/artifacts"
+  find "$here/corpus/$target" "$here/regressions/$target" -type f ! -name README.md -exec cp {} "$dir/corpus/" \;
+  dict=()
+  if [ "$target" = medit_reader ]; then dict=(-dict="$here/medit.dict"); fi
+  if "$exe" -max_total_time="$seconds" -print_final_stats=1 -rss_limit_mb=4096 -timeout=60 \
+       -artifact_prefix="$dir/artifacts/" "${dict[@]}" "$dir/corpus" > "$dir/log" 2>&1; then
+    runs="$(sed -n 's/^stat::number_of_executed_units: *//p' "$dir/log")"
+    added="$(sed -n 's/^stat::new_units_added: *//p' "$dir/log")"
+    echo "fuzz_$target: ${runs:-?} executions in $seconds s, ${added:-?} new inputs, no failure"
+  else
+    status=1
+    echo "fuzz_$target: FAILED; the input is in $dir/artifacts/; the end of the log:" >&2
+    tail -n 60 "$dir/log" >&2
+  fi
+done
+exit "$status"
