@@ -80,3 +80,13 @@ add_test(NAME test_robustness_3_random COMMAND test_robustness_3 random 300 1)
 add_test(NAME test_robustness_3_interrupt COMMAND test_robustness_3 interrupt 100 1000)
 set_tests_properties(test_robustness_3_random test_robustness_3_interrupt PROPERTIES
   TIMEOUT 900 LABELS "Mesh_backtracking;triangulation_3;robustness")
+
+# --- The program interrupted by SIGINT and SIGTERM: no partial output, no temporary file ---
+find_program(MESH_BACKTRACKING_BASH bash)
+if(MESH_BACKTRACKING_BASH AND UNIX)
+  add_test(NAME backtrack_mesh_interrupted
+    COMMAND "${MESH_BACKTRACKING_BASH}" "${_mb_t3_list_dir}/cli/interrupt.sh" "${_mb_tool_path_file}"
+            "${_mb_t3_work}/interrupt")
+  set_tests_properties(backtrack_mesh_interrupted PROPERTIES
+    SKIP_REGULAR_EXPRESSION "SKIPPED: " TIMEOUT 300 LABELS "Mesh_backtracking;tool;cli")
+endif()

@@ -237,7 +237,8 @@ void print_help(std::ostream& os)
      << "                         " << both(on_off(d.expand_when_not_better), on_off(p.expand_when_not_better)) << "\n"
      << "\n"
      << "Exit status: 0 on success, 1 on a bad input or a failed output, 2 on a bad command line,\n"
-     << "130 when interrupted. A failure or an interruption never leaves a partial output file.\n";
+     << "128 + the signal number when interrupted (130 for SIGINT, 143 for SIGTERM). A failure or an\n"
+     << "interruption never leaves a partial output file.\n";
 }
 
 double parse_number(const std::string& option, const std::string& value)
@@ -675,7 +676,7 @@ volatile std::sig_atomic_t g_interrupted = 0;
 extern "C" void on_signal(int sig)
 {
   if(g_optimizing) {
-    g_interrupted = 1; // the visitor stops the run; nothing is written
+    g_interrupted = sig; // the visitor stops the run; nothing is written
     return;
   }
   MIO::remove_temporary_files();
@@ -836,7 +837,7 @@ int run(const Options& o)
   g_optimizing = 0;
   if(g_interrupted) {
     std::cerr << program << ": interrupted; nothing written" << std::endl;
-    return 130;
+    return 128 + static_cast<int>(g_interrupted);
   }
   const MB::Quality_report after = report_of(mt);
 
