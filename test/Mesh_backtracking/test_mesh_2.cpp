@@ -28,7 +28,11 @@
 #include <cstdlib>
 #include <functional>
 #include <iostream>
+#include <limits>
 #include <list>
+#include <random>
+#include <string>
+#include <utility>
 #include <set>
 #include <vector>
 
@@ -198,8 +202,108 @@ void pinned_vertices()
   for(const Point& p : pinned_points) MB_CHECK_MSG(left.count(std::make_pair(p.x(), p.y())) == 1, "a pinned vertex was removed");
 }
 
-int main()
+// Random property tests: random bad triangulations (jittered grids with flipped edges, or
+// inserted into a plain triangulation; constrained polylines; any scale from 1e-200 to 1e+200,
+// far from the origin or not) and random option sets, every invariant checked; a failure prints
+// the seed that replays the case (`test_mesh_2 random 1 SEED`).
+struct Random_visitor : MB::Default_visitor
 {
+  std::size_t stop_after, attempted = 0, accepted = 0, refused = 0;
+  explicit Random_visitor(std::size_t k) : stop_after(k) {}
+  bool region_attempted(const MB::Region_info&) { return ++attempted < stop_after; }
+  bool region_accepted(const MB::Region_info& info)
+  {
+    ++accepted;
+    MB_CHECK(info.worst_new_quality > info.worst_old_quality);
+    return true;
+  }
+  bool region_refused(const MB::Region_info&, MB::Refusal_reason) { ++refused; return true; }
+};
+
+template <class Tr, class Measure>
+std::pair<std::size_t, std::size_t> random_run(Tr& tr, const Measure& m, double threshold, std::mt19937_64& rng)
+{
+  std::uniform_int_distribution<int> coin(0, 1), three(0, 2);
+  const int r = three(rng);
+  const MB::Initial_region region = r == 0 ? MB::Initial_region::ELEMENT_ONLY
+                                           : (r == 1 ? MB::Initial_region::FACET_NEIGHBORS
+                                                     : MB::Initial_region::FACET_AND_EDGE_NEIGHBORS);
+  const std::size_t stop = coin(rng) && coin(rng) ? std::uniform_int_distribution<std::size_t>(1, 30)(rng)
+                                                  : (std::numeric_limits<std::size_t>::max)();
+  Random_visitor vis(stop);
+  mb_test::check_triangulation_2(tr, is_valid_2(tr));
+  mb_test::Triangulation_2_snapshot<Tr, Measure> before(tr, m, threshold);
+  MB::Backtracking_statistics st;
+  CGAL::backtrack_optimize_mesh_2(
+    tr, params::quality_measure(m)
+          .quality_threshold(threshold)
+          .maximum_number_of_expansions(std::uniform_int_distribution<std::size_t>(0, 25)(rng))
+          .vertex_placement(coin(rng) ? MB::Vertex_placement::OPTIMIZED : MB::Vertex_placement::CENTROID)
+          .initial_region(region)
+          .do_requeue_new_elements(coin(rng) != 0)
+          .do_remesh_from_boundary_vertex(coin(rng) != 0)
+          .do_expand_when_not_better(coin(rng) != 0)
+          .number_of_iterations(std::uniform_int_distribution<std::size_t>(1, 3)(rng))
+          .visitor(std::ref(vis))
+          .statistics(&st));
+  mb_test::check_after_2(tr, is_valid_2(tr), before, m, threshold, st);
+  MB_CHECK_EQUAL(vis.accepted, st.number_of_regions_remeshed);
+  MB_CHECK_EQUAL(vis.refused, st.number_of_regions_refused());
+  return std::make_pair(st.number_of_regions_remeshed, st.number_of_ill_shaped_elements - st.number_of_ill_shaped_elements_after);
+}
+
+int random_tests(std::size_t count, std::uint64_t first_seed)
+{
+  std::size_t remeshed = 0, repaired = 0;
+  for(std::uint64_t seed = first_seed; seed < first_seed + count; ++seed) {
+    std::mt19937_64 rng(seed);
+    CGAL::Random rnd(static_cast<unsigned int>(seed));
+    const int n = std::uniform_int_distribution<int>(3, 14)(rng);
+    const double jitter = std::uniform_real_distribution<double>(0., 0.45)(rng);
+    const double scale = std::pow(10., 50 * std::uniform_int_distribution<int>(-4, 4)(rng));
+    const double offset = std::uniform_int_distribution<int>(0, 2)(rng) == 0 ? 1e4 * scale : 0.;
+    std::vector<Point> pts;
+    for(const Point& p : jittered_grid(n, jitter)) pts.push_back(Point(p.x() * scale + offset, p.y() * scale + offset));
+    const int kind = std::uniform_int_distribution<int>(0, 2)(rng);
+    const bool angle = std::uniform_int_distribution<int>(0, 1)(rng) != 0;
+    const double threshold = std::uniform_real_distribution<double>(0.1, 0.7)(rng);
+    CGAL::Mesh_backtracking::test::failure_context() =
+      "2D random case, seed " + std::to_string(seed) + " (rerun: test_mesh_2 random 1 " + std::to_string(seed) +
+      "): kind " + std::to_string(kind) + ", n " + std::to_string(n) + ", scale " + std::to_string(std::log10(scale)) +
+      ", measure " + (angle ? "minimum angle" : "radius ratio") + ", threshold " + std::to_string(threshold);
+    std::pair<std::size_t, std::size_t> r;
+    if(kind == 0) {
+      T2 t = mb_test::flipped_delaunay<K>(pts, 0.35, rnd);
+      r = angle ? random_run(t, MB::Triangle_minimum_angle(), threshold, rng) : random_run(t, MB::Triangle_radius_ratio(), threshold, rng);
+    } else if(kind == 1) {
+      T2 t;
+      for(const Point& p : pts) t.insert(p);
+      if(t.dimension() < 2) continue;
+      r = angle ? random_run(t, MB::Triangle_minimum_angle(), threshold, rng) : random_run(t, MB::Triangle_radius_ratio(), threshold, rng);
+    } else {
+      CT ct;
+      for(const Point& p : pts) ct.insert(p);
+      if(ct.dimension() < 2) continue;
+      // Two columns of the grid as constrained polylines (they never cross: the jitter is below 1/2).
+      for(int i : {1, n - 2})
+        for(int j = 0; j + 1 < n; ++j) ct.insert_constraint(pts[i * n + j], pts[i * n + j + 1]);
+      r = angle ? random_run(ct, MB::Triangle_minimum_angle(), threshold, rng) : random_run(ct, MB::Triangle_radius_ratio(), threshold, rng);
+    }
+    remeshed += r.first;
+    repaired += r.second;
+  }
+  CGAL::Mesh_backtracking::test::failure_context().clear();
+  std::cout << count << " random triangulations checked, " << remeshed << " regions re-meshed, " << repaired
+            << " ill triangles repaired" << std::endl;
+  MB_CHECK(count < 20 || (remeshed > 0 && repaired > 0));
+  return EXIT_SUCCESS;
+}
+
+int main(int argc, char** argv)
+{
+  if(argc > 1 && std::string(argv[1]) == "random")
+    return random_tests(argc > 2 ? std::strtoull(argv[2], nullptr, 10) : 200,
+                        argc > 3 ? std::strtoull(argv[3], nullptr, 10) : 1);
   std::cout << "seed " << CGAL::get_default_random().get_seed() << std::endl;
   const double thr = MB::default_triangle_quality_threshold();
   {

@@ -7,6 +7,8 @@
 #include "test_check.h"
 
 #include <CGAL/Exact_predicates_exact_constructions_kernel.h>
+#include <CGAL/Exact_rational.h>
+#include <CGAL/Simple_cartesian.h>
 #include <CGAL/Mesh_backtracking/Statistics.h>
 #include <CGAL/Mesh_backtracking/quality_measures.h>
 
@@ -116,7 +118,9 @@ struct Triangulation_2_snapshot
 {
   std::set<std::array<P2, 2>> constrained_edges, hull_edges;
   std::size_t faces = 0, vertices = 0, ill = 0;
-  double area = 0., worst = (std::numeric_limits<double>::max)(), min_angle = 180.;
+  // Exact: a re-meshed region is tiled exactly by its new faces, so the area must be the same number.
+  CGAL::Exact_rational area = 0;
+  double worst = (std::numeric_limits<double>::max)(), min_angle = 180.;
   std::size_t below_01 = 0, below_03 = 0;
 
   Triangulation_2_snapshot(const Tr& tr, const Measure& m, double threshold)
@@ -131,7 +135,9 @@ struct Triangulation_2_snapshot
       if(!face_in_domain(tr, f)) continue;
       ++faces;
       const auto &a = f->vertex(0)->point(), &b = f->vertex(1)->point(), &c = f->vertex(2)->point();
-      area += CGAL::to_double(CGAL::area(a, b, c));
+      typedef CGAL::Simple_cartesian<CGAL::Exact_rational>::Point_2 QP;
+      area += CGAL::area(QP(CGAL::to_double(a.x()), CGAL::to_double(a.y())), QP(CGAL::to_double(b.x()), CGAL::to_double(b.y())),
+                         QP(CGAL::to_double(c.x()), CGAL::to_double(c.y())));
       const double q = canonical_quality(m, a, b, c);
       worst = (std::min)(worst, q);
       if(q < threshold) ++ill;
@@ -162,8 +168,8 @@ Triangulation_2_snapshot<Tr, Measure> check_after_2(const Tr& tr, bool valid,
   Triangulation_2_snapshot<Tr, Measure> after(tr, m, threshold);
   MB_CHECK_MSG(after.constrained_edges == before.constrained_edges, "constrained edges changed");
   MB_CHECK_MSG(after.hull_edges == before.hull_edges, "convex hull changed");
-  MB_CHECK_MSG(std::abs(after.area - before.area) <= 1e-12 * std::abs(before.area),
-               "domain area changed: " << before.area << " -> " << after.area);
+  MB_CHECK_MSG(after.area == before.area, "domain area changed (exact): " << CGAL::to_double(before.area) << " -> "
+                                                                         << CGAL::to_double(after.area));
   MB_CHECK_MSG(after.worst >= before.worst, "worst quality lower: " << before.worst << " -> " << after.worst);
   MB_CHECK_MSG(after.ill <= before.ill, "more ill-shaped faces: " << before.ill << " -> " << after.ill);
   // Every vertex of a constrained edge is still there (implied by the edges themselves).

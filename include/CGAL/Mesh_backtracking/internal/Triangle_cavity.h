@@ -307,25 +307,33 @@ private:
   }
 
   // Area centroid of the cavity in the plane (average of the boundary vertices if the cavity has
-  // no area there). Coordinates are taken relative to a boundary vertex, for accuracy.
+  // no area there). Coordinates are taken relative to a boundary vertex and divided by the
+  // cavity's extent, for accuracy far from the origin and so that areas neither underflow nor
+  // overflow (coordinates around 1e-200 or 1e+200).
   Point_2 centroid() const
   {
     const double ox = CGAL::to_double(m_cpts2[0].x()), oy = CGAL::to_double(m_cpts2[0].y());
-    double sx = 0, sy = 0, sa = 0;
-    for(Face f : m_faces) {
-      double x[3], y[3];
-      for(int k = 0; k < 3; ++k) {
-        const Point_2 p = m_ad.to_plane(m_ad.point(m_ad.vertex(f, k)));
-        x[k] = CGAL::to_double(p.x()) - ox;
-        y[k] = CGAL::to_double(p.y()) - oy;
+    double extent = 0;
+    for(const Point_2& p : m_cpts2)
+      extent = (std::max)({extent, std::abs(CGAL::to_double(p.x()) - ox), std::abs(CGAL::to_double(p.y()) - oy)});
+    if(extent > 0 && std::isfinite(extent)) {
+      double sx = 0, sy = 0, sa = 0;
+      for(Face f : m_faces) {
+        double x[3], y[3];
+        for(int k = 0; k < 3; ++k) {
+          const Point_2 p = m_ad.to_plane(m_ad.point(m_ad.vertex(f, k)));
+          x[k] = (CGAL::to_double(p.x()) - ox) / extent;
+          y[k] = (CGAL::to_double(p.y()) - oy) / extent;
+        }
+        const double a = 0.5 * ((x[1] - x[0]) * (y[2] - y[0]) - (x[2] - x[0]) * (y[1] - y[0]));
+        sx += a * (x[0] + x[1] + x[2]) / 3.;
+        sy += a * (y[0] + y[1] + y[2]) / 3.;
+        sa += a;
       }
-      const double a = 0.5 * ((x[1] - x[0]) * (y[2] - y[0]) - (x[2] - x[0]) * (y[1] - y[0]));
-      sx += a * (x[0] + x[1] + x[2]) / 3.;
-      sy += a * (y[0] + y[1] + y[2]) / 3.;
-      sa += a;
+      if(sa > 0 && std::isfinite(sx / sa) && std::isfinite(sy / sa))
+        return Point_2(ox + sx / sa * extent, oy + sy / sa * extent);
     }
-    if(sa > 0 && std::isfinite(sx / sa) && std::isfinite(sy / sa)) return Point_2(ox + sx / sa, oy + sy / sa);
-    sx = sy = 0;
+    double sx = 0, sy = 0;
     for(const Point_2& p : m_cpts2) {
       sx += CGAL::to_double(p.x()) - ox;
       sy += CGAL::to_double(p.y()) - oy;
@@ -401,9 +409,14 @@ private:
   // candidate is realized and checked like the first one.
   void optimize_point(Point& p, Point_2& p2, double& best, std::size_t& best_ill)
   {
+    // A quarter of the distance to the nearest boundary vertex (std::hypot: no under- or
+    // overflow at any scale).
     double h = (std::numeric_limits<double>::max)();
-    for(const Point_2& q : m_cpts2) h = (std::min)(h, CGAL::to_double(CGAL::squared_distance(p2, q)));
-    h = 0.25 * std::sqrt(h);
+    for(const Point_2& q : m_cpts2)
+      h = (std::min)(h, std::hypot(CGAL::to_double(q.x()) - CGAL::to_double(p2.x()),
+                                   CGAL::to_double(q.y()) - CGAL::to_double(p2.y())));
+    if(!(h > 0) || !std::isfinite(h)) return;
+    h *= 0.25;
     const double h_min = h / 64;
     static const double a = 0.70710678118654752;
     static const double dirs[8][2] = {{1, 0}, {-1, 0}, {0, 1}, {0, -1}, {a, a}, {-a, -a}, {a, -a}, {-a, a}};
