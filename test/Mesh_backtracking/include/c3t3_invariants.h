@@ -60,12 +60,10 @@ double cell_quality(const Tr& tr, CH c, const Measure& m)
            cp(c->vertex(3)->point()));
 }
 
-// Exact check that every finite cell is positively oriented, and the TDS is valid.
+// Every finite cell positively oriented, decided exactly (none inverted, none flat).
 template <class Tr>
-void check_triangulation(const Tr& tr)
+void check_positive_orientation(const Tr& tr)
 {
-  MB_CHECK_MSG(tr.tds().is_valid(false), "TDS not valid");
-  MB_CHECK(tr.dimension() == 3);
   typedef CGAL::Exact_predicates_exact_constructions_kernel EK;
   auto cp = tr.geom_traits().construct_point_3_object();
   std::size_t bad = 0;
@@ -78,6 +76,15 @@ void check_triangulation(const Tr& tr)
     if(CGAL::orientation(p[0], p[1], p[2], p[3]) != CGAL::POSITIVE) ++bad;
   }
   MB_CHECK_MSG(bad == 0, bad << " finite cells not positively oriented (exact test)");
+}
+
+// Exact check that every finite cell is positively oriented, and the TDS is valid.
+template <class Tr>
+void check_triangulation(const Tr& tr)
+{
+  MB_CHECK_MSG(tr.tds().is_valid(false), "TDS not valid");
+  MB_CHECK(tr.dimension() == 3);
+  check_positive_orientation(tr);
   // Every vertex is referenced by a cell that has it.
   for(auto v = tr.finite_vertices_begin(); v != tr.finite_vertices_end(); ++v)
     MB_CHECK(v->cell()->has_vertex(v));

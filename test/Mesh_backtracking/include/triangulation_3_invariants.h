@@ -56,18 +56,7 @@ void check_tds_locally(const Tr& tr)
   }
   MB_CHECK(cells == tr.tds().number_of_cells());
   for(auto v = tr.tds().vertices_begin(); v != tr.tds().vertices_end(); ++v) MB_CHECK(v->cell()->has_vertex(v));
-  typedef CGAL::Exact_predicates_exact_constructions_kernel EK;
-  auto cp = tr.geom_traits().construct_point_3_object();
-  std::size_t bad = 0;
-  for(auto c = tr.finite_cells_begin(); c != tr.finite_cells_end(); ++c) {
-    std::array<EK::Point_3, 4> p;
-    for(int k = 0; k < 4; ++k) {
-      const auto q = cp(c->vertex(k)->point());
-      p[k] = EK::Point_3(q.x(), q.y(), q.z());
-    }
-    if(CGAL::orientation(p[0], p[1], p[2], p[3]) != CGAL::POSITIVE) ++bad;
-  }
-  MB_CHECK_MSG(bad == 0, bad << " finite cells not positively oriented (exact test)");
+  check_positive_orientation(tr);
 }
 
 // Is the boundary of the domain one sphere (V - E + F = 2, one piece)? Then the whole TDS,
