@@ -100,12 +100,7 @@ std::map<std::array<P3, 3>, std::multiset<int>> constrained_facets(const Medit_t
   for(auto c = tr.finite_cells_begin(); c != tr.finite_cells_end(); ++c)
     for(int i = 0; i < 4; ++i) {
       if(!mt.is_constrained_facet(c, i)) continue;
-      std::array<P3, 3> f;
-      int k = 0;
-      for(int j = 0; j < 4; ++j)
-        if(j != i) f[k++] = mb_test::coords(tr, c->vertex(j));
-      std::sort(f.begin(), f.end());
-      r[f];
+      r[mb_test::facet_key(tr, c, i)];
     }
   const MIO::Medit_mesh& in = mt.input();
   for(std::size_t t = 0; t < in.triangles.size(); ++t) {

@@ -11,6 +11,7 @@
 #include <CGAL/Exact_rational.h>
 #include <CGAL/Simple_cartesian.h>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <iostream>
@@ -36,6 +37,19 @@ double cell_volume(const Tr& tr, CH c)
   auto cp = tr.geom_traits().construct_point_3_object();
   return CGAL::to_double(CGAL::volume(cp(c->vertex(0)->point()), cp(c->vertex(1)->point()),
                                       cp(c->vertex(2)->point()), cp(c->vertex(3)->point())));
+}
+
+// The facet (c, i) as the sorted coordinates of its three vertices: a key that does not depend on
+// the cell or the vertex order, so that facets can be compared before and after a run.
+template <class Tr, class CH>
+std::array<P3, 3> facet_key(const Tr& tr, CH c, int i)
+{
+  std::array<P3, 3> f;
+  int k = 0;
+  for(int j = 0; j < 4; ++j)
+    if(j != i) f[k++] = coords(tr, c->vertex(j));
+  std::sort(f.begin(), f.end());
+  return f;
 }
 
 // The volume of a cell, exactly (the coordinates are converted without rounding).
@@ -106,11 +120,7 @@ struct C3T3_snapshot
   {
     const Tr& tr = c3t3.triangulation();
     for(auto f = c3t3.facets_in_complex_begin(); f != c3t3.facets_in_complex_end(); ++f) {
-      std::array<P3, 3> key;
-      int k = 0;
-      for(int j = 0; j < 4; ++j)
-        if(j != f->second) key[k++] = coords(tr, f->first->vertex(j));
-      std::sort(key.begin(), key.end());
+      const std::array<P3, 3> key = facet_key(tr, f->first, f->second);
       MB_CHECK_MSG(facets.emplace(key, c3t3.surface_patch_index(*f)).second, "duplicate facet in complex");
       // Both sides agree.
       auto mf = tr.mirror_facet(*f);

@@ -72,11 +72,7 @@ bool boundary_is_a_sphere(const Tr& tr)
     for(int i = 0; i < 4; ++i) {
       const auto n = c->neighbor(i);
       if(!tr.is_infinite(n) && n->subdomain_index() != 0) continue;
-      std::array<P3, 3> f;
-      int k = 0;
-      for(int j = 0; j < 4; ++j)
-        if(j != i) f[k++] = mb_test::coords(tr, c->vertex(j));
-      std::sort(f.begin(), f.end());
+      const std::array<P3, 3> f = facet_key(tr, c, i);
       facets.insert(f);
       for(int a = 0; a < 3; ++a) {
         vertices.insert(f[a]);
@@ -126,12 +122,7 @@ struct Snapshot
         const auto n = c->neighbor(i);
         const bool constrained = tr.is_infinite(n) || n->subdomain_index() != c->subdomain_index() || listed(c, i);
         if(!constrained) continue;
-        std::array<P3, 3> f;
-        int k = 0;
-        for(int j = 0; j < 4; ++j)
-          if(j != i) f[k++] = mb_test::coords(tr, c->vertex(j));
-        std::sort(f.begin(), f.end());
-        facets.insert(f);
+        facets.insert(facet_key(tr, c, i));
       }
     }
     for(auto v = tr.finite_vertices_begin(); v != tr.finite_vertices_end(); ++v) ++finite_vertices;
