@@ -166,6 +166,13 @@ A triangulation of dimension lower than 2 is left as it is.
     \cgalParamType{`bool`}
     \cgalParamDefault{`true`}
   \cgalParamNEnd
+  \cgalParamNBegin{do_retry_other_initial_regions}
+    \cgalParamDescription{when the region grown from `initial_region` is refused, grow the same ill-shaped
+                          face again from each of the two other initial regions (nothing is modified
+                          before a region is accepted) and keep the first one accepted}
+    \cgalParamType{`bool`}
+    \cgalParamDefault{`true`}
+  \cgalParamNEnd
   \cgalParamNBegin{number_of_iterations}
     \cgalParamDescription{the maximum number of passes; after the first, every face still
                           ill-shaped is queued again, as long as the previous pass changed something}

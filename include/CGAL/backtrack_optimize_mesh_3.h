@@ -79,6 +79,7 @@ Mesh_optimization_return_code run_backtracking(Engine_factory make_engine, const
   copt.vertex_placement = choose_parameter(get_parameter(np, mnp::vertex_placement), Vertex_placement::OPTIMIZED);
   copt.remesh_from_boundary_vertex = choose_parameter(get_parameter(np, mnp::do_remesh_from_boundary_vertex), true);
   copt.expand_when_not_better = choose_parameter(get_parameter(np, mnp::do_expand_when_not_better), true);
+  copt.retry_other_initial_regions = choose_parameter(get_parameter(np, mnp::do_retry_other_initial_regions), true);
 
   typedef typename CGAL::internal_np::Lookup_named_param_def<cnp::visitor_t, NamedParameters, Default_visitor>::type Visitor_param;
   Visitor_param visitor_param = choose_parameter<Default_visitor>(get_parameter(np, cnp::visitor));
@@ -241,6 +242,13 @@ not be called afterwards: run those optimizers before back-tracking.
   \cgalParamNBegin{do_expand_when_not_better}
     \cgalParamDescription{when a star-shaped cavity gives no better star, keep growing it (within
                           the step cap) behind the facet of its worst new cell instead of giving up}
+    \cgalParamType{`bool`}
+    \cgalParamDefault{`true`}
+  \cgalParamNEnd
+  \cgalParamNBegin{do_retry_other_initial_regions}
+    \cgalParamDescription{when the region grown from `initial_region` is refused, grow the same ill-shaped
+                          cell again from each of the two other initial regions (nothing is modified
+                          before a region is accepted) and keep the first one accepted}
     \cgalParamType{`bool`}
     \cgalParamDefault{`true`}
   \cgalParamNEnd

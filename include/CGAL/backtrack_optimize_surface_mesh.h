@@ -187,6 +187,13 @@ Property maps other than the ones below are not updated for new elements.
     \cgalParamType{`bool`}
     \cgalParamDefault{`true`}
   \cgalParamNEnd
+  \cgalParamNBegin{do_retry_other_initial_regions}
+    \cgalParamDescription{when the region grown from `initial_region` is refused, grow the same ill-shaped
+                          triangle again from each of the two other initial regions (nothing is modified
+                          before a region is accepted) and keep the first one accepted}
+    \cgalParamType{`bool`}
+    \cgalParamDefault{`true`}
+  \cgalParamNEnd
   \cgalParamNBegin{number_of_iterations}
     \cgalParamDescription{the maximum number of passes; after the first, every triangle still
                           ill-shaped is queued again, as long as the previous pass changed something}

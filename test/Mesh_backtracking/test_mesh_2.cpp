@@ -243,6 +243,7 @@ std::pair<std::size_t, std::size_t> random_run(Tr& tr, const Measure& m, double 
           .do_requeue_new_elements(coin(rng) != 0)
           .do_remesh_from_boundary_vertex(coin(rng) != 0)
           .do_expand_when_not_better(coin(rng) != 0)
+          .do_retry_other_initial_regions(coin(rng) != 0)
           .number_of_iterations(std::uniform_int_distribution<std::size_t>(1, 3)(rng))
           .visitor(std::ref(vis))
           .statistics(&st));

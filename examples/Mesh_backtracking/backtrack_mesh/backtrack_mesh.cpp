@@ -75,18 +75,19 @@ struct Settings
   bool requeue;
   bool from_boundary_vertex;
   bool expand_when_not_better;
+  bool retry_other_regions;
 };
 
 Settings library_defaults()
 {
   return Settings{Measure::DIHEDRAL_ALPHA, 20, 2, MB::Vertex_placement::OPTIMIZED,
-                  MB::Initial_region::FACET_NEIGHBORS, true, true, true};
+                  MB::Initial_region::FACET_NEIGHBORS, true, true, true, true};
 }
 
 Settings paper_settings()
 {
   return Settings{Measure::GAMMA, 10, 1, MB::Vertex_placement::CENTROID,
-                  MB::Initial_region::FACET_AND_EDGE_NEIGHBORS, false, false, false};
+                  MB::Initial_region::FACET_AND_EDGE_NEIGHBORS, false, false, false, false};
 }
 
 // The default threshold of a measure: the library's (the measure's default_threshold()).
@@ -124,7 +125,7 @@ struct Options
   double time_limit = 0.;
   Given<MB::Vertex_placement> placement;
   Given<MB::Initial_region> initial_region;
-  Given<bool> requeue, from_boundary_vertex, expand_when_not_better;
+  Given<bool> requeue, from_boundary_vertex, expand_when_not_better, retry_other_regions;
   bool reorient = false;
   bool quiet = false;
   std::string report_json, report_csv, histogram;
@@ -137,7 +138,8 @@ struct Options
                     passes.or_default(base.passes), placement.or_default(base.placement),
                     initial_region.or_default(base.initial_region), requeue.or_default(base.requeue),
                     from_boundary_vertex.or_default(base.from_boundary_vertex),
-                    expand_when_not_better.or_default(base.expand_when_not_better)};
+                    expand_when_not_better.or_default(base.expand_when_not_better),
+                    retry_other_regions.or_default(base.retry_other_regions)};
   }
   double run_threshold() const { return threshold.or_default(default_threshold(settings().measure)); }
 };
@@ -235,6 +237,9 @@ void print_help(std::ostream& os)
      << "  --expand-when-not-better, --no-expand-when-not-better\n"
      << "                         keep growing a star-shaped cavity whose star is not better\n"
      << "                         " << both(on_off(d.expand_when_not_better), on_off(p.expand_when_not_better)) << "\n"
+     << "  --retry-other-regions, --no-retry-other-regions\n"
+     << "                         when a region is refused, grow it again from the two other initial\n"
+     << "                         regions " << both(on_off(d.retry_other_regions), on_off(p.retry_other_regions)) << "\n"
      << "\n"
      << "Exit status: 0 on success, 1 on a bad input or a failed output, 2 on a bad command line,\n"
      << "128 + the signal number when interrupted (130 for SIGINT, 143 for SIGTERM). A failure or an\n"
@@ -367,6 +372,8 @@ Options parse_options(int argc, char** argv, bool& help)
     else if(arg == "--no-from-boundary-vertex") { no_value(); o.from_boundary_vertex.set(false); }
     else if(arg == "--expand-when-not-better") { no_value(); o.expand_when_not_better.set(true); }
     else if(arg == "--no-expand-when-not-better") { no_value(); o.expand_when_not_better.set(false); }
+    else if(arg == "--retry-other-regions") { no_value(); o.retry_other_regions.set(true); }
+    else if(arg == "--no-retry-other-regions") { no_value(); o.retry_other_regions.set(false); }
     else if(arg == "--reorient") { no_value(); o.reorient = true; }
     else if(arg == "--quiet") { no_value(); o.quiet = true; }
     else if(arg == "--report-json") o.report_json = need_value();
@@ -545,6 +552,7 @@ void write_json(std::ostream& os, const Options& o, const std::string& input_nam
      << ", \"requeue\": " << (x.requeue ? "true" : "false")
      << ", \"from_boundary_vertex\": " << (x.from_boundary_vertex ? "true" : "false")
      << ", \"expand_when_not_better\": " << (x.expand_when_not_better ? "true" : "false")
+     << ", \"retry_other_regions\": " << (x.retry_other_regions ? "true" : "false")
      << ", \"reorient\": " << (o.reorient ? "true" : "false") << "},\n"
      << "  \"result\": " << json_escape(result) << ",\n"
      << "  \"statistics\": {";
@@ -755,6 +763,7 @@ CGAL::Mesh_optimization_return_code optimize(Medit_tr& mt, const Options& o, con
       .do_requeue_new_elements(x.requeue)
       .do_remesh_from_boundary_vertex(x.from_boundary_vertex)
       .do_expand_when_not_better(x.expand_when_not_better)
+      .do_retry_other_initial_regions(x.retry_other_regions)
       .visitor(std::ref(visitor))
       .statistics(&st)
       .facet_is_constrained_map(mt.facet_is_constrained_map())
@@ -772,7 +781,8 @@ std::string settings_line(const Options& o)
      << placement_name(x.placement) << " --initial-region " << region_name(x.initial_region)
      << (x.requeue ? " --requeue" : " --no-requeue")
      << (x.from_boundary_vertex ? " --from-boundary-vertex" : " --no-from-boundary-vertex")
-     << (x.expand_when_not_better ? " --expand-when-not-better" : " --no-expand-when-not-better");
+     << (x.expand_when_not_better ? " --expand-when-not-better" : " --no-expand-when-not-better")
+     << (x.retry_other_regions ? " --retry-other-regions" : " --no-retry-other-regions");
   return os.str();
 }
 

@@ -57,6 +57,7 @@ enum statistics_t { statistics };
 enum do_requeue_new_elements_t { do_requeue_new_elements };
 enum do_remesh_from_boundary_vertex_t { do_remesh_from_boundary_vertex };
 enum do_expand_when_not_better_t { do_expand_when_not_better };
+enum do_retry_other_initial_regions_t { do_retry_other_initial_regions };
 
 } // namespace internal_np
 
@@ -94,6 +95,7 @@ struct Named_function_parameters : CGAL::Named_function_parameters<T, Tag, Base>
   CGAL_MESH_BACKTRACKING_NP_MEMBER(internal_np::do_requeue_new_elements_t, do_requeue_new_elements)
   CGAL_MESH_BACKTRACKING_NP_MEMBER(internal_np::do_remesh_from_boundary_vertex_t, do_remesh_from_boundary_vertex)
   CGAL_MESH_BACKTRACKING_NP_MEMBER(internal_np::do_expand_when_not_better_t, do_expand_when_not_better)
+  CGAL_MESH_BACKTRACKING_NP_MEMBER(internal_np::do_retry_other_initial_regions_t, do_retry_other_initial_regions)
   // CGAL's names that the package reads, so that a chain started with the package's
   // parameters stays a chain of this type.
   CGAL_MESH_BACKTRACKING_NP_MEMBER(CGAL::internal_np::number_of_iterations_t, number_of_iterations)
@@ -147,6 +149,7 @@ CGAL_MESH_BACKTRACKING_NP_FREE(internal_np::statistics_t, statistics)
 CGAL_MESH_BACKTRACKING_NP_FREE(internal_np::do_requeue_new_elements_t, do_requeue_new_elements)
 CGAL_MESH_BACKTRACKING_NP_FREE(internal_np::do_remesh_from_boundary_vertex_t, do_remesh_from_boundary_vertex)
 CGAL_MESH_BACKTRACKING_NP_FREE(internal_np::do_expand_when_not_better_t, do_expand_when_not_better)
+CGAL_MESH_BACKTRACKING_NP_FREE(internal_np::do_retry_other_initial_regions_t, do_retry_other_initial_regions)
 CGAL_MESH_BACKTRACKING_NP_FREE(CGAL::internal_np::number_of_iterations_t, number_of_iterations)
 CGAL_MESH_BACKTRACKING_NP_FREE(CGAL::internal_np::maximum_running_time_t, maximum_running_time)
 CGAL_MESH_BACKTRACKING_NP_FREE(CGAL::internal_np::visitor_t, visitor)
@@ -165,8 +168,8 @@ CGAL_MESH_BACKTRACKING_NP_FREE(CGAL::internal_np::vertex_point_t, vertex_point_m
 The settings of the paper, exactly: the normalized gamma measure with the threshold `8.5*30` on raw
 gamma, a step cap of 10, the initial region made of the element and the elements sharing a facet
 or an edge with it, the new vertex at the centroid, one pass over the ill-shaped elements of the
-original mesh, each examined once, and no re-meshing from a boundary vertex or growth of a region
-that is star-shaped but not better. Parameters chained after it override it, e.g.
+original mesh, each examined once, and no re-meshing from a boundary vertex, growth of a region
+that is star-shaped but not better, or second try from another initial region. Parameters chained after it override it, e.g.
 `paper_settings().statistics(&s)`.
 */
 inline auto paper_settings()
@@ -180,6 +183,7 @@ inline auto paper_settings()
     .number_of_iterations(1)
     .do_requeue_new_elements(false)
     .do_expand_when_not_better(false)
+    .do_retry_other_initial_regions(false)
     .do_remesh_from_boundary_vertex(false);
 }
 

@@ -43,8 +43,9 @@ namespace parameters {
 
 The paper's procedure for triangles, exactly (section 2.2): the initial region made of the ill-shaped
 triangle and the triangles sharing an edge with it, the new vertex at the centroid, one pass over the
-ill-shaped triangles of the original mesh, each examined once, no re-meshing from a boundary vertex
-and no growth of a region that is star-shaped but not better. The paper gives no triangle measure;
+ill-shaped triangles of the original mesh, each examined once, no re-meshing from a boundary vertex,
+no growth of a region that is star-shaped but not better and no second try from another initial
+region. The paper gives no triangle measure;
 the measure stays `Triangle_radius_ratio` with `default_triangle_quality_threshold()`. Parameters
 chained after it override it, e.g. `triangle_paper_settings().statistics(&s)`.
 (`paper_settings()` sets a tetrahedron measure and is for `CGAL::backtrack_optimize_mesh_3()`.)
@@ -58,6 +59,7 @@ inline auto triangle_paper_settings()
     .number_of_iterations(1)
     .do_requeue_new_elements(false)
     .do_expand_when_not_better(false)
+    .do_retry_other_initial_regions(false)
     .do_remesh_from_boundary_vertex(false);
 }
 

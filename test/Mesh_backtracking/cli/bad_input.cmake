@@ -275,7 +275,8 @@ if(good)
     foreach(option --demo --output --reorient --report-json --report-csv --histogram --quiet --help --paper
                    --measure --threshold --max-expansions --passes --time-limit --placement --initial-region
                    --requeue --no-requeue --from-boundary-vertex --no-from-boundary-vertex
-                   --expand-when-not-better --no-expand-when-not-better)
+                   --expand-when-not-better --no-expand-when-not-better
+                   --retry-other-regions --no-retry-other-regions)
       string(FIND "${stdout}" "${option}" at)
       if(at LESS 0)
         message(FATAL_ERROR "--help does not mention ${option}")

@@ -131,7 +131,7 @@ struct Run_options
   std::size_t max_expansions = 20;
   CGAL::Mesh_backtracking::Vertex_placement placement = CGAL::Mesh_backtracking::Vertex_placement::OPTIMIZED;
   CGAL::Mesh_backtracking::Initial_region region = CGAL::Mesh_backtracking::Initial_region::FACET_NEIGHBORS;
-  bool requeue = true, from_boundary_vertex = true, expand_when_not_better = true;
+  bool requeue = true, from_boundary_vertex = true, expand_when_not_better = true, retry_other_regions = true;
   std::size_t passes = 2;
   std::size_t stop_after = (std::numeric_limits<std::size_t>::max)(); // the visitor stops the run at this region
   double time_limit = 0.;
@@ -141,7 +141,7 @@ struct Run_options
     std::ostringstream os;
     os << "measure " << measure << ", threshold " << threshold << ", cap " << max_expansions << ", placement "
        << static_cast<int>(placement) << ", region " << static_cast<int>(region) << ", requeue " << requeue
-       << ", boundary vertex " << from_boundary_vertex << ", expand " << expand_when_not_better << ", passes "
+       << ", boundary vertex " << from_boundary_vertex << ", expand " << expand_when_not_better << ", retry " << retry_other_regions << ", passes "
        << passes << ", stop after " << stop_after << ", time limit " << time_limit;
     return os.str();
   }
@@ -164,6 +164,7 @@ Run_options random_run_options(Rng& rng)
   o.requeue = coin(rng) != 0;
   o.from_boundary_vertex = coin(rng) != 0;
   o.expand_when_not_better = coin(rng) != 0;
+  o.retry_other_regions = coin(rng) != 0;
   o.passes = std::uniform_int_distribution<std::size_t>(1, 3)(rng);
   return o;
 }
@@ -225,6 +226,7 @@ Run_result optimize_and_check_with(Robust_tr& mt, const Measure& m, const Run_op
                           .do_requeue_new_elements(o.requeue)
                           .do_remesh_from_boundary_vertex(o.from_boundary_vertex)
                           .do_expand_when_not_better(o.expand_when_not_better)
+                          .do_retry_other_initial_regions(o.retry_other_regions)
                           .number_of_iterations(o.passes)
                           .maximum_running_time(o.time_limit)
                           .visitor(std::ref(vis))

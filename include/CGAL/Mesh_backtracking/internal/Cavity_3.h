@@ -33,6 +33,9 @@ struct Cavity_options
   Vertex_placement vertex_placement = Vertex_placement::CENTROID;
   bool remesh_from_boundary_vertex = false;
   bool expand_when_not_better = false;
+  // When the region grown from `initial_region` is refused, grow it again from the other two
+  // initial regions (the element alone, then the facet and edge neighbours) before giving up.
+  bool retry_other_initial_regions = false;
   double threshold = 0.;
 };
 
@@ -121,7 +124,18 @@ public:
   std::pair<bool, Refusal_reason> try_region(Cell_handle seed, Region_info& info,
                                              OnRemoved on_removed, OnCreated on_created)
   {
-    std::pair<bool, Refusal_reason> res = grow_and_decide(seed, info);
+    std::pair<bool, Refusal_reason> res = grow_and_decide(seed, info, m_opt.initial_region);
+    if(!res.first && m_opt.retry_other_initial_regions) {
+      // Nothing was modified: the same seed, grown from another start, may give a star that is
+      // better (a smaller cavity has fewer boundary facets to see, a larger one a wider kernel).
+      for(Initial_region other : {Initial_region::ELEMENT_ONLY, Initial_region::FACET_NEIGHBORS,
+                                  Initial_region::FACET_AND_EDGE_NEIGHBORS}) {
+        if(other == m_opt.initial_region) continue;
+        clear_marks();
+        const std::pair<bool, Refusal_reason> again = grow_and_decide(seed, info, other);
+        if(again.first) { res = again; break; }
+      }
+    }
     if(!res.first) {
       clear_marks();
       return res;
@@ -210,15 +224,15 @@ private:
     return true;
   }
 
-  void initial_region(Cell_handle seed, const Region_index& r)
+  void initial_region(Cell_handle seed, const Region_index& r, Initial_region kind)
   {
     add(seed);
-    if(m_opt.initial_region == Initial_region::ELEMENT_ONLY) return;
+    if(kind == Initial_region::ELEMENT_ONLY) return;
     for(int i = 0; i < 4; ++i) {
       Cell_handle n = seed->neighbor(i);
       if(is_addable(n, r)) add(n);
     }
-    if(m_opt.initial_region != Initial_region::FACET_AND_EDGE_NEIGHBORS) return;
+    if(kind != Initial_region::FACET_AND_EDGE_NEIGHBORS) return;
     // Cells around each edge of the seed, walked from the seed both ways through facets, so the
     // region stays connected through facets and never crosses a constraint.
     for(int i = 0; i < 3; ++i)
@@ -454,11 +468,11 @@ private:
     return true;
   }
 
-  std::pair<bool, Refusal_reason> grow_and_decide(Cell_handle seed, Region_info& info)
+  std::pair<bool, Refusal_reason> grow_and_decide(Cell_handle seed, Region_info& info, Initial_region kind)
   {
     m_cells.clear();
     const Region_index r = m_ad.region(seed);
-    initial_region(seed, r);
+    initial_region(seed, r, kind);
     std::size_t expansions = 0;
     for(;;) {
       compute_boundary();

@@ -119,7 +119,16 @@ public:
   std::pair<bool, Refusal_reason> try_region(Element_handle seed, Region_info& info,
                                              OnRemoved on_removed, OnCreated on_created)
   {
-    const std::pair<bool, Refusal_reason> res = grow_and_decide(m_ad.face(seed), info);
+    std::pair<bool, Refusal_reason> res = grow_and_decide(m_ad.face(seed), info, m_opt.initial_region);
+    if(!res.first && m_opt.retry_other_initial_regions) {
+      // Nothing was modified: grow the same seed from the other initial regions.
+      for(Initial_region other : {Initial_region::ELEMENT_ONLY, Initial_region::FACET_NEIGHBORS,
+                                  Initial_region::FACET_AND_EDGE_NEIGHBORS}) {
+        if(other == m_opt.initial_region) continue;
+        const std::pair<bool, Refusal_reason> again = grow_and_decide(m_ad.face(seed), info, other);
+        if(again.first) { res = again; break; }
+      }
+    }
     if(!res.first) return res;
     for(Face f : m_faces) on_removed(m_ad.element(f));
     commit();
@@ -188,15 +197,15 @@ private:
     return true;
   }
 
-  void initial_region(Face seed, const Region_index& r)
+  void initial_region(Face seed, const Region_index& r, Initial_region kind)
   {
     add(seed);
-    if(m_opt.initial_region == Initial_region::ELEMENT_ONLY) return;
+    if(kind == Initial_region::ELEMENT_ONLY) return;
     for(int k = 0; k < 3; ++k) {
       const Face n = m_ad.opposite_face(m_ad.edge(seed, k));
       if(is_addable(n, r)) add(n);
     }
-    if(m_opt.initial_region != Initial_region::FACET_AND_EDGE_NEIGHBORS) return;
+    if(kind != Initial_region::FACET_AND_EDGE_NEIGHBORS) return;
     // The faces around each vertex of the seed, walked from the seed both ways through edges, so
     // the region stays connected through edges and never crosses a constraint.
     for(int k = 0; k < 3; ++k) {
@@ -445,11 +454,11 @@ private:
     }
   }
 
-  std::pair<bool, Refusal_reason> grow_and_decide(Face seed, Region_info& info)
+  std::pair<bool, Refusal_reason> grow_and_decide(Face seed, Region_info& info, Initial_region kind)
   {
     m_faces.clear();
     const Region_index r = m_ad.region(seed);
-    initial_region(seed, r);
+    initial_region(seed, r, kind);
     std::size_t expansions = 0;
     for(;;) {
       compute_boundary();
