@@ -371,7 +371,11 @@ def main():
             fb, fo = flat(bt), flat(ope)
             verdicts.append((inp, "no cell under 15° (aim 20°)", fb["dihedral_below_15"] == 0,
                              f"min dihedral {fmt(fb['min_dihedral_deg'], 2)}°, {fb['dihedral_below_15']} cells < 15°, {fb['dihedral_below_20']} < 20°"))
-            verdicts.append((inp, "min α ≥ 0.35", fb["radius_ratio_min"] >= 0.35, f"min α {fmt(fb['radius_ratio_min'], 4)}"))
+            allowed = ""
+            if bt.get("boundary_alpha_bound") is not None:
+                allowed = (f" (the boundary triangles allow at most {fmt(bt['boundary_alpha_bound'], 4)}; "
+                           f"{bt['boundary_sides_below_035']} facet sides allow less than 0.35)")
+            verdicts.append((inp, "min α ≥ 0.35", fb["radius_ratio_min"] >= 0.35, f"min α {fmt(fb['radius_ratio_min'], 4)}{allowed}"))
             verdicts.append((inp, "fewer cells < 20° than ODT+perturb+exude", fb["dihedral_below_20"] < fo["dihedral_below_20"],
                              f"{fb['dihedral_below_20']} vs {fo['dihedral_below_20']}"))
             growth = 100.0 * (fb["cells"] - bt["input_cells"]) / bt["input_cells"]
