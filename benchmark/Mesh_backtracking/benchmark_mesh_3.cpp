@@ -88,6 +88,8 @@ std::string describe_step(const std::string& step, const Optimizer_settings& o)
     os << "backtrack_optimize_mesh_3(paper_settings())";
   else if(step == "bt")
     os << "backtrack_optimize_mesh_3(default_values())";
+  else if(step == "bt_dihedral")
+    os << "backtrack_optimize_mesh_3(quality_measure(Minimum_dihedral_angle_3()))";
   else
     os << step;
   return os.str();
@@ -120,10 +122,13 @@ void run_step(const std::string& step, C3T3& c3t3, const Domain& domain, const O
   else if(step == "exude")
     code = CGAL::exude_mesh_3(c3t3, cp::time_limit = o.exude_time_limit);
 #endif
-  else if(step == "bt" || step == "bt_paper") {
+  else if(step == "bt" || step == "bt_paper" || step == "bt_dihedral") {
     MB::Backtracking_statistics st;
     if(step == "bt")
       code = CGAL::backtrack_optimize_mesh_3(c3t3, domain, params::default_values().statistics(&st));
+    else if(step == "bt_dihedral")
+      code = CGAL::backtrack_optimize_mesh_3(
+        c3t3, domain, params::quality_measure(MB::Minimum_dihedral_angle_3()).statistics(&st));
     else
       code = CGAL::backtrack_optimize_mesh_3(c3t3, domain, params::paper_settings().statistics(&st));
     add_statistics(rec, st);
@@ -158,7 +163,7 @@ std::vector<Node> configuration_tree()
           p,
           Node{"exude", "exude", {}},
           Node{"backtrack (paper settings)", "bt_paper", {}},
-          Node{"backtrack (defaults)", "bt", {}}};
+          Node{"backtrack (defaults)", "bt", {Node{"backtrack+backtrack (dihedral)", "bt_dihedral", {}}}}};
 }
 
 struct Context

@@ -18,11 +18,12 @@ import subprocess
 MESH3_ORDER = [
     "none", "lloyd", "odt", "perturb", "exude", "perturb+exude", "odt+perturb+exude",
     "backtrack (paper settings)", "backtrack (defaults)", "perturb+exude+backtrack",
-    "odt+perturb+exude+backtrack",
+    "odt+perturb+exude+backtrack", "backtrack+backtrack (dihedral)",
 ]
 MESH3_EXTRA = ["odt+perturb"]  # intermediate step of a chain: in the extra figures only
 TETGEN_ORDER = ["none", "tetgen -rYq1000O9/7", "gmsh optimize", "backtrack (paper settings)", "backtrack (defaults)"]
-BT_CONFIGS = {"backtrack (paper settings)", "backtrack (defaults)", "perturb+exude+backtrack", "odt+perturb+exude+backtrack"}
+BT_CONFIGS = {"backtrack (paper settings)", "backtrack (defaults)", "perturb+exude+backtrack", "odt+perturb+exude+backtrack",
+              "backtrack+backtrack (dihedral)"}
 
 
 def load(results):
@@ -292,7 +293,9 @@ def main():
               "CGAL's optimizers (`*_optimize_mesh_3`, `perturb_mesh_3`, `exude_mesh_3`); `+` chains steps "
               "on the output of the previous one; `backtrack (paper settings)` is "
               "`backtrack_optimize_mesh_3(c3t3, domain, paper_settings())`, the procedure as published; "
-              "`backtrack (defaults)` and the chains ending in `backtrack` use the package's defaults.\n")
+              "`backtrack (defaults)` and the chains ending in `backtrack` use the package's defaults; "
+              "`backtrack+backtrack (dihedral)` follows the defaults with a second run whose measure is "
+              "`Minimum_dihedral_angle_3` (threshold 20 degrees).\n")
     for inp in mesh3_inputs:
         recs = by[("mesh3", inp)]
         base = recs.get("none", {})
@@ -349,7 +352,8 @@ def main():
                        f"{volume_change(r):.1e}", r.get("return_code", "-")])
             if c in BT_CONFIGS:
                 prev = {"backtrack (paper settings)": "none", "backtrack (defaults)": "none",
-                        "perturb+exude+backtrack": "perturb+exude", "odt+perturb+exude+backtrack": "odt+perturb+exude"}[c]
+                        "perturb+exude+backtrack": "perturb+exude", "odt+perturb+exude+backtrack": "odt+perturb+exude",
+                        "backtrack+backtrack (dihedral)": "backtrack (defaults)"}[c]
                 if prev in recs and recs[prev].get("ok"):
                     v0 = q(recs[prev], "volume_per_subdomain") or {}
                     v1 = q(r, "volume_per_subdomain") or {}
