@@ -15,6 +15,9 @@
 
 #include <CGAL/Mesh_backtracking/Quality_report.h>
 #include <CGAL/Mesh_backtracking/Statistics.h>
+#include <CGAL/Mesh_backtracking/quality_measures.h>
+#include <CGAL/Kernel_traits.h>
+#include <CGAL/enum.h>
 #include <CGAL/Mesh_optimization_return_code.h>
 
 #include <algorithm>
@@ -360,6 +363,67 @@ public:
 private:
   pid_t m_pid = -1;
 };
+
+// ---------------------------------------------------------------------------------------------
+// What a boundary triangle allows
+// ---------------------------------------------------------------------------------------------
+
+// The largest value of `value(a, b, c, d)` over the apexes d of tetrahedra standing on the
+// triangle (a, b, c): a compass search from several starts. It does not depend on the side of the
+// triangle (a reflection maps one side onto the other), and every mesh that keeps the triangle
+// has a cell standing on it, so for a quality measure it bounds the quality of that cell.
+template <class Point, class Value>
+double best_apex_value(const Point& a, const Point& b, const Point& c, const Value& value)
+{
+  typedef typename CGAL::Kernel_traits<Point>::Kernel::Vector_3 Vector;
+  const Vector n0 = CGAL::cross_product(b - a, c - a);
+  if(n0 == CGAL::NULL_VECTOR) return 0.; // a flat triangle: only flat tetrahedra stand on it
+  const Vector n = n0 / std::sqrt(CGAL::to_double(n0.squared_length()));
+  const double len = std::sqrt((std::max)({CGAL::to_double((b - a).squared_length()),
+                                           CGAL::to_double((c - a).squared_length()),
+                                           CGAL::to_double((c - b).squared_length())}));
+  auto f = [&](const Point& d) { return CGAL::orientation(a, b, c, d) == CGAL::POSITIVE ? value(a, b, c, d) : -1.; };
+  Point best = a + (1. / 3.) * (b - a) + (1. / 3.) * (c - a) + 0.8 * len * n;
+  double fb = f(best);
+  for(double h : {0.3, 0.8, 1.5})
+    for(double u : {0.2, 0.33, 0.6})
+      for(double v : {0.2, 0.33, 0.6}) {
+        const Point d = a + u * (b - a) + v * (c - a) + h * len * n;
+        const double fd = f(d);
+        if(fd > fb) { fb = fd; best = d; }
+      }
+  const Vector dirs[6] = {Vector(1, 0, 0), Vector(-1, 0, 0), Vector(0, 1, 0),
+                          Vector(0, -1, 0), Vector(0, 0, 1), Vector(0, 0, -1)};
+  double step = 0.3 * len;
+  for(int it = 0; it < 2000 && step > 1e-6 * len; ++it) {
+    bool moved = false;
+    for(const Vector& dir : dirs) {
+      const Point d = best + step * dir;
+      const double fd = f(d);
+      if(fd > fb) { fb = fd; best = d; moved = true; }
+    }
+    if(!moved) step *= 0.5;
+  }
+  return fb;
+}
+
+// The largest radius ratio, and the largest minimum dihedral angle (degrees), of a tetrahedron
+// standing on the triangle.
+template <class Point>
+double best_radius_ratio_on(const Point& a, const Point& b, const Point& c)
+{
+  return best_apex_value(a, b, c, [](const Point& p, const Point& q, const Point& r, const Point& s) {
+    return MB::Radius_ratio_3()(p, q, r, s);
+  });
+}
+
+template <class Point>
+double best_dihedral_angle_on(const Point& a, const Point& b, const Point& c)
+{
+  return best_apex_value(a, b, c, [](const Point& p, const Point& q, const Point& r, const Point& s) {
+    return MB::Minimum_dihedral_angle_3::degrees(p, q, r, s);
+  });
+}
 
 // ---------------------------------------------------------------------------------------------
 // Tetrahedron soups: quality report and boundary triangles as coordinate triples

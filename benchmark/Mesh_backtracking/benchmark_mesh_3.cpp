@@ -175,71 +175,29 @@ struct Context
   Optimizer_settings optimizer;
   std::size_t input_cells = 0;
   double generation_time = 0.;
-  // What the boundary allows: the smallest, over the sides of the facets in the complex, of the
-  // largest radius ratio of a tetrahedron on that side, and the number of sides below 0.35
-  // (negative: not computed).
+  // What the boundary allows: the smallest, over the facets in the complex, of the largest radius
+  // ratio of a tetrahedron standing on the facet, and the number of facets below 0.35 (negative:
+  // not computed).
   double boundary_alpha_bound = -1.;
-  std::size_t boundary_sides_below_035 = 0;
+  std::size_t boundary_triangles_below_035 = 0;
 };
-
-// The largest radius ratio of a tetrahedron on the triangle (a, b, c) with its apex on the
-// positive side (orientation(a, b, c, apex) == POSITIVE): a compass search from several starts
-// over the apex position. Every mesh keeping this triangle has a cell on it, so its radius ratio
-// is at most this value.
-double best_radius_ratio_on(const Point& a, const Point& b, const Point& c)
-{
-  const K::Vector_3 n0 = CGAL::cross_product(b - a, c - a);
-  const double len = std::sqrt((std::max)({(b - a).squared_length(), (c - a).squared_length(), (c - b).squared_length()}));
-  const K::Vector_3 n = n0 / std::sqrt(n0.squared_length());
-  auto f = [&](const Point& d) {
-    return CGAL::orientation(a, b, c, d) == CGAL::POSITIVE ? MB::Radius_ratio_3()(a, b, c, d) : -1.;
-  };
-  Point best = CGAL::centroid(a, b, c) + 0.8 * len * n;
-  double fb = f(best);
-  for(double h : {0.3, 0.8, 1.5})
-    for(double u : {0.2, 0.33, 0.6})
-      for(double v : {0.2, 0.33, 0.6}) {
-        const Point d = a + u * (b - a) + v * (c - a) + h * len * n;
-        const double fd = f(d);
-        if(fd > fb) { fb = fd; best = d; }
-      }
-  const K::Vector_3 dirs[6] = {{1, 0, 0}, {-1, 0, 0}, {0, 1, 0}, {0, -1, 0}, {0, 0, 1}, {0, 0, -1}};
-  double step = 0.3 * len;
-  for(int it = 0; it < 2000 && step > 1e-6 * len; ++it) {
-    bool moved = false;
-    for(const K::Vector_3& dir : dirs) {
-      const Point d = best + step * dir;
-      const double fd = f(d);
-      if(fd > fb) { fb = fd; best = d; moved = true; }
-    }
-    if(!moved) step *= 0.5;
-  }
-  return fb;
-}
 
 template <class C3T3>
 void compute_boundary_alpha_bound(const C3T3& c3t3, Context& ctx)
 {
-  const auto& tr = c3t3.triangulation();
-  const auto cp = tr.geom_traits().construct_point_3_object();
+  const auto cp = c3t3.triangulation().geom_traits().construct_point_3_object();
   double bound = 1.;
   std::size_t below = 0;
-  for(auto f = c3t3.facets_in_complex_begin(); f != c3t3.facets_in_complex_end(); ++f)
-    for(int side = 0; side < 2; ++side) {
-      const auto fs = side == 0 ? *f : tr.mirror_facet(*f);
-      const auto cell = fs.first;
-      const int i = fs.second;
-      if(!c3t3.is_in_complex(cell)) continue;
-      // (i+1, i+2, i+3) with the parity of i is oriented so that vertex i is on its positive side
-      Point a = cp(cell->vertex((i + 1) & 3)->point()), b = cp(cell->vertex((i + 2) & 3)->point());
-      const Point c = cp(cell->vertex((i + 3) & 3)->point());
-      if(CGAL::orientation(a, b, c, cp(cell->vertex(i)->point())) != CGAL::POSITIVE) std::swap(a, b);
-      const double r = best_radius_ratio_on(a, b, c);
-      bound = (std::min)(bound, r);
-      if(r < 0.35) ++below;
-    }
+  for(auto f = c3t3.facets_in_complex_begin(); f != c3t3.facets_in_complex_end(); ++f) {
+    const auto cell = f->first;
+    const int i = f->second;
+    const double r = best_radius_ratio_on(cp(cell->vertex((i + 1) & 3)->point()), cp(cell->vertex((i + 2) & 3)->point()),
+                                          cp(cell->vertex((i + 3) & 3)->point()));
+    bound = (std::min)(bound, r);
+    if(r < 0.35) ++below;
+  }
   ctx.boundary_alpha_bound = bound;
-  ctx.boundary_sides_below_035 = below;
+  ctx.boundary_triangles_below_035 = below;
 }
 
 template <class C3T3>
@@ -275,7 +233,7 @@ void run_tree(C3T3& c3t3, const Domain& domain, const std::vector<Node>& nodes, 
         .add("parameters", parameters).add("criteria", ctx.criteria).add("input_cells", ctx.input_cells)
         .add("generation_time", ctx.generation_time);
       if(ctx.boundary_alpha_bound >= 0.)
-        rec.add("boundary_alpha_bound", ctx.boundary_alpha_bound).add("boundary_sides_below_035", ctx.boundary_sides_below_035);
+        rec.add("boundary_alpha_bound", ctx.boundary_alpha_bound).add("boundary_triangles_below_035", ctx.boundary_triangles_below_035);
       own_all_pages();
       Memory_probe mem;
       mem.start();
@@ -403,7 +361,7 @@ int run_input(const Domain& domain, const Criteria_values& crit, bool features, 
   if(args.has("write-boundary-off")) write_boundary_off(c3t3, args.get("write-boundary-off"));
   compute_boundary_alpha_bound(c3t3, ctx);
   std::cerr << "  the boundary allows a radius ratio of at most " << ctx.boundary_alpha_bound << " ("
-            << ctx.boundary_sides_below_035 << " facet sides below 0.35)" << std::endl;
+            << ctx.boundary_triangles_below_035 << " boundary triangles below 0.35)" << std::endl;
   if(args.has("generate-only")) {
     const MB::Quality_report r = MB::compute_quality_report(c3t3);
     std::cout << ctx.input << " cells " << r.number_of_elements << " min dihedral " << r.min_angle

@@ -112,7 +112,22 @@ struct Context
   std::string out;
   std::size_t input_cells = 0;
   std::vector<Tri_key> boundary;
+  // What the boundary triangles allow (best_apex_value() in benchmark_common.h).
+  double boundary_alpha_bound = 1., boundary_dihedral_bound = 180.;
+  std::size_t boundary_triangles_alpha_below_01 = 0, boundary_triangles_dihedral_below_15 = 0;
 };
+
+void compute_boundary_bounds(Context& ctx)
+{
+  for(const Tri_key& t : ctx.boundary) {
+    const Point a(t[0][0], t[0][1], t[0][2]), b(t[1][0], t[1][1], t[1][2]), c(t[2][0], t[2][1], t[2][2]);
+    const double alpha = best_radius_ratio_on(a, b, c), angle = best_dihedral_angle_on(a, b, c);
+    ctx.boundary_alpha_bound = (std::min)(ctx.boundary_alpha_bound, alpha);
+    ctx.boundary_dihedral_bound = (std::min)(ctx.boundary_dihedral_bound, angle);
+    if(alpha < 0.1) ++ctx.boundary_triangles_alpha_below_01;
+    if(angle < 15.) ++ctx.boundary_triangles_dihedral_below_15;
+  }
+}
 
 // Cells with a minimum dihedral angle below `degrees`: how many have a facet on the boundary of
 // the input, and how many have their four vertices on it (what the boundary may not allow to fix).
@@ -166,7 +181,11 @@ Record base_record(const Context& ctx, const std::string& config, const std::str
   Record rec;
   rec.add("group", "tetgen").add("input", ctx.input).add("config", config).add("steps", config)
     .add("parameters", parameters).add("criteria", ctx.tetgen_command + " " + ctx.surface)
-    .add("input_cells", ctx.input_cells).add("generation_time", ctx.tetgen_time);
+    .add("input_cells", ctx.input_cells).add("generation_time", ctx.tetgen_time)
+    .add("boundary_alpha_bound", ctx.boundary_alpha_bound)
+    .add("boundary_triangles_alpha_below_01", ctx.boundary_triangles_alpha_below_01)
+    .add("boundary_dihedral_bound", ctx.boundary_dihedral_bound)
+    .add("boundary_triangles_dihedral_below_15", ctx.boundary_triangles_dihedral_below_15);
   return rec;
 }
 
@@ -317,7 +336,10 @@ int run_tetgen_benchmark(const Arguments& args)
   const Tet_soup soup = soup_of(input);
   ctx.input_cells = soup.tets.size();
   ctx.boundary = boundary_triangles(soup);
-  std::cerr << ctx.input << ": " << ctx.input_cells << " cells, " << ctx.boundary.size() << " boundary triangles" << std::endl;
+  compute_boundary_bounds(ctx);
+  std::cerr << ctx.input << ": " << ctx.input_cells << " cells, " << ctx.boundary.size() << " boundary triangles; they allow"
+            << " alpha " << ctx.boundary_alpha_bound << " (" << ctx.boundary_triangles_alpha_below_01 << " below 0.1), min dihedral "
+            << ctx.boundary_dihedral_bound << " deg (" << ctx.boundary_triangles_dihedral_below_15 << " below 15)" << std::endl;
 
   Medit_tr mt(input);
   {

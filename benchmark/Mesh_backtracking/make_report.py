@@ -378,7 +378,7 @@ def main():
             allowed = ""
             if bt.get("boundary_alpha_bound") is not None:
                 allowed = (f" (the boundary triangles allow at most {fmt(bt['boundary_alpha_bound'], 4)}; "
-                           f"{bt['boundary_sides_below_035']} facet sides allow less than 0.35)")
+                           f"{bt['boundary_triangles_below_035']} boundary triangles allow less than 0.35)")
             verdicts.append((inp, "min α ≥ 0.35", fb["radius_ratio_min"] >= 0.35, f"min α {fmt(fb['radius_ratio_min'], 4)}{allowed}"))
             verdicts.append((inp, "fewer cells < 20° than ODT+perturb+exude", fb["dihedral_below_20"] < fo["dihedral_below_20"],
                              f"{fb['dihedral_below_20']} vs {fo['dihedral_below_20']}"))
@@ -454,13 +454,21 @@ def main():
             bt = recs.get("backtrack (defaults)")
             if bt and bt.get("ok") and "pY" in inp and "q" not in inp.split("tetgen")[-1]:
                 f = flat(bt)
+                allows_alpha = allows_angle = ""
+                if bt.get("boundary_alpha_bound") is not None:
+                    allows_alpha = (f"; {bt['boundary_triangles_alpha_below_01']} of the {bt.get('boundary_triangles_before')} boundary "
+                                    f"triangles carry no tetrahedron with α ≥ 0.1 (the boundary allows at most α "
+                                    f"{fmt(bt['boundary_alpha_bound'], 4)})")
+                    allows_angle = (f"; {bt['boundary_triangles_dihedral_below_15']} boundary triangles carry no tetrahedron "
+                                    f"with a minimum dihedral angle ≥ 15° (the boundary allows at most "
+                                    f"{fmt(bt['boundary_dihedral_bound'], 2)}°)")
                 verdicts.append((inp, "< 0.5% cells with α < 0.1", f["percent_alpha_below_0.1"] < 0.5,
-                                 f"{fmt(f['percent_alpha_below_0.1'], 2)}% ({f['alpha_below_0.1']} cells)"))
+                                 f"{fmt(f['percent_alpha_below_0.1'], 2)}% ({f['alpha_below_0.1']} cells){allows_alpha}"))
                 nb = bt.get("dihedral_below_15_all_vertices_on_boundary")
                 nf = bt.get("dihedral_below_15_with_boundary_facet")
                 verdicts.append((inp, "min dihedral ≥ 15° (where the boundary allows)", f["dihedral_below_15"] == 0,
                                  f"min dihedral {fmt(f['min_dihedral_deg'], 2)}°, {f['dihedral_below_15']} cells < 15° "
-                                 f"({nf} with a boundary facet, {nb} with 4 boundary vertices)"))
+                                 f"({nf} with a boundary facet, {nb} with 4 boundary vertices){allows_angle}"))
 
     # --- Scaling ---------------------------------------------------------------------------------
     sc = sorted((k[1] for k in by if k[0] == "scaling"), key=lambda s: by[("scaling", s)].get("floor", {}).get("input_cells", 0))
