@@ -375,14 +375,17 @@ private:
 template <class Point, class Value>
 double best_apex_value(const Point& a, const Point& b, const Point& c, const Value& value)
 {
-  typedef typename CGAL::Kernel_traits<Point>::Kernel::Vector_3 Vector;
-  const Vector n0 = CGAL::cross_product(b - a, c - a);
+  typedef typename CGAL::Kernel_traits<Point>::Kernel Kernel;
+  typedef typename Kernel::Vector_3 Vector;
+  const Kernel k;
+  const auto orientation = k.orientation_3_object();
+  const Vector n0 = k.construct_cross_product_vector_3_object()(b - a, c - a);
   if(n0 == CGAL::NULL_VECTOR) return 0.; // a flat triangle: only flat tetrahedra stand on it
   const Vector n = n0 / std::sqrt(CGAL::to_double(n0.squared_length()));
   const double len = std::sqrt((std::max)({CGAL::to_double((b - a).squared_length()),
                                            CGAL::to_double((c - a).squared_length()),
                                            CGAL::to_double((c - b).squared_length())}));
-  auto f = [&](const Point& d) { return CGAL::orientation(a, b, c, d) == CGAL::POSITIVE ? value(a, b, c, d) : -1.; };
+  auto f = [&](const Point& d) { return orientation(a, b, c, d) == CGAL::POSITIVE ? value(a, b, c, d) : -1.; };
   Point best = a + (1. / 3.) * (b - a) + (1. / 3.) * (c - a) + 0.8 * len * n;
   double fb = f(best);
   for(double h : {0.3, 0.8, 1.5})
