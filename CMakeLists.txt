@@ -67,6 +67,18 @@ if(Eigen3_FOUND OR EIGEN3_FOUND)
   include(CGAL_Eigen3_support)
 endif()
 
+# TBB is optional; when found, `CGAL::TBB_support` enables the parallel mode
+# (`CGAL::backtrack_optimize_mesh_3<CGAL::Parallel_tag>()`) in the tests, examples and benchmarks.
+find_package(TBB QUIET)
+if(TBB_FOUND)
+  include(CGAL_TBB_support)
+endif()
+if(TARGET CGAL::TBB_support)
+  message(STATUS "Mesh_backtracking: TBB found, the parallel mode is built and tested")
+else()
+  message(STATUS "Mesh_backtracking: TBB not found (Debian: libtbb-dev), the parallel mode is not built")
+endif()
+
 # ----------------------------------------------------------------------------------------------
 # The package target
 # ----------------------------------------------------------------------------------------------

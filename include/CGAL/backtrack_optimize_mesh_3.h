@@ -19,6 +19,7 @@
 #include <CGAL/Mesh_optimization_return_code.h>
 #include <CGAL/Named_function_parameters.h>
 #include <CGAL/property_map.h>
+#include <CGAL/tags.h>
 
 #include <memory>
 #include <type_traits>
@@ -53,8 +54,24 @@ double default_threshold_of_impl(const Measure&, long) { return 0.1; }
 template <class Measure>
 double default_threshold_of(const Measure& m) { return default_threshold_of_impl(m, 0); }
 
+// The concurrency of a run: `Parallel_if_available_tag` is `Parallel_tag` when TBB is linked.
+template <class ConcurrencyTag>
+struct Run_concurrency
+{
+  typedef ConcurrencyTag type;
+};
+template <>
+struct Run_concurrency<CGAL::Parallel_if_available_tag>
+{
+#ifdef CGAL_LINKED_WITH_TBB
+  typedef CGAL::Parallel_tag type;
+#else
+  typedef CGAL::Sequential_tag type;
+#endif
+};
+
 // Reads the options shared by every mesh kind, then runs the engine with the driver.
-template <class Engine_factory, class NamedParameters>
+template <class ConcurrencyTag = CGAL::Sequential_tag, class Engine_factory, class NamedParameters>
 Mesh_optimization_return_code run_backtracking(Engine_factory make_engine, const NamedParameters& np)
 {
   using CGAL::parameters::choose_parameter;
@@ -89,7 +106,13 @@ Mesh_optimization_return_code run_backtracking(Engine_factory make_engine, const
     choose_parameter<Backtracking_statistics*>(get_parameter(np, mnp::statistics));
 
   auto engine = make_engine(measure, copt);
-  Driver<std::remove_reference_t<decltype(*engine)>, std::remove_reference_t<decltype(visitor)>> driver(*engine, visitor, dopt);
+  typedef typename Run_concurrency<ConcurrencyTag>::type Concurrency;
+#ifndef CGAL_LINKED_WITH_TBB
+  static_assert(!std::is_same<Concurrency, CGAL::Parallel_tag>::value,
+                "CGAL::Parallel_tag needs TBB (link CGAL::TBB_support, which defines CGAL_LINKED_WITH_TBB)");
+#endif
+  Driver<std::remove_reference_t<decltype(*engine)>, std::remove_reference_t<decltype(visitor)>, Concurrency>
+    driver(*engine, visitor, dopt);
   Backtracking_statistics stats;
   const Mesh_optimization_return_code code = driver.run(stats);
   if(stats_out != nullptr) *stats_out = stats;
@@ -108,7 +131,7 @@ struct Engine_factory_3
   }
 };
 
-template <class C3T3, class NamedParameters>
+template <class ConcurrencyTag, class C3T3, class NamedParameters>
 Mesh_optimization_return_code backtrack_c3t3(C3T3& c3t3, const NamedParameters& np)
 {
   using CGAL::parameters::choose_parameter;
@@ -118,10 +141,10 @@ Mesh_optimization_return_code backtrack_c3t3(C3T3& c3t3, const NamedParameters& 
   auto selector = choose_parameter(get_parameter(np, CGAL::internal_np::cell_selector), Default_selector(true));
   typedef C3T3_adaptor<C3T3, decltype(selector)> Adaptor;
   Adaptor adaptor(c3t3, selector);
-  return run_backtracking(Engine_factory_3<Adaptor>{&adaptor}, np);
+  return run_backtracking<ConcurrencyTag>(Engine_factory_3<Adaptor>{&adaptor}, np);
 }
 
-template <class Tr, class NamedParameters>
+template <class ConcurrencyTag, class Tr, class NamedParameters>
 Mesh_optimization_return_code backtrack_triangulation_3(Tr& tr, const NamedParameters& np)
 {
   using CGAL::parameters::choose_parameter;
@@ -146,7 +169,7 @@ Mesh_optimization_return_code backtrack_triangulation_3(Tr& tr, const NamedParam
 
   typedef Triangulation_3_adaptor<Tr, decltype(selector), decltype(edges), decltype(vertices)> Adaptor;
   Adaptor adaptor(tr, selector, has_facets ? &facets : nullptr, edges, vertices, has_edges, has_vertices);
-  return run_backtracking(Engine_factory_3<Adaptor>{&adaptor}, np);
+  return run_backtracking<ConcurrencyTag>(Engine_factory_3<Adaptor>{&adaptor}, np);
 }
 
 } // namespace internal
@@ -313,7 +336,8 @@ not be called afterwards: run those optimizers before back-tracking.
 
 \sa `CGAL::perturb_mesh_3()`, `CGAL::exude_mesh_3()`, `CGAL::odt_optimize_mesh_3()`
 */
-template <class Mesh, class NamedParameters = Mesh_backtracking::parameters::Default_named_parameters>
+template <class ConcurrencyTag = CGAL::Sequential_tag, class Mesh,
+          class NamedParameters = Mesh_backtracking::parameters::Default_named_parameters>
 std::enable_if_t<Mesh_backtracking::internal::Is_c3t3<Mesh>::value ||
                    Mesh_backtracking::internal::Is_triangulation_3<Mesh>::value,
                  Mesh_optimization_return_code>
@@ -321,9 +345,9 @@ backtrack_optimize_mesh_3(Mesh& mesh,
                           const NamedParameters& np = Mesh_backtracking::parameters::default_values())
 {
   if constexpr(Mesh_backtracking::internal::Is_c3t3<Mesh>::value)
-    return Mesh_backtracking::internal::backtrack_c3t3(mesh, np);
+    return Mesh_backtracking::internal::backtrack_c3t3<ConcurrencyTag>(mesh, np);
   else
-    return Mesh_backtracking::internal::backtrack_triangulation_3(mesh, np);
+    return Mesh_backtracking::internal::backtrack_triangulation_3<ConcurrencyTag>(mesh, np);
 }
 
 /*!
@@ -333,7 +357,7 @@ The same as `backtrack_optimize_mesh_3(c3t3, np)`, with the signature of `CGAL::
 and `CGAL::exude_mesh_3()`. The domain is not needed by the procedure (constraints are read from
 the complex); it is accepted so that the optimizers can be swapped in a pipeline.
 */
-template <class C3T3, class MeshDomain,
+template <class ConcurrencyTag = CGAL::Sequential_tag, class C3T3, class MeshDomain,
           class NamedParameters = Mesh_backtracking::parameters::Default_named_parameters>
 std::enable_if_t<Mesh_backtracking::internal::Is_c3t3<C3T3>::value &&
                    !Mesh_backtracking::internal::Is_named_parameters<MeshDomain>::value,
@@ -341,7 +365,7 @@ std::enable_if_t<Mesh_backtracking::internal::Is_c3t3<C3T3>::value &&
 backtrack_optimize_mesh_3(C3T3& c3t3, const MeshDomain& /*domain*/,
                           const NamedParameters& np = Mesh_backtracking::parameters::default_values())
 {
-  return Mesh_backtracking::internal::backtrack_c3t3(c3t3, np);
+  return Mesh_backtracking::internal::backtrack_c3t3<ConcurrencyTag>(c3t3, np);
 }
 
 } // namespace CGAL

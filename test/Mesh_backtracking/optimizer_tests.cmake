@@ -9,9 +9,15 @@ find_package(CGAL QUIET COMPONENTS ImageIO)
 
 # Labeled domains: implicit sphere, two subdomains, liver.inr.gz; named parameters, refusals,
 # visitor, time limit, the centroid-on-a-facet-plane cavity.
+# With TBB, also the parallel mode on the same meshes: the invariants, the same outcome on one
+# thread and on two, the quality of the sequential run.
+set(_mb_tbb_library)
+if(TARGET CGAL::TBB_support)
+  set(_mb_tbb_library CGAL::TBB_support)
+endif()
 if(TARGET CGAL::CGAL_ImageIO)
   mesh_backtracking_add_test(test_c3t3_implicit LABELS optimizer NEEDS_DATA TIMEOUT 600
-                             LIBRARIES CGAL::CGAL_ImageIO)
+                             LIBRARIES CGAL::CGAL_ImageIO ${_mb_tbb_library})
 else()
   message(STATUS "Mesh_backtracking: test_c3t3_implicit skipped (CGAL_ImageIO not found)")
 endif()

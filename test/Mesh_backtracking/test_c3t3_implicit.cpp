@@ -4,7 +4,9 @@
 // per-subdomain volumes, worst quality, statistics), the named-parameter chaining with CGAL's own
 // names, a run where every region must be refused (mesh identical, cell for cell), a visitor that
 // stops the run, the time limit, and a hand-made cavity whose centroid lies exactly on the plane of
-// a boundary facet.
+// a boundary facet. With TBB, the parallel mode (CGAL::Parallel_tag) on the same meshes: every
+// invariant, the same mesh on one thread as on two, the quality of the sequential run, a visitor
+// that stops it.
 #include "c3t3_invariants.h"
 #include "mesh_makers.h"
 #include "test_check.h"
@@ -27,6 +29,10 @@
 #include <functional>
 #include <iostream>
 #include <sstream>
+
+#ifdef CGAL_LINKED_WITH_TBB
+#  include <tbb/global_control.h>
+#endif
 
 typedef CGAL::Exact_predicates_inexact_constructions_kernel K;
 typedef K::FT FT;
@@ -77,14 +83,14 @@ C3t3 mesh_liver()
   return mb_test::make_raw_mesh<C3t3>(domain, mb_test::make_criteria<Mesh_criteria>(30, 6, 4, 3, 8));
 }
 
-template <class Measure, class NP>
+template <class ConcurrencyTag = CGAL::Sequential_tag, class Measure, class NP>
 MB::Backtracking_statistics run_and_check(C3t3& c3t3, const Measure& m, double threshold, const NP& np,
                                           const char* name)
 {
   mb_test::C3T3_snapshot<C3t3, Measure> before(c3t3, m, threshold);
   MB::Backtracking_statistics st;
   const CGAL::Mesh_optimization_return_code code =
-    CGAL::backtrack_optimize_mesh_3(c3t3, params::extend(np).statistics(&st));
+    CGAL::backtrack_optimize_mesh_3<ConcurrencyTag>(c3t3, params::extend(np).statistics(&st));
   mb_test::check_after(c3t3, before, m, threshold, st);
   MB_CHECK(code == CGAL::BOUND_REACHED || code == CGAL::CANT_IMPROVE_ANYMORE ||
            code == CGAL::MAX_ITERATION_NUMBER_REACHED);
@@ -92,7 +98,8 @@ MB::Backtracking_statistics run_and_check(C3t3& c3t3, const Measure& m, double t
   std::cout << name << ": " << before.cells << " cells, ill " << st.number_of_ill_shaped_elements << " -> "
             << st.number_of_ill_shaped_elements_after << ", worst " << st.worst_quality_before << " -> "
             << st.worst_quality_after << ", regions " << st.number_of_regions_tried << " tried / "
-            << st.number_of_regions_remeshed << " re-meshed, " << st.time << " s" << std::endl;
+            << st.number_of_regions_remeshed << " re-meshed, " << st.number_of_regions_postponed << " postponed, "
+            << st.time << " s" << std::endl;
   return st;
 }
 
@@ -120,6 +127,72 @@ struct Stopping_visitor : MB::Default_visitor
   bool region_accepted(const MB::Region_info&) { ++accepted; return true; }
   bool region_refused(const MB::Region_info&, MB::Refusal_reason) { ++refused; return true; }
 };
+
+#ifdef CGAL_LINKED_WITH_TBB
+// The parallel mode on a copy of `input`, against the sequential mode on another copy: every
+// invariant; the same mesh on one thread as on the machine's threads (the outcome depends on the
+// mesh and the options only); no more cells left ill-shaped than the sequential run leaves, give or
+// take 1% of the ill-shaped cells of the input, and a worst cell within 10% of the sequential run's.
+template <class Measure, class NP>
+void check_parallel(const C3t3& input, const Measure& m, double threshold, const NP& np, const std::string& name)
+{
+  C3t3 sequential = input, parallel = input, one_thread = input;
+  const MB::Backtracking_statistics s =
+    run_and_check(sequential, m, threshold, np, (name + ", sequential").c_str());
+  const MB::Backtracking_statistics p =
+    run_and_check<CGAL::Parallel_tag>(parallel, m, threshold, np, (name + ", parallel").c_str());
+  {
+    tbb::global_control one(tbb::global_control::max_allowed_parallelism, 1);
+    run_and_check<CGAL::Parallel_tag>(one_thread, m, threshold, np, (name + ", parallel on one thread").c_str());
+  }
+  MB_CHECK_MSG(dump(one_thread) == dump(parallel), name << ": the parallel mode's mesh depends on the number of threads");
+  MB_CHECK(p.number_of_regions_remeshed > 0);
+  MB_CHECK_MSG(p.number_of_ill_shaped_elements_after <=
+                 s.number_of_ill_shaped_elements_after + s.number_of_ill_shaped_elements / 100,
+               name << ": " << p.number_of_ill_shaped_elements_after << " cells left ill-shaped in parallel, "
+                    << s.number_of_ill_shaped_elements_after << " sequentially");
+  MB_CHECK_MSG(p.worst_quality_after >= 0.9 * s.worst_quality_after,
+               name << ": worst quality " << p.worst_quality_after << " in parallel, " << s.worst_quality_after
+                    << " sequentially");
+}
+
+void test_parallel()
+{
+  const double dthr = MB::Dihedral_and_radius_ratio_3::default_threshold();
+  {
+    const C3t3 sphere = mesh_sphere(0.12);
+    check_parallel(sphere, MB::Dihedral_and_radius_ratio_3(), dthr, params::default_values(), "sphere (defaults)");
+    check_parallel(sphere, MB::Normalized_gamma_3(), MB::default_gamma_threshold(), params::paper_settings(),
+                   "sphere (paper settings)");
+    // A visitor that stops the run: the mesh is valid, the regions already accepted are kept.
+    C3t3 c3t3 = sphere;
+    Stopping_visitor vis(40);
+    mb_test::C3T3_snapshot<C3t3, MB::Dihedral_and_radius_ratio_3> before(c3t3, MB::Dihedral_and_radius_ratio_3(), dthr);
+    MB::Backtracking_statistics st;
+    const auto code = CGAL::backtrack_optimize_mesh_3<CGAL::Parallel_tag>(c3t3, params::visitor(std::ref(vis)).statistics(&st));
+    MB_CHECK(code == CGAL::TIME_LIMIT_REACHED);
+    MB_CHECK_EQUAL(vis.attempted, std::size_t(40));
+    MB_CHECK_EQUAL(st.number_of_regions_tried, std::size_t(39));
+    MB_CHECK_EQUAL(vis.accepted, st.number_of_regions_remeshed);
+    MB_CHECK_EQUAL(vis.accepted + vis.refused, std::size_t(39));
+    mb_test::check_after(c3t3, before, MB::Dihedral_and_radius_ratio_3(), dthr, st, false);
+  }
+  {
+    const C3t3 two_balls = mesh_two_balls(0.1);
+    check_parallel(two_balls, MB::Dihedral_and_radius_ratio_3(), dthr, params::default_values(),
+                   "two subdomains (defaults)");
+    check_parallel(two_balls, MB::Minimum_dihedral_angle_3(), MB::Minimum_dihedral_angle_3::from_degrees(25),
+                   params::quality_measure(MB::Minimum_dihedral_angle_3())
+                     .quality_threshold(MB::Minimum_dihedral_angle_3::from_degrees(25))
+                     .initial_region(MB::Initial_region::FACET_AND_EDGE_NEIGHBORS),
+                   "two subdomains (dihedral 25 degrees)");
+  }
+  {
+    const C3t3 liver = mesh_liver();
+    check_parallel(liver, MB::Dihedral_and_radius_ratio_3(), dthr, params::default_values(), "liver (defaults)");
+  }
+}
+#endif
 
 // Compile-time chaining: the package's names after CGAL's and CGAL's after the package's.
 void chaining_compiles(C3t3& c3t3)
@@ -265,6 +338,11 @@ int main()
     mb_test::check_triangulation(c3t3.triangulation());
   }
   centroid_on_facet_plane();
+#ifdef CGAL_LINKED_WITH_TBB
+  test_parallel();
+#else
+  std::cout << "parallel mode not tested: built without TBB" << std::endl;
+#endif
   std::cout << "done" << std::endl;
   return EXIT_SUCCESS;
 }

@@ -76,6 +76,10 @@ mesh_backtracking_add_test(test_robustness_3
   ARGS degenerate
   LABELS "triangulation_3;robustness"
   TIMEOUT 900)
+if(TARGET CGAL::TBB_support)
+  # The random runs draw the parallel mode too.
+  target_link_libraries(test_robustness_3 PRIVATE CGAL::TBB_support)
+endif()
 add_test(NAME test_robustness_3_random COMMAND test_robustness_3 random 300 1)
 add_test(NAME test_robustness_3_interrupt COMMAND test_robustness_3 interrupt 100 1000)
 set_tests_properties(test_robustness_3_random test_robustness_3_interrupt PROPERTIES

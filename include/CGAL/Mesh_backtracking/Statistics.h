@@ -64,6 +64,9 @@ struct Backtracking_statistics
   std::size_t number_of_ill_shaped_elements_after = 0;
   /// ill-shaped elements skipped because an earlier region had already removed them
   std::size_t number_of_elements_already_removed = 0;
+  /// regions grown concurrently and put back in the queue, because an earlier region of the same
+  /// step changed them (parallel mode only; not counted in `number_of_regions_tried`)
+  std::size_t number_of_regions_postponed = 0;
   /// regions grown around an ill-shaped element
   std::size_t number_of_regions_tried = 0;
   /// regions replaced by a better star
@@ -117,6 +120,7 @@ struct Backtracking_statistics
        << number_of_ill_shaped_elements_after << "\n"
        << "already removed           " << number_of_elements_already_removed << "\n"
        << "regions tried             " << number_of_regions_tried << "\n"
+       << "regions postponed         " << number_of_regions_postponed << "\n"
        << "regions re-meshed         " << number_of_regions_remeshed << " ("
        << number_of_regions_remeshed_without_new_vertex << " without a new vertex)\n"
        << "regions refused           " << number_of_regions_refused()

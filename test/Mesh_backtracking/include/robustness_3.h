@@ -132,6 +132,7 @@ struct Run_options
   CGAL::Mesh_backtracking::Vertex_placement placement = CGAL::Mesh_backtracking::Vertex_placement::OPTIMIZED;
   CGAL::Mesh_backtracking::Initial_region region = CGAL::Mesh_backtracking::Initial_region::FACET_NEIGHBORS;
   bool requeue = true, from_boundary_vertex = true, expand_when_not_better = true, retry_other_regions = true;
+  bool parallel = false; // CGAL::Parallel_tag (when the program is linked with TBB)
   std::size_t passes = 2;
   std::size_t stop_after = (std::numeric_limits<std::size_t>::max)(); // the visitor stops the run at this region
   double time_limit = 0.;
@@ -141,7 +142,7 @@ struct Run_options
     std::ostringstream os;
     os << "measure " << measure << ", threshold " << threshold << ", cap " << max_expansions << ", placement "
        << static_cast<int>(placement) << ", region " << static_cast<int>(region) << ", requeue " << requeue
-       << ", boundary vertex " << from_boundary_vertex << ", expand " << expand_when_not_better << ", retry " << retry_other_regions << ", passes "
+       << ", boundary vertex " << from_boundary_vertex << ", expand " << expand_when_not_better << ", retry " << retry_other_regions << ", parallel " << parallel << ", passes "
        << passes << ", stop after " << stop_after << ", time limit " << time_limit;
     return os.str();
   }
@@ -165,6 +166,9 @@ Run_options random_run_options(Rng& rng)
   o.from_boundary_vertex = coin(rng) != 0;
   o.expand_when_not_better = coin(rng) != 0;
   o.retry_other_regions = coin(rng) != 0;
+#ifdef CGAL_LINKED_WITH_TBB
+  o.parallel = coin(rng) != 0;
+#endif
   o.passes = std::uniform_int_distribution<std::size_t>(1, 3)(rng);
   return o;
 }
@@ -217,23 +221,28 @@ Run_result optimize_and_check_with(Robust_tr& mt, const Measure& m, const Run_op
   Snapshot<Robust_tr::Triangulation, Measure> before(mt.triangulation(), m, threshold, listed, edges, vertices);
   MB::Backtracking_statistics st;
   Checking_visitor vis(o.stop_after);
-  const auto code = CGAL::backtrack_optimize_mesh_3(
-    mt.triangulation(), params::quality_measure(m)
-                          .quality_threshold(threshold)
-                          .maximum_number_of_expansions(o.max_expansions)
-                          .vertex_placement(o.placement)
-                          .initial_region(o.region)
-                          .do_requeue_new_elements(o.requeue)
-                          .do_remesh_from_boundary_vertex(o.from_boundary_vertex)
-                          .do_expand_when_not_better(o.expand_when_not_better)
-                          .do_retry_other_initial_regions(o.retry_other_regions)
-                          .number_of_iterations(o.passes)
-                          .maximum_running_time(o.time_limit)
-                          .visitor(std::ref(vis))
-                          .statistics(&st)
-                          .facet_is_constrained_map(mt.facet_is_constrained_map())
-                          .edge_is_constrained_map(mt.edge_is_constrained_map())
-                          .vertex_is_constrained_map(mt.vertex_is_constrained_map()));
+  const auto np = params::quality_measure(m)
+                    .quality_threshold(threshold)
+                    .maximum_number_of_expansions(o.max_expansions)
+                    .vertex_placement(o.placement)
+                    .initial_region(o.region)
+                    .do_requeue_new_elements(o.requeue)
+                    .do_remesh_from_boundary_vertex(o.from_boundary_vertex)
+                    .do_expand_when_not_better(o.expand_when_not_better)
+                    .do_retry_other_initial_regions(o.retry_other_regions)
+                    .number_of_iterations(o.passes)
+                    .maximum_running_time(o.time_limit)
+                    .visitor(std::ref(vis))
+                    .statistics(&st)
+                    .facet_is_constrained_map(mt.facet_is_constrained_map())
+                    .edge_is_constrained_map(mt.edge_is_constrained_map())
+                    .vertex_is_constrained_map(mt.vertex_is_constrained_map());
+#ifdef CGAL_LINKED_WITH_TBB
+  const auto code = o.parallel ? CGAL::backtrack_optimize_mesh_3<CGAL::Parallel_tag>(mt.triangulation(), np)
+                               : CGAL::backtrack_optimize_mesh_3(mt.triangulation(), np);
+#else
+  const auto code = CGAL::backtrack_optimize_mesh_3(mt.triangulation(), np);
+#endif
   check_after(mt.triangulation(), before, m, threshold, st, listed, edges, vertices);
   // The visitor saw what the statistics count; a stopped run says so.
   MB_CHECK_EQUAL(vis.accepted, st.number_of_regions_remeshed);

@@ -17,6 +17,7 @@
 
 #include <algorithm>
 #include <array>
+#include <cstdint>
 #include <cmath>
 #include <limits>
 #include <utility>
@@ -25,6 +26,69 @@
 namespace CGAL {
 namespace Mesh_backtracking {
 namespace internal {
+
+/*
+  A set of cells (by address), for the cells of one cavity: open addressing with linear probing,
+  cleared in time proportional to its size. Each region grower has its own, so regions can be
+  grown concurrently on the same triangulation without writing to it.
+*/
+class Cell_mark_set
+{
+public:
+  Cell_mark_set() : m_table(64, nullptr), m_shift(64 - 6) {}
+
+  bool contains(const void* p) const
+  {
+    for(std::size_t i = slot(p);; i = (i + 1) & (m_table.size() - 1)) {
+      if(m_table[i] == p) return true;
+      if(m_table[i] == nullptr) return false;
+    }
+  }
+
+  // Inserts `p` (not in the set).
+  void insert(const void* p)
+  {
+    if(2 * (m_used.size() + 1) > m_table.size()) rehash();
+    place(p);
+  }
+
+  void clear()
+  {
+    for(std::size_t i : m_used) m_table[i] = nullptr;
+    m_used.clear();
+  }
+
+private:
+  std::size_t slot(const void* p) const
+  {
+    // Fibonacci hashing of the address (its low bits are alignment).
+    return static_cast<std::size_t>((static_cast<std::uint64_t>(reinterpret_cast<std::uintptr_t>(p)) *
+                                     UINT64_C(0x9E3779B97F4A7C15)) >> m_shift);
+  }
+
+  void place(const void* p)
+  {
+    std::size_t i = slot(p);
+    while(m_table[i] != nullptr) i = (i + 1) & (m_table.size() - 1);
+    m_table[i] = p;
+    m_used.push_back(i);
+  }
+
+  void rehash()
+  {
+    std::vector<const void*> items;
+    items.reserve(m_used.size());
+    for(std::size_t i : m_used) items.push_back(m_table[i]);
+    m_table.assign(2 * m_table.size(), nullptr);
+    --m_shift;
+    m_used.clear();
+    for(const void* q : items) place(q);
+  }
+
+  std::vector<const void*> m_table;
+  std::vector<std::size_t> m_used;
+  int m_shift;
+};
 
 struct Cavity_options
 {
@@ -59,8 +123,12 @@ struct Cavity_options
         // `facets_on_boundary` are the facets of the new cells shared with cells outside the
         // cavity: they keep their meaning, which the adaptor copies from the outside side
 
-  Nothing is modified before the decision to accept a region: the cavity is a set of marked
-  cells (the TDS's own conflict flag) that is cleared on refusal.
+  A region is grown and decided by a `Region_grower`, which only reads the triangulation (its
+  cavity is a set of cells of its own, not a flag in the TDS): nothing is modified before the
+  decision to accept a region, and several growers may work at the same time on regions of the
+  same triangulation. `apply()` then replaces an accepted region by its star; it must not run
+  concurrently with anything else, and a grower's result is only valid while none of its cells
+  has been deleted.
 */
 template <class Adaptor, class QualityMeasure>
 class Cavity_engine_3
@@ -75,10 +143,13 @@ public:
   typedef typename Tr::Geom_traits GT;
   typedef typename GT::Point_3 Bare_point;
   typedef typename Tr::Point Tr_point;
+  static constexpr int number_of_neighbors = 4;
 
   Cavity_engine_3(Adaptor& adaptor, const QualityMeasure& measure, const Cavity_options& options)
-    : m_ad(adaptor), m_tr(adaptor.triangulation()), m_q(measure), m_opt(options)
+    : m_ad(adaptor), m_tr(adaptor.triangulation()), m_q(measure), m_opt(options), m_grower(*this)
   {}
+
+  class Region_grower;
 
   // ------------------------------------------------------------------ driver interface
   template <class F>
@@ -120,30 +191,27 @@ public:
   std::size_t number_of_vertices_removed() const { return m_vertices_removed; }
   std::size_t number_of_regions_without_new_vertex() const { return m_regions_without_new_vertex; }
 
+
+  // The sequential step: grow and decide the region of `seed`, and apply it if it is accepted.
   template <class OnRemoved, class OnCreated>
   std::pair<bool, Refusal_reason> try_region(Cell_handle seed, Region_info& info,
                                              OnRemoved on_removed, OnCreated on_created)
   {
-    std::pair<bool, Refusal_reason> res = grow_and_decide(seed, info, m_opt.initial_region);
-    if(!res.first && m_opt.retry_other_initial_regions) {
-      // Nothing was modified: the same seed, grown from another start, may give a star that is
-      // better (a smaller cavity has fewer boundary facets to see, a larger one a wider kernel).
-      for(Initial_region other : {Initial_region::ELEMENT_ONLY, Initial_region::FACET_NEIGHBORS,
-                                  Initial_region::FACET_AND_EDGE_NEIGHBORS}) {
-        if(other == m_opt.initial_region) continue;
-        clear_marks();
-        const std::pair<bool, Refusal_reason> again = grow_and_decide(seed, info, other);
-        if(again.first) { res = again; break; }
-      }
-    }
-    if(!res.first) {
-      clear_marks();
-      return res;
-    }
-    for(Cell_handle c : m_cells) on_removed(c);
-    commit(info);
-    for(Cell_handle c : m_new_cells) on_created(c, quality(c));
+    const std::pair<bool, Refusal_reason> res = m_grower.grow(seed, info);
+    if(res.first) apply(m_grower, info, on_removed, on_created);
     return res;
+  }
+
+  // ------------------------------------------------------------------ concurrent interface
+  Region_grower make_grower() const { return Region_grower(*this); }
+
+  // Replaces the accepted region of `g` by its star (sequential).
+  template <class OnRemoved, class OnCreated>
+  void apply(Region_grower& g, Region_info& info, OnRemoved on_removed, OnCreated on_created)
+  {
+    for(Cell_handle c : g.m_cells) on_removed(c);
+    commit(g, info);
+    for(Cell_handle c : m_new_cells) on_created(c, quality(c));
   }
 
   // ------------------------------------------------------------------ geometry helpers
@@ -161,474 +229,520 @@ public:
   }
 
 
-private:
-  bool in_cavity(Cell_handle c) const { return c->tds_data().is_in_conflict(); }
-
-  void add(Cell_handle c)
+  /*
+    The growth of one region and the decision on it. It reads the triangulation, the adaptor
+    and the measure and writes only to its own buffers, which are reused from one region to the
+    next (no allocation in the steady state).
+  */
+  class Region_grower
   {
-    c->tds_data().mark_in_conflict();
-    m_cells.push_back(c);
-  }
+  public:
+    explicit Region_grower(const Cavity_engine_3& engine) : m_e(&engine) {}
 
-  void clear_marks()
-  {
-    for(Cell_handle c : m_cells) c->tds_data().clear();
-  }
-
-  // Would `v` become interior if `n` joined the cavity (every cell around `v` in the cavity)?
-  bool would_swallow_vertex(Vertex_handle v, Cell_handle n)
-  {
-    // Breadth-first walk over the cells around `v`, stopped at the first cell outside.
-    m_walk.clear();
-    m_walk.push_back(n);
-    for(std::size_t k = 0; k < m_walk.size(); ++k) {
-      Cell_handle c = m_walk[k];
-      const int iv = c->index(v);
-      for(int j = 0; j < 4; ++j) {
-        if(j == iv) continue;
-        Cell_handle m = c->neighbor(j);
-        if(m != n && !in_cavity(m)) return false;
-        if(std::find(m_walk.begin(), m_walk.end(), m) == m_walk.end()) m_walk.push_back(m);
+    // Grows the region of `seed` from the initial region, then, if it is refused and the option
+    // is set, from the two others (nothing was modified: the same seed, grown from another
+    // start, may give a better star; a smaller cavity has fewer boundary facets to see, a larger
+    // one a wider kernel). The first accepted attempt is kept.
+    std::pair<bool, Refusal_reason> grow(Cell_handle seed, Region_info& info)
+    {
+      std::pair<bool, Refusal_reason> res = grow_and_decide(seed, info, m_e->m_opt.initial_region);
+      if(!res.first && m_e->m_opt.retry_other_initial_regions) {
+        for(Initial_region other : {Initial_region::ELEMENT_ONLY, Initial_region::FACET_NEIGHBORS,
+                                    Initial_region::FACET_AND_EDGE_NEIGHBORS}) {
+          if(other == m_e->m_opt.initial_region) continue;
+          const std::pair<bool, Refusal_reason> again = grow_and_decide(seed, info, other);
+          if(again.first) { res = again; break; }
+        }
       }
+      return res;
     }
-    return true;
-  }
 
-  bool would_swallow_edge(Cell_handle n, int i, int j) const
-  {
-    auto start = m_tr.incident_cells(n, i, j);
-    auto cc = start;
-    do {
-      Cell_handle c = cc;
-      if(c != n && !in_cavity(c)) return false;
-      ++cc;
-    } while(cc != start);
-    return true;
-  }
+    // The cells of the last region grown.
+    const std::vector<Cell_handle>& cells() const { return m_cells; }
 
-  bool is_addable(Cell_handle n, const Region_index& r)
-  {
-    if(m_tr.is_infinite(n) || in_cavity(n)) return false;
-    if(!m_ad.is_changeable(n) || !(m_ad.region(n) == r)) return false;
-    for(int i = 0; i < 4; ++i)
-      if(in_cavity(n->neighbor(i)) && m_ad.is_facet_constrained(n, i)) return false;
-    if(m_ad.has_vertex_constraints())
+  private:
+    friend class Cavity_engine_3;
+
+    bool in_cavity(Cell_handle c) const { return m_marks.contains(static_cast<const void*>(&*c)); }
+
+    void add(Cell_handle c)
+    {
+      m_marks.insert(static_cast<const void*>(&*c));
+      m_cells.push_back(c);
+    }
+
+    // Would `v` become interior if `n` joined the cavity (every cell around `v` in the cavity)?
+    bool would_swallow_vertex(Vertex_handle v, Cell_handle n)
+    {
+      // Breadth-first walk over the cells around `v`, stopped at the first cell outside.
+      m_walk.clear();
+      m_walk.push_back(n);
+      for(std::size_t k = 0; k < m_walk.size(); ++k) {
+        Cell_handle c = m_walk[k];
+        const int iv = c->index(v);
+        for(int j = 0; j < 4; ++j) {
+          if(j == iv) continue;
+          Cell_handle m = c->neighbor(j);
+          if(m != n && !in_cavity(m)) return false;
+          if(std::find(m_walk.begin(), m_walk.end(), m) == m_walk.end()) m_walk.push_back(m);
+        }
+      }
+      return true;
+    }
+
+    bool would_swallow_edge(Cell_handle n, int i, int j) const
+    {
+      auto start = m_e->m_tr.incident_cells(n, i, j);
+      auto cc = start;
+      do {
+        Cell_handle c = cc;
+        if(c != n && !in_cavity(c)) return false;
+        ++cc;
+      } while(cc != start);
+      return true;
+    }
+
+    bool is_addable(Cell_handle n, const Region_index& r)
+    {
+      if(m_e->m_tr.is_infinite(n) || in_cavity(n)) return false;
+      if(!m_e->m_ad.is_changeable(n) || !(m_e->m_ad.region(n) == r)) return false;
       for(int i = 0; i < 4; ++i)
-        if(!m_ad.is_vertex_removable(n->vertex(i)) && would_swallow_vertex(n->vertex(i), n))
-          return false;
-    if(m_ad.has_edge_constraints())
-      for(int i = 0; i < 3; ++i)
-        for(int j = i + 1; j < 4; ++j)
-          if(m_ad.is_edge_constrained(n->vertex(i), n->vertex(j)) && would_swallow_edge(n, i, j))
+        if(in_cavity(n->neighbor(i)) && m_e->m_ad.is_facet_constrained(n, i)) return false;
+      if(m_e->m_ad.has_vertex_constraints())
+        for(int i = 0; i < 4; ++i)
+          if(!m_e->m_ad.is_vertex_removable(n->vertex(i)) && would_swallow_vertex(n->vertex(i), n))
             return false;
-    return true;
-  }
-
-  void initial_region(Cell_handle seed, const Region_index& r, Initial_region kind)
-  {
-    add(seed);
-    if(kind == Initial_region::ELEMENT_ONLY) return;
-    for(int i = 0; i < 4; ++i) {
-      Cell_handle n = seed->neighbor(i);
-      if(is_addable(n, r)) add(n);
+      if(m_e->m_ad.has_edge_constraints())
+        for(int i = 0; i < 3; ++i)
+          for(int j = i + 1; j < 4; ++j)
+            if(m_e->m_ad.is_edge_constrained(n->vertex(i), n->vertex(j)) && would_swallow_edge(n, i, j))
+              return false;
+      return true;
     }
-    if(kind != Initial_region::FACET_AND_EDGE_NEIGHBORS) return;
-    // Cells around each edge of the seed, walked from the seed both ways through facets, so the
-    // region stays connected through facets and never crosses a constraint.
-    for(int i = 0; i < 3; ++i)
-      for(int j = i + 1; j < 4; ++j) {
-        auto start = m_tr.incident_cells(seed, i, j);
-        for(int dir = 0; dir < 2; ++dir) {
-          auto cc = start;
-          for(;;) {
-            if(dir == 0) ++cc; else --cc;
-            Cell_handle c = cc;
-            if(c == seed) break;
-            if(in_cavity(c)) continue;
-            if(!is_addable(c, r)) break;
-            add(c);
+
+    void initial_region(Cell_handle seed, const Region_index& r, Initial_region kind)
+    {
+      add(seed);
+      if(kind == Initial_region::ELEMENT_ONLY) return;
+      for(int i = 0; i < 4; ++i) {
+        Cell_handle n = seed->neighbor(i);
+        if(is_addable(n, r)) add(n);
+      }
+      if(kind != Initial_region::FACET_AND_EDGE_NEIGHBORS) return;
+      // Cells around each edge of the seed, walked from the seed both ways through facets, so the
+      // region stays connected through facets and never crosses a constraint.
+      for(int i = 0; i < 3; ++i)
+        for(int j = i + 1; j < 4; ++j) {
+          auto start = m_e->m_tr.incident_cells(seed, i, j);
+          for(int dir = 0; dir < 2; ++dir) {
+            auto cc = start;
+            for(;;) {
+              if(dir == 0) ++cc; else --cc;
+              Cell_handle c = cc;
+              if(c == seed) break;
+              if(in_cavity(c)) continue;
+              if(!is_addable(c, r)) break;
+              add(c);
+            }
           }
         }
-      }
-  }
+    }
 
-  void compute_boundary()
-  {
-    m_boundary.clear();
-    for(Cell_handle c : m_cells)
-      for(int i = 0; i < 4; ++i)
-        if(!in_cavity(c->neighbor(i))) m_boundary.push_back(Facet(c, i));
-  }
+    void compute_boundary()
+    {
+      m_boundary.clear();
+      for(Cell_handle c : m_cells)
+        for(int i = 0; i < 4; ++i)
+          if(!in_cavity(c->neighbor(i))) m_boundary.push_back(Facet(c, i));
+    }
 
-  // Volume centroid of the cavity (vertex average if the cavity has no volume). It is computed
-  // in coordinates relative to a vertex of the cavity and divided by the cavity's extent, so
-  // that volumes neither underflow (coordinates around 1e-200) nor overflow (around 1e+200) and
-  // keep their precision far from the origin.
-  Bare_point centroid() const
-  {
-    const Bare_point o = point(m_cells.front()->vertex(0));
-    const double ox = CGAL::to_double(o.x()), oy = CGAL::to_double(o.y()), oz = CGAL::to_double(o.z());
-    double extent = 0;
-    for(Cell_handle c : m_cells)
-      for(int k = 0; k < 4; ++k) {
-        const Bare_point q = point(c->vertex(k));
-        extent = (std::max)({extent, std::abs(CGAL::to_double(q.x()) - ox), std::abs(CGAL::to_double(q.y()) - oy),
-                             std::abs(CGAL::to_double(q.z()) - oz)});
-      }
-    if(extent > 0 && std::isfinite(extent)) {
-      double sx = 0, sy = 0, sz = 0, sv = 0;
-      for(Cell_handle c : m_cells) {
-        std::array<std::array<double, 3>, 4> u;
+    // Volume centroid of the cavity (vertex average if the cavity has no volume). It is computed
+    // in coordinates relative to a vertex of the cavity and divided by the cavity's extent, so
+    // that volumes neither underflow (coordinates around 1e-200) nor overflow (around 1e+200) and
+    // keep their precision far from the origin.
+    Bare_point centroid() const
+    {
+      const Bare_point o = m_e->point(m_cells.front()->vertex(0));
+      const double ox = CGAL::to_double(o.x()), oy = CGAL::to_double(o.y()), oz = CGAL::to_double(o.z());
+      double extent = 0;
+      for(Cell_handle c : m_cells)
         for(int k = 0; k < 4; ++k) {
-          const Bare_point q = point(c->vertex(k));
-          u[k] = {(CGAL::to_double(q.x()) - ox) / extent, (CGAL::to_double(q.y()) - oy) / extent,
-                  (CGAL::to_double(q.z()) - oz) / extent};
+          const Bare_point q = m_e->point(c->vertex(k));
+          extent = (std::max)({extent, std::abs(CGAL::to_double(q.x()) - ox), std::abs(CGAL::to_double(q.y()) - oy),
+                               std::abs(CGAL::to_double(q.z()) - oz)});
         }
-        double e[3][3];
-        for(int k = 0; k < 3; ++k)
-          for(int d = 0; d < 3; ++d) e[k][d] = u[k + 1][d] - u[0][d];
-        const double v = std::abs(e[0][0] * (e[1][1] * e[2][2] - e[1][2] * e[2][1]) -
-                                  e[0][1] * (e[1][0] * e[2][2] - e[1][2] * e[2][0]) +
-                                  e[0][2] * (e[1][0] * e[2][1] - e[1][1] * e[2][0]));
-        sx += v * (u[0][0] + u[1][0] + u[2][0] + u[3][0]) / 4;
-        sy += v * (u[0][1] + u[1][1] + u[2][1] + u[3][1]) / 4;
-        sz += v * (u[0][2] + u[1][2] + u[2][2] + u[3][2]) / 4;
-        sv += v;
-      }
-      if(sv > 0) return Bare_point(ox + sx / sv * extent, oy + sy / sv * extent, oz + sz / sv * extent);
-    }
-    // Degenerate cavity: average of the vertices of the boundary (relative to `o`, as above).
-    double n = 0, sx = 0, sy = 0, sz = 0;
-    for(const Facet& f : m_boundary)
-      for(int k = 0; k < 4; ++k)
-        if(k != f.second) {
-          const Bare_point p = point(f.first->vertex(k));
-          sx += CGAL::to_double(p.x()) - ox; sy += CGAL::to_double(p.y()) - oy; sz += CGAL::to_double(p.z()) - oz;
-          n += 1;
+      if(extent > 0 && std::isfinite(extent)) {
+        double sx = 0, sy = 0, sz = 0, sv = 0;
+        for(Cell_handle c : m_cells) {
+          std::array<std::array<double, 3>, 4> u;
+          for(int k = 0; k < 4; ++k) {
+            const Bare_point q = m_e->point(c->vertex(k));
+            u[k] = {(CGAL::to_double(q.x()) - ox) / extent, (CGAL::to_double(q.y()) - oy) / extent,
+                    (CGAL::to_double(q.z()) - oz) / extent};
+          }
+          double e[3][3];
+          for(int k = 0; k < 3; ++k)
+            for(int d = 0; d < 3; ++d) e[k][d] = u[k + 1][d] - u[0][d];
+          const double v = std::abs(e[0][0] * (e[1][1] * e[2][2] - e[1][2] * e[2][1]) -
+                                    e[0][1] * (e[1][0] * e[2][2] - e[1][2] * e[2][0]) +
+                                    e[0][2] * (e[1][0] * e[2][1] - e[1][1] * e[2][0]));
+          sx += v * (u[0][0] + u[1][0] + u[2][0] + u[3][0]) / 4;
+          sy += v * (u[0][1] + u[1][1] + u[2][1] + u[3][1]) / 4;
+          sz += v * (u[0][2] + u[1][2] + u[2][2] + u[3][2]) / 4;
+          sv += v;
         }
-    return Bare_point(ox + sx / n, oy + sy / n, oz + sz / n);
-  }
-
-  // Every boundary facet strictly visible from `p` (positive orientation of the new cell).
-  bool sees_all(const Bare_point& p)
-  {
-    for(const Facet& f : m_boundary)
-      if(orientation_with(f.first, f.second, p) != CGAL::POSITIVE) return false;
-    return true;
-  }
-
-  // The points of every boundary facet's cell, read once per candidate star.
-  void cache_boundary_points()
-  {
-    m_fpts.resize(m_boundary.size());
-    for(std::size_t b = 0; b < m_boundary.size(); ++b)
-      for(int k = 0; k < 4; ++k) m_fpts[b][k] = point(m_boundary[b].first->vertex(k));
-  }
-
-  double new_quality(std::size_t b, const Bare_point& p) const
-  {
-    std::array<Bare_point, 4> pts = m_fpts[b];
-    pts[m_boundary[b].second] = p;
-    return evaluate(pts);
-  }
-
-  // The worst new cell of the star of `p`; stops as soon as a cell is not better than `bar`.
-  double worst_new_quality(const Bare_point& p,
-                           double bar = -(std::numeric_limits<double>::max)()) const
-  {
-    double w = (std::numeric_limits<double>::max)();
-    for(std::size_t b = 0; b < m_boundary.size(); ++b) {
-      w = (std::min)(w, new_quality(b, p));
-      if(w <= bar) return w;
-    }
-    return w;
-  }
-
-  std::size_t count_ill_new(const Bare_point& p) const
-  {
-    std::size_t n = 0;
-    for(std::size_t b = 0; b < m_boundary.size(); ++b)
-      if(new_quality(b, p) < m_opt.threshold) ++n;
-    return n;
-  }
-
-  // Local search for a point of the kernel that maximizes the worst new cell, starting from `p`
-  // (which sees every boundary facet): a compass search over 14 directions with a shrinking
-  // step. Every accepted move is checked with exact predicates.
-  Bare_point optimize_point(const Bare_point& p0, double& best)
-  {
-    Bare_point p = p0;
-    best = worst_new_quality(p);
-    // The initial step: a quarter of the distance to the nearest boundary vertex (std::hypot
-    // neither underflows nor overflows, whatever the scale of the coordinates).
-    double h = (std::numeric_limits<double>::max)();
-    for(Vertex_handle v : m_bverts) {
-      const Bare_point q = point(v);
-      h = (std::min)(h, std::hypot(CGAL::to_double(q.x()) - CGAL::to_double(p.x()),
-                                   CGAL::to_double(q.y()) - CGAL::to_double(p.y()),
-                                   CGAL::to_double(q.z()) - CGAL::to_double(p.z())));
-    }
-    if(!(h > 0) || !std::isfinite(h)) return p;
-    h *= 0.25;
-    const double h_min = h / 64;
-    static const double a = 0.57735026918962573;
-    static const double dirs[14][3] = {{1, 0, 0}, {-1, 0, 0}, {0, 1, 0}, {0, -1, 0}, {0, 0, 1},
-                                       {0, 0, -1}, {a, a, a}, {-a, -a, -a}, {a, -a, a}, {-a, a, -a},
-                                       {a, a, -a}, {-a, -a, a}, {-a, a, a}, {a, -a, -a}};
-    int last = 0;
-    for(int iter = 0; iter < 48 && h >= h_min; ++iter) {
-      bool improved = false;
-      for(int t = 0; t < 14; ++t) {
-        const int d = (last + t) % 14;
-        const Bare_point c(CGAL::to_double(p.x()) + h * dirs[d][0], CGAL::to_double(p.y()) + h * dirs[d][1],
-                           CGAL::to_double(p.z()) + h * dirs[d][2]);
-        const double w = worst_new_quality(c, best);
-        if(w > best && sees_all(c)) {
-          best = w;
-          p = c;
-          last = d;
-          improved = true;
-          break;
-        }
+        if(sv > 0) return Bare_point(ox + sx / sv * extent, oy + sy / sv * extent, oz + sz / sv * extent);
       }
-      if(!improved) h *= 0.5;
-    }
-    return p;
-  }
-
-  // The boundary of the cavity is a closed, connected 2-manifold of Euler characteristic 2.
-  bool is_ball()
-  {
-    // Local indices of the boundary vertices.
-    m_bverts.clear();
-    for(const Facet& f : m_boundary)
-      for(int k = 0; k < 4; ++k)
-        if(k != f.second) m_bverts.push_back(f.first->vertex(k));
-    std::sort(m_bverts.begin(), m_bverts.end());
-    m_bverts.erase(std::unique(m_bverts.begin(), m_bverts.end()), m_bverts.end());
-    auto vid = [&](Vertex_handle v) {
-      return static_cast<int>(std::lower_bound(m_bverts.begin(), m_bverts.end(), v) - m_bverts.begin());
-    };
-    const int F = static_cast<int>(m_boundary.size());
-    const int V = static_cast<int>(m_bverts.size());
-    m_tris.resize(F);
-    for(int t = 0; t < F; ++t) {
-      // Consistently oriented triples, so that vertex links can be walked.
-      const Facet& f = m_boundary[t];
-      for(int j = 0; j < 3; ++j) m_tris[t][j] = vid(f.first->vertex(Tr::vertex_triple_index(f.second, j)));
-    }
-    // Edges: each must be shared by exactly two facets.
-    m_edges.clear();
-    for(int t = 0; t < F; ++t)
-      for(int a = 0; a < 3; ++a) {
-        int u = m_tris[t][a], w = m_tris[t][(a + 1) % 3];
-        if(u > w) std::swap(u, w);
-        m_edges.push_back({u, w, t});
-      }
-    std::sort(m_edges.begin(), m_edges.end());
-    const int E2 = static_cast<int>(m_edges.size());
-    if(E2 % 2 != 0) return false;
-    for(int k = 0; k < E2; k += 2) {
-      if(m_edges[k][0] != m_edges[k + 1][0] || m_edges[k][1] != m_edges[k + 1][1]) return false;
-      if(k + 2 < E2 && m_edges[k + 2][0] == m_edges[k][0] && m_edges[k + 2][1] == m_edges[k][1]) return false;
-    }
-    const int E = E2 / 2;
-    if(V - E + F != 2) return false;
-    // Connected: union-find over facets through their edges.
-    m_uf.resize(F);
-    for(int t = 0; t < F; ++t) m_uf[t] = t;
-    auto find = [&](int x) {
-      while(m_uf[x] != x) { m_uf[x] = m_uf[m_uf[x]]; x = m_uf[x]; }
-      return x;
-    };
-    int components = F;
-    for(int k = 0; k < E2; k += 2) {
-      const int a = find(m_edges[k][2]), b = find(m_edges[k + 1][2]);
-      if(a != b) { m_uf[a] = b; --components; }
-    }
-    if(components != 1) return false;
-    // Vertex links are single cycles: around each vertex, count the facets (= link edges) and
-    // walk the link; a pinched vertex has a link made of several cycles.
-    for(int v = 0; v < V; ++v) {
-      m_link.clear();
-      for(int t = 0; t < F; ++t)
-        for(int a = 0; a < 3; ++a)
-          if(m_tris[t][a] == v) m_link.push_back({m_tris[t][(a + 1) % 3], m_tris[t][(a + 2) % 3]});
-      // Walk: the link is oriented (consistent orientation), follow next = entry starting at end.
-      int start = m_link[0].first, cur = m_link[0].second, steps = 1;
-      while(cur != start && steps <= static_cast<int>(m_link.size())) {
-        bool found = false;
-        for(const auto& e : m_link)
-          if(e.first == cur) { cur = e.second; found = true; break; }
-        if(!found) return false;
-        ++steps;
-      }
-      if(cur != start || steps != static_cast<int>(m_link.size())) return false;
-    }
-    return true;
-  }
-
-  std::pair<bool, Refusal_reason> grow_and_decide(Cell_handle seed, Region_info& info, Initial_region kind)
-  {
-    m_cells.clear();
-    const Region_index r = m_ad.region(seed);
-    initial_region(seed, r, kind);
-    std::size_t expansions = 0;
-    for(;;) {
-      compute_boundary();
-      info.size = m_cells.size();
-      info.expansions = expansions;
-      const Bare_point c = centroid();
-      m_failing.clear();
+      // Degenerate cavity: average of the vertices of the boundary (relative to `o`, as above).
+      double n = 0, sx = 0, sy = 0, sz = 0;
       for(const Facet& f : m_boundary)
-        if(orientation_with(f.first, f.second, c) != CGAL::POSITIVE) m_failing.push_back(f);
+        for(int k = 0; k < 4; ++k)
+          if(k != f.second) {
+            const Bare_point p = m_e->point(f.first->vertex(k));
+            sx += CGAL::to_double(p.x()) - ox; sy += CGAL::to_double(p.y()) - oy; sz += CGAL::to_double(p.z()) - oz;
+            n += 1;
+          }
+      return Bare_point(ox + sx / n, oy + sy / n, oz + sz / n);
+    }
 
-      if(m_failing.empty()) {
-        if(!is_ball()) return std::make_pair(false, Refusal_reason::NOT_A_BALL);
-        std::pair<bool, Refusal_reason> res = decide(c, info);
-        if(res.first || !m_opt.expand_when_not_better || expansions >= m_opt.maximum_number_of_expansions)
-          return res;
-        // Not better: grow behind the facets of the worst new cells, worst first.
-        m_order.clear();
-        for(std::size_t b = 0; b < m_boundary.size(); ++b) m_order.emplace_back(new_quality(b, m_point), b);
-        std::sort(m_order.begin(), m_order.end());
-        Cell_handle next;
-        for(const auto& e : m_order) {
-          Cell_handle n = m_boundary[e.second].first->neighbor(m_boundary[e.second].second);
-          if(is_addable(n, r)) { next = n; break; }
+    // Every boundary facet strictly visible from `p` (positive orientation of the new cell).
+    bool sees_all(const Bare_point& p)
+    {
+      for(const Facet& f : m_boundary)
+        if(m_e->orientation_with(f.first, f.second, p) != CGAL::POSITIVE) return false;
+      return true;
+    }
+
+    // The points of every boundary facet's cell, read once per candidate star.
+    void cache_boundary_points()
+    {
+      m_fpts.resize(m_boundary.size());
+      for(std::size_t b = 0; b < m_boundary.size(); ++b)
+        for(int k = 0; k < 4; ++k) m_fpts[b][k] = m_e->point(m_boundary[b].first->vertex(k));
+    }
+
+    double new_quality(std::size_t b, const Bare_point& p) const
+    {
+      std::array<Bare_point, 4> pts = m_fpts[b];
+      pts[m_boundary[b].second] = p;
+      return m_e->evaluate(pts);
+    }
+
+    // The worst new cell of the star of `p`; stops as soon as a cell is not better than `bar`.
+    double worst_new_quality(const Bare_point& p,
+                             double bar = -(std::numeric_limits<double>::max)()) const
+    {
+      double w = (std::numeric_limits<double>::max)();
+      for(std::size_t b = 0; b < m_boundary.size(); ++b) {
+        w = (std::min)(w, new_quality(b, p));
+        if(w <= bar) return w;
+      }
+      return w;
+    }
+
+    std::size_t count_ill_new(const Bare_point& p) const
+    {
+      std::size_t n = 0;
+      for(std::size_t b = 0; b < m_boundary.size(); ++b)
+        if(new_quality(b, p) < m_e->m_opt.threshold) ++n;
+      return n;
+    }
+
+    // Local search for a point of the kernel that maximizes the worst new cell, starting from `p`
+    // (which sees every boundary facet): a compass search over 14 directions with a shrinking
+    // step. Every accepted move is checked with exact predicates.
+    Bare_point optimize_point(const Bare_point& p0, double& best)
+    {
+      Bare_point p = p0;
+      best = worst_new_quality(p);
+      // The initial step: a quarter of the distance to the nearest boundary vertex (std::hypot
+      // neither underflows nor overflows, whatever the scale of the coordinates).
+      double h = (std::numeric_limits<double>::max)();
+      for(Vertex_handle v : m_bverts) {
+        const Bare_point q = m_e->point(v);
+        h = (std::min)(h, std::hypot(CGAL::to_double(q.x()) - CGAL::to_double(p.x()),
+                                     CGAL::to_double(q.y()) - CGAL::to_double(p.y()),
+                                     CGAL::to_double(q.z()) - CGAL::to_double(p.z())));
+      }
+      if(!(h > 0) || !std::isfinite(h)) return p;
+      h *= 0.25;
+      const double h_min = h / 64;
+      static const double a = 0.57735026918962573;
+      static const double dirs[14][3] = {{1, 0, 0}, {-1, 0, 0}, {0, 1, 0}, {0, -1, 0}, {0, 0, 1},
+                                         {0, 0, -1}, {a, a, a}, {-a, -a, -a}, {a, -a, a}, {-a, a, -a},
+                                         {a, a, -a}, {-a, -a, a}, {-a, a, a}, {a, -a, -a}};
+      int last = 0;
+      for(int iter = 0; iter < 48 && h >= h_min; ++iter) {
+        bool improved = false;
+        for(int t = 0; t < 14; ++t) {
+          const int d = (last + t) % 14;
+          const Bare_point c(CGAL::to_double(p.x()) + h * dirs[d][0], CGAL::to_double(p.y()) + h * dirs[d][1],
+                             CGAL::to_double(p.z()) + h * dirs[d][2]);
+          const double w = worst_new_quality(c, best);
+          if(w > best && sees_all(c)) {
+            best = w;
+            p = c;
+            last = d;
+            improved = true;
+            break;
+          }
         }
-        if(next == Cell_handle()) return res;
+        if(!improved) h *= 0.5;
+      }
+      return p;
+    }
+
+    // The boundary of the cavity is a closed, connected 2-manifold of Euler characteristic 2.
+    bool is_ball()
+    {
+      // Local indices of the boundary vertices.
+      m_bverts.clear();
+      for(const Facet& f : m_boundary)
+        for(int k = 0; k < 4; ++k)
+          if(k != f.second) m_bverts.push_back(f.first->vertex(k));
+      std::sort(m_bverts.begin(), m_bverts.end());
+      m_bverts.erase(std::unique(m_bverts.begin(), m_bverts.end()), m_bverts.end());
+      auto vid = [&](Vertex_handle v) {
+        return static_cast<int>(std::lower_bound(m_bverts.begin(), m_bverts.end(), v) - m_bverts.begin());
+      };
+      const int F = static_cast<int>(m_boundary.size());
+      const int V = static_cast<int>(m_bverts.size());
+      m_tris.resize(F);
+      for(int t = 0; t < F; ++t) {
+        // Consistently oriented triples, so that vertex links can be walked.
+        const Facet& f = m_boundary[t];
+        for(int j = 0; j < 3; ++j) m_tris[t][j] = vid(f.first->vertex(Tr::vertex_triple_index(f.second, j)));
+      }
+      // Edges: each must be shared by exactly two facets.
+      m_edges.clear();
+      for(int t = 0; t < F; ++t)
+        for(int a = 0; a < 3; ++a) {
+          int u = m_tris[t][a], w = m_tris[t][(a + 1) % 3];
+          if(u > w) std::swap(u, w);
+          m_edges.push_back({u, w, t});
+        }
+      std::sort(m_edges.begin(), m_edges.end());
+      const int E2 = static_cast<int>(m_edges.size());
+      if(E2 % 2 != 0) return false;
+      for(int k = 0; k < E2; k += 2) {
+        if(m_edges[k][0] != m_edges[k + 1][0] || m_edges[k][1] != m_edges[k + 1][1]) return false;
+        if(k + 2 < E2 && m_edges[k + 2][0] == m_edges[k][0] && m_edges[k + 2][1] == m_edges[k][1]) return false;
+      }
+      const int E = E2 / 2;
+      if(V - E + F != 2) return false;
+      // Connected: union-find over facets through their edges.
+      m_uf.resize(F);
+      for(int t = 0; t < F; ++t) m_uf[t] = t;
+      auto find = [&](int x) {
+        while(m_uf[x] != x) { m_uf[x] = m_uf[m_uf[x]]; x = m_uf[x]; }
+        return x;
+      };
+      int components = F;
+      for(int k = 0; k < E2; k += 2) {
+        const int a = find(m_edges[k][2]), b = find(m_edges[k + 1][2]);
+        if(a != b) { m_uf[a] = b; --components; }
+      }
+      if(components != 1) return false;
+      // Vertex links are single cycles: around each vertex, count the facets (= link edges) and
+      // walk the link; a pinched vertex has a link made of several cycles.
+      for(int v = 0; v < V; ++v) {
+        m_link.clear();
+        for(int t = 0; t < F; ++t)
+          for(int a = 0; a < 3; ++a)
+            if(m_tris[t][a] == v) m_link.push_back({m_tris[t][(a + 1) % 3], m_tris[t][(a + 2) % 3]});
+        // Walk: the link is oriented (consistent orientation), follow next = entry starting at end.
+        int start = m_link[0].first, cur = m_link[0].second, steps = 1;
+        while(cur != start && steps <= static_cast<int>(m_link.size())) {
+          bool found = false;
+          for(const auto& e : m_link)
+            if(e.first == cur) { cur = e.second; found = true; break; }
+          if(!found) return false;
+          ++steps;
+        }
+        if(cur != start || steps != static_cast<int>(m_link.size())) return false;
+      }
+      return true;
+    }
+
+    std::pair<bool, Refusal_reason> grow_and_decide(Cell_handle seed, Region_info& info, Initial_region kind)
+    {
+      m_cells.clear();
+      m_marks.clear();
+      const Region_index r = m_e->m_ad.region(seed);
+      initial_region(seed, r, kind);
+      std::size_t expansions = 0;
+      for(;;) {
+        compute_boundary();
+        info.size = m_cells.size();
+        info.expansions = expansions;
+        const Bare_point c = centroid();
+        m_failing.clear();
+        for(const Facet& f : m_boundary)
+          if(m_e->orientation_with(f.first, f.second, c) != CGAL::POSITIVE) m_failing.push_back(f);
+
+        if(m_failing.empty()) {
+          if(!is_ball()) return std::make_pair(false, Refusal_reason::NOT_A_BALL);
+          std::pair<bool, Refusal_reason> res = decide(c, info);
+          if(res.first || !m_e->m_opt.expand_when_not_better || expansions >= m_e->m_opt.maximum_number_of_expansions)
+            return res;
+          // Not better: grow behind the facets of the worst new cells, worst first.
+          m_order.clear();
+          for(std::size_t b = 0; b < m_boundary.size(); ++b) m_order.emplace_back(new_quality(b, m_point), b);
+          std::sort(m_order.begin(), m_order.end());
+          Cell_handle next;
+          for(const auto& e : m_order) {
+            Cell_handle n = m_boundary[e.second].first->neighbor(m_boundary[e.second].second);
+            if(is_addable(n, r)) { next = n; break; }
+          }
+          if(next == Cell_handle()) return res;
+          add(next);
+          ++expansions;
+          continue;
+        }
+        if(expansions >= m_e->m_opt.maximum_number_of_expansions)
+          return std::make_pair(false, Refusal_reason::STEP_CAP_REACHED);
+
+        // The cells behind the failing facets, the one behind most failing facets first.
+        m_behind.clear();
+        for(const Facet& f : m_failing) {
+          Cell_handle n = f.first->neighbor(f.second);
+          auto it = std::find_if(m_behind.begin(), m_behind.end(), [&](const auto& e) { return e.first == n; });
+          if(it == m_behind.end()) m_behind.emplace_back(n, 1);
+          else ++it->second;
+        }
+        std::stable_sort(m_behind.begin(), m_behind.end(),
+                         [](const auto& a, const auto& b) { return a.second > b.second; });
+        Cell_handle next;
+        for(const auto& e : m_behind)
+          if(is_addable(e.first, r)) { next = e.first; break; }
+        if(next == Cell_handle()) {
+          // Internal alternative elements: the cells behind the other facets of the cavity cells
+          // that own a failing facet, which move the centre away from the blocking facet.
+          for(const Facet& f : m_failing) {
+            for(int j = 0; j < 4 && next == Cell_handle(); ++j) {
+              if(j == f.second) continue;
+              Cell_handle n = f.first->neighbor(j);
+              if(is_addable(n, r)) next = n;
+            }
+            if(next != Cell_handle()) break;
+          }
+        }
+        if(next == Cell_handle()) return std::make_pair(false, Refusal_reason::BLOCKED_BY_CONSTRAINTS);
         add(next);
         ++expansions;
-        continue;
       }
-      if(expansions >= m_opt.maximum_number_of_expansions)
-        return std::make_pair(false, Refusal_reason::STEP_CAP_REACHED);
+    }
 
-      // The cells behind the failing facets, the one behind most failing facets first.
-      m_behind.clear();
-      for(const Facet& f : m_failing) {
-        Cell_handle n = f.first->neighbor(f.second);
-        auto it = std::find_if(m_behind.begin(), m_behind.end(), [&](const auto& e) { return e.first == n; });
-        if(it == m_behind.end()) m_behind.emplace_back(n, 1);
-        else ++it->second;
+    std::pair<bool, Refusal_reason> decide(const Bare_point& c, Region_info& info)
+    {
+      double worst_old = (std::numeric_limits<double>::max)();
+      std::size_t ill_old = 0;
+      for(Cell_handle cell : m_cells) {
+        const double q = m_e->quality(cell);
+        worst_old = (std::min)(worst_old, q);
+        if(q < m_e->m_opt.threshold) ++ill_old;
       }
-      std::stable_sort(m_behind.begin(), m_behind.end(),
-                       [](const auto& a, const auto& b) { return a.second > b.second; });
-      Cell_handle next;
-      for(const auto& e : m_behind)
-        if(is_addable(e.first, r)) { next = e.first; break; }
-      if(next == Cell_handle()) {
-        // Internal alternative elements: the cells behind the other facets of the cavity cells
-        // that own a failing facet, which move the centre away from the blocking facet.
-        for(const Facet& f : m_failing) {
-          for(int j = 0; j < 4 && next == Cell_handle(); ++j) {
-            if(j == f.second) continue;
-            Cell_handle n = f.first->neighbor(j);
-            if(is_addable(n, r)) next = n;
+      info.worst_old_quality = worst_old;
+
+      cache_boundary_points();
+      Bare_point p = c;
+      double worst_new = worst_new_quality(p);
+      if(m_e->m_opt.vertex_placement == Vertex_placement::OPTIMIZED) p = optimize_point(c, worst_new);
+      m_apex = Vertex_handle();
+      m_point = p;
+      bool ok = worst_new > worst_old && count_ill_new(p) <= ill_old;
+
+      if(m_e->m_opt.remesh_from_boundary_vertex) {
+        // A star from an existing boundary vertex that sees every facet not incident to it.
+        Vertex_handle best_v;
+        double best_w = ok ? worst_new : worst_old;
+        // Candidates in the lexicographic order of their points, not of their addresses, so that
+        // ties are broken the same way whatever the memory layout of the triangulation.
+        m_candidates.assign(m_bverts.begin(), m_bverts.end());
+        std::sort(m_candidates.begin(), m_candidates.end(), [this](Vertex_handle a, Vertex_handle b) {
+          return m_e->m_tr.geom_traits().compare_xyz_3_object()(m_e->point(a), m_e->point(b)) == CGAL::SMALLER;
+        });
+        for(Vertex_handle v : m_candidates) {
+          const Bare_point pv = m_e->point(v);
+          double w = (std::numeric_limits<double>::max)();
+          std::size_t ill = 0;
+          bool valid = true;
+          for(std::size_t b = 0; b < m_boundary.size(); ++b) {
+            const Facet& f = m_boundary[b];
+            if(f.first->has_vertex(v) && f.first->index(v) != f.second) continue; // incident facet
+            const double q = new_quality(b, pv);
+            if(q <= best_w) { valid = false; break; }
+            if(m_e->orientation_with(f.first, f.second, pv) != CGAL::POSITIVE) { valid = false; break; }
+            if(q < m_e->m_opt.threshold) ++ill;
+            w = (std::min)(w, q);
+            if(w <= best_w) { valid = false; break; }
           }
-          if(next != Cell_handle()) break;
+          if(valid && w > best_w && ill <= ill_old) { best_w = w; best_v = v; }
+        }
+        if(best_v != Vertex_handle()) {
+          m_apex = best_v;
+          worst_new = best_w;
+          ok = true;
         }
       }
-      if(next == Cell_handle()) return std::make_pair(false, Refusal_reason::BLOCKED_BY_CONSTRAINTS);
-      add(next);
-      ++expansions;
+      info.worst_new_quality = worst_new;
+      if(!ok) return std::make_pair(false, Refusal_reason::NOT_BETTER);
+      return std::make_pair(true, Refusal_reason::NOT_BETTER);
     }
-  }
 
-  std::pair<bool, Refusal_reason> decide(const Bare_point& c, Region_info& info)
-  {
-    double worst_old = (std::numeric_limits<double>::max)();
-    std::size_t ill_old = 0;
-    for(Cell_handle cell : m_cells) {
-      const double q = quality(cell);
-      worst_old = (std::min)(worst_old, q);
-      if(q < m_opt.threshold) ++ill_old;
-    }
-    info.worst_old_quality = worst_old;
 
-    cache_boundary_points();
-    Bare_point p = c;
-    double worst_new = worst_new_quality(p);
-    if(m_opt.vertex_placement == Vertex_placement::OPTIMIZED) p = optimize_point(c, worst_new);
-    m_apex = Vertex_handle();
-    m_point = p;
-    bool ok = worst_new > worst_old && count_ill_new(p) <= ill_old;
+    const Cavity_engine_3* m_e;
+    Cell_mark_set m_marks;
+    std::vector<Cell_handle> m_cells, m_walk;
+    std::vector<Facet> m_boundary, m_failing;
+    std::vector<std::pair<Cell_handle, int>> m_behind;
+    std::vector<Vertex_handle> m_bverts, m_candidates;
+    std::vector<std::array<int, 3>> m_tris, m_edges;
+    std::vector<int> m_uf;
+    std::vector<std::pair<int, int>> m_link;
+    std::vector<std::array<Bare_point, 4>> m_fpts;
+    std::vector<std::pair<double, std::size_t>> m_order;
+    Vertex_handle m_apex;
+    Bare_point m_point;
+  };
 
-    if(m_opt.remesh_from_boundary_vertex) {
-      // A star from an existing boundary vertex that sees every facet not incident to it.
-      Vertex_handle best_v;
-      double best_w = ok ? worst_new : worst_old;
-      // Candidates in the lexicographic order of their points, not of their addresses, so that
-      // ties are broken the same way whatever the memory layout of the triangulation.
-      m_candidates.assign(m_bverts.begin(), m_bverts.end());
-      std::sort(m_candidates.begin(), m_candidates.end(), [this](Vertex_handle a, Vertex_handle b) {
-        return m_tr.geom_traits().compare_xyz_3_object()(point(a), point(b)) == CGAL::SMALLER;
-      });
-      for(Vertex_handle v : m_candidates) {
-        const Bare_point pv = point(v);
-        double w = (std::numeric_limits<double>::max)();
-        std::size_t ill = 0;
-        bool valid = true;
-        for(std::size_t b = 0; b < m_boundary.size(); ++b) {
-          const Facet& f = m_boundary[b];
-          if(f.first->has_vertex(v) && f.first->index(v) != f.second) continue; // incident facet
-          const double q = new_quality(b, pv);
-          if(q <= best_w) { valid = false; break; }
-          if(orientation_with(f.first, f.second, pv) != CGAL::POSITIVE) { valid = false; break; }
-          if(q < m_opt.threshold) ++ill;
-          w = (std::min)(w, q);
-          if(w <= best_w) { valid = false; break; }
-        }
-        if(valid && w > best_w && ill <= ill_old) { best_w = w; best_v = v; }
-      }
-      if(best_v != Vertex_handle()) {
-        m_apex = best_v;
-        worst_new = best_w;
-        ok = true;
-      }
-    }
-    info.worst_new_quality = worst_new;
-    if(!ok) return std::make_pair(false, Refusal_reason::NOT_BETTER);
-    return std::make_pair(true, Refusal_reason::NOT_BETTER);
-  }
-
+private:
   // Replaces the cavity by the star of the apex (the new point, or an existing boundary vertex).
-  void commit(Region_info& /*info*/)
+  void commit(Region_grower& g, Region_info& /*info*/)
   {
     auto& tds = m_tr.tds();
-    const Region_index r = m_ad.region(m_cells.front());
+    const Region_index r = m_ad.region(g.m_cells.front());
 
     // Interior vertices of the cavity: vertices of cavity cells not on a boundary facet.
-    m_bverts.clear();
-    for(const Facet& f : m_boundary)
+    g.m_bverts.clear();
+    for(const Facet& f : g.m_boundary)
       for(int k = 0; k < 4; ++k)
-        if(k != f.second) m_bverts.push_back(f.first->vertex(k));
-    std::sort(m_bverts.begin(), m_bverts.end());
-    m_bverts.erase(std::unique(m_bverts.begin(), m_bverts.end()), m_bverts.end());
+        if(k != f.second) g.m_bverts.push_back(f.first->vertex(k));
+    std::sort(g.m_bverts.begin(), g.m_bverts.end());
+    g.m_bverts.erase(std::unique(g.m_bverts.begin(), g.m_bverts.end()), g.m_bverts.end());
     m_interior.clear();
-    for(Cell_handle c : m_cells)
+    for(Cell_handle c : g.m_cells)
       for(int k = 0; k < 4; ++k) {
         Vertex_handle v = c->vertex(k);
-        if(!std::binary_search(m_bverts.begin(), m_bverts.end(), v) &&
+        if(!std::binary_search(g.m_bverts.begin(), g.m_bverts.end(), v) &&
            std::find(m_interior.begin(), m_interior.end(), v) == m_interior.end())
           m_interior.push_back(v);
       }
 
     // The outside side of every boundary facet, read before anything is deleted.
     m_outside.clear();
-    for(const Facet& f : m_boundary) {
+    for(const Facet& f : g.m_boundary) {
       Cell_handle n = f.first->neighbor(f.second);
       m_outside.emplace_back(n, n->index(f.first));
     }
 
-    m_ad.before_remove(m_cells);
+    m_ad.before_remove(g.m_cells);
 
-    const bool new_vertex = (m_apex == Vertex_handle());
-    Vertex_handle apex = m_apex;
+    const bool new_vertex = (g.m_apex == Vertex_handle());
+    Vertex_handle apex = g.m_apex;
     if(new_vertex) {
       apex = tds.create_vertex();
-      apex->set_point(Tr_point(m_point));
+      apex->set_point(Tr_point(g.m_point));
       ++m_vertices_created;
     } else {
       ++m_regions_without_new_vertex;
@@ -639,8 +753,8 @@ private:
     m_faces.clear();
     m_new_outside.clear();
     m_outside_faces.clear();
-    for(std::size_t b = 0; b < m_boundary.size(); ++b) {
-      const Facet& f = m_boundary[b];
+    for(std::size_t b = 0; b < g.m_boundary.size(); ++b) {
+      const Facet& f = g.m_boundary[b];
       const Cell_handle c = f.first;
       const int i = f.second;
       if(!new_vertex && c->has_vertex(apex) && c->index(apex) != i) {
@@ -675,12 +789,9 @@ private:
       m_new_outside.push_back(Facet(nc, nc->index(of.first)));
     }
 
-    m_cells_deleted += m_cells.size();
+    m_cells_deleted += g.m_cells.size();
     m_cells_created += m_new_cells.size();
-    for(Cell_handle c : m_cells) {
-      c->tds_data().clear();
-      tds.delete_cell(c);
-    }
+    for(Cell_handle c : g.m_cells) tds.delete_cell(c);
     for(Vertex_handle v : m_interior) {
       tds.delete_vertex(v);
       ++m_vertices_removed;
@@ -733,24 +844,19 @@ private:
     m_faces.push_back(e);
   }
 
+
   Adaptor& m_ad;
   Tr& m_tr;
   QualityMeasure m_q;
   Cavity_options m_opt;
+  Region_grower m_grower; // the sequential steps' grower
 
-  // Buffers reused from one region to the next (no allocation in the steady state).
-  std::vector<Cell_handle> m_cells, m_walk, m_new_cells;
-  std::vector<Facet> m_boundary, m_failing, m_new_outside, m_outside_faces;
-  std::vector<std::pair<Cell_handle, int>> m_behind, m_outside;
-  std::vector<Vertex_handle> m_bverts, m_interior, m_candidates;
-  std::vector<std::array<int, 3>> m_tris, m_edges;
-  std::vector<int> m_uf;
-  std::vector<std::pair<int, int>> m_link;
+  // Buffers of `commit()`, reused from one region to the next.
+  std::vector<Cell_handle> m_new_cells;
+  std::vector<Facet> m_new_outside, m_outside_faces;
+  std::vector<std::pair<Cell_handle, int>> m_outside;
+  std::vector<Vertex_handle> m_interior;
   std::vector<Face_entry> m_faces;
-  std::vector<std::array<Bare_point, 4>> m_fpts;
-  std::vector<std::pair<double, std::size_t>> m_order;
-  Vertex_handle m_apex;
-  Bare_point m_point;
 
   std::size_t m_cells_deleted = 0, m_cells_created = 0, m_vertices_created = 0, m_vertices_removed = 0,
               m_regions_without_new_vertex = 0;

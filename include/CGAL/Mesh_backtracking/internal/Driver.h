@@ -13,12 +13,19 @@
 #include <CGAL/Mesh_backtracking/Statistics.h>
 #include <CGAL/Mesh_optimization_return_code.h>
 #include <CGAL/Real_timer.h>
+#include <CGAL/tags.h>
+
+#ifdef CGAL_LINKED_WITH_TBB
+#  include <tbb/blocked_range.h>
+#  include <tbb/parallel_for.h>
+#endif
 
 #include <algorithm>
 #include <functional>
 #include <iostream>
 #include <limits>
 #include <queue>
+#include <type_traits>
 #include <unordered_set>
 #include <utility>
 #include <vector>
@@ -36,6 +43,34 @@ struct Driver_options
   bool requeue_new_elements = false;
   bool verbose = false;
 };
+
+// `f(i)` for every `i` in [0, n): concurrently with TBB, else in order.
+template <class F>
+void for_each_index_concurrently(std::size_t n, const F& f)
+{
+#ifdef CGAL_LINKED_WITH_TBB
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, 1), [&](const tbb::blocked_range<std::size_t>& r) {
+    for(std::size_t i = r.begin(); i != r.end(); ++i) f(i);
+  });
+#else
+  for(std::size_t i = 0; i < n; ++i) f(i);
+#endif
+}
+
+// The region grower of an engine that has one (the parallel mode's), else an empty type.
+struct No_region_grower {};
+template <class Engine, class = void>
+struct Region_grower_of { typedef No_region_grower type; };
+template <class Engine>
+struct Region_grower_of<Engine, std::void_t<typename Engine::Region_grower>>
+{
+  typedef typename Engine::Region_grower type;
+};
+
+// The number of ill-shaped elements whose regions are grown concurrently in one step of the
+// parallel mode. It is a constant, not a function of the number of threads, so that the result
+// of a run does not depend on the number of threads.
+constexpr std::size_t concurrent_batch_size = 32;
 
 struct Handle_hash
 {
@@ -59,10 +94,27 @@ struct Handle_hash
                                                OnRemoved on_removed, OnCreated on_created);
         // on_removed(h) before an element is deleted, on_created(h, quality) after one is created
     std::size_t number_of_elements();
+
+  With `ConcurrencyTag` = `CGAL::Parallel_tag`, the engine also provides region growers that
+  only read the mesh, so that several regions can be grown at the same time:
+    Region_grower make_grower() const;
+    // grower.grow(seed, info) -> std::pair<bool, Refusal_reason>, grower.cells()
+    template <class OnRemoved, class OnCreated>
+    void apply(Region_grower& g, Region_info& info, OnRemoved on_removed, OnCreated on_created);
+
+  The parallel mode takes the next `concurrent_batch_size` ill-shaped elements of the queue (worst
+  first), grows and decides their regions concurrently on the same mesh, then goes through them
+  sequentially in queue order: an accepted region is applied unless an earlier region of the batch
+  deleted one of its cells; a refused region stands unless an earlier region of the batch changed
+  a neighbour of one of its cells. The others are put back in the queue, to be grown again on the
+  current mesh. The outcome depends only on the mesh and the options, not on the number of
+  threads or their timing.
 */
-template <class Engine, class Visitor>
+template <class Engine, class Visitor, class ConcurrencyTag = CGAL::Sequential_tag>
 class Driver
 {
+  static constexpr bool is_parallel = std::is_same<ConcurrencyTag, CGAL::Parallel_tag>::value;
+
   typedef typename Engine::Element_handle Element_handle;
 
 public:
@@ -99,9 +151,7 @@ public:
 
     // Worst first: a min-heap on quality; ties broken by the order of the scan (sequence
     // number), so that runs are deterministic.
-    typedef std::pair<std::pair<double, std::size_t>, Element_handle> Entry;
-    auto cmp = [](const Entry& a, const Entry& b) { return a.first > b.first; };
-    std::priority_queue<Entry, std::vector<Entry>, decltype(cmp)> heap(cmp);
+    Heap heap;
     std::size_t seq = 0;
     for(const auto& e : queue) heap.push(Entry(std::make_pair(e.first, seq++), e.second));
     queue.clear();
@@ -109,6 +159,7 @@ public:
 
     auto on_removed = [&](Element_handle h) { m_pending.erase(h); };
     auto on_created = [&](Element_handle h, double q) {
+      if constexpr(is_parallel) m_created.insert(h);
       if(m_options.requeue_new_elements && q < m_options.threshold) {
         heap.push(Entry(std::make_pair(q, seq++), h));
         m_pending.insert(h);
@@ -124,6 +175,14 @@ public:
           code = TIME_LIMIT_REACHED;
           stop = true;
           break;
+        }
+        if constexpr(is_parallel) {
+          if(!run_batch(heap, seq, pass, remeshed_in_pass, stats, on_removed, on_created)) {
+            code = TIME_LIMIT_REACHED;
+            stop = true;
+            break;
+          }
+          continue;
         }
         const Element_handle h = heap.top().second;
         heap.pop();
@@ -143,16 +202,8 @@ public:
         if(!m_visitor.region_attempted(info)) { code = TIME_LIMIT_REACHED; stop = true; break; }
         ++stats.number_of_regions_tried;
 
-        std::pair<bool, Refusal_reason> res = m_engine.try_region(h, info, on_removed, on_created);
-        if(res.first) {
-          ++stats.number_of_regions_remeshed;
-          ++remeshed_in_pass;
-          if(info.size > stats.largest_cavity) stats.largest_cavity = info.size;
-          if(!m_visitor.region_accepted(info)) { code = TIME_LIMIT_REACHED; stop = true; break; }
-        } else {
-          stats.count_refusal(res.second);
-          if(!m_visitor.region_refused(info, res.second)) { code = TIME_LIMIT_REACHED; stop = true; break; }
-        }
+        const std::pair<bool, Refusal_reason> res = m_engine.try_region(h, info, on_removed, on_created);
+        if(!record(res, info, remeshed_in_pass, stats)) { code = TIME_LIMIT_REACHED; stop = true; break; }
       }
       if(m_options.verbose)
         std::cerr << "[backtracking] pass " << pass << ": " << remeshed_in_pass << " re-meshed, "
@@ -197,10 +248,106 @@ public:
   }
 
 private:
+  // Worst first: a min-heap on quality; ties broken by the order of the scan (sequence number),
+  // so that runs are deterministic.
+  typedef std::pair<std::pair<double, std::size_t>, Element_handle> Entry;
+  struct Entry_greater
+  {
+    bool operator()(const Entry& a, const Entry& b) const { return a.first > b.first; }
+  };
+  typedef std::priority_queue<Entry, std::vector<Entry>, Entry_greater> Heap;
+
+  // The statistics and the visitor after a decision; false stops the run.
+  bool record(const std::pair<bool, Refusal_reason>& res, const Region_info& info,
+              std::size_t& remeshed_in_pass, Backtracking_statistics& stats)
+  {
+    if(res.first) {
+      ++stats.number_of_regions_remeshed;
+      ++remeshed_in_pass;
+      if(info.size > stats.largest_cavity) stats.largest_cavity = info.size;
+      return m_visitor.region_accepted(info);
+    }
+    stats.count_refusal(res.second);
+    return m_visitor.region_refused(info, res.second);
+  }
+
+  // One step of the parallel mode (see above); false stops the run.
+  template <class OnRemoved, class OnCreated>
+  bool run_batch(Heap& heap, std::size_t& seq, std::size_t pass, std::size_t& remeshed_in_pass,
+                 Backtracking_statistics& stats, OnRemoved& on_removed, OnCreated& on_created)
+  {
+    m_batch.clear();
+    while(m_batch.size() < concurrent_batch_size && !heap.empty()) {
+      const Element_handle h = heap.top().second;
+      heap.pop();
+      auto it = m_pending.find(h);
+      if(it == m_pending.end()) {
+        ++stats.number_of_elements_already_removed;
+        continue;
+      }
+      m_pending.erase(it);
+      const double q = m_engine.quality(h);
+      if(q < m_options.threshold) m_batch.emplace_back(h, q);
+    }
+    const std::size_t n = m_batch.size();
+    if(n == 0) return true;
+    while(m_growers.size() < n) m_growers.push_back(m_engine.make_grower());
+    m_infos.assign(n, Region_info());
+    m_results.resize(n);
+    for(std::size_t i = 0; i < n; ++i) {
+      m_infos[i].seed_quality = m_batch[i].second;
+      m_infos[i].pass = pass;
+    }
+    for_each_index_concurrently(n, [&](std::size_t i) {
+      m_results[i] = m_growers[i].grow(m_batch[i].first, m_infos[i]);
+    });
+
+    m_deleted.clear();
+    m_created.clear();
+    for(std::size_t i = 0; i < n; ++i) {
+      const Element_handle seed = m_batch[i].first;
+      if(m_deleted.count(seed) > 0) {
+        // Removed by an earlier region of the batch (its new elements were queued if ill-shaped).
+        ++stats.number_of_elements_already_removed;
+        continue;
+      }
+      bool stale = false;
+      for(const Element_handle& c : m_growers[i].cells())
+        if(m_deleted.count(c) > 0) { stale = true; break; }
+      if(!stale && !m_results[i].first && !m_created.empty())
+        for(const Element_handle& c : m_growers[i].cells()) {
+          for(int j = 0; j < Engine::number_of_neighbors && !stale; ++j)
+            stale = m_created.count(c->neighbor(j)) > 0;
+          if(stale) break;
+        }
+      if(stale) {
+        ++stats.number_of_regions_postponed;
+        heap.push(Entry(std::make_pair(m_batch[i].second, seq++), seed));
+        m_pending.insert(seed);
+        continue;
+      }
+      if(!m_visitor.region_attempted(m_infos[i])) return false;
+      ++stats.number_of_regions_tried;
+      if(m_results[i].first) {
+        for(const Element_handle& c : m_growers[i].cells()) m_deleted.insert(c);
+        m_engine.apply(m_growers[i], m_infos[i], on_removed, on_created);
+      }
+      if(!record(m_results[i], m_infos[i], remeshed_in_pass, stats)) return false;
+    }
+    return true;
+  }
+
   Engine& m_engine;
   Visitor& m_visitor;
   Driver_options m_options;
   std::unordered_set<Element_handle, Handle_hash> m_pending;
+
+  // The parallel mode's buffers.
+  std::vector<std::pair<Element_handle, double>> m_batch;
+  std::vector<typename Region_grower_of<Engine>::type> m_growers;
+  std::vector<Region_info> m_infos;
+  std::vector<std::pair<bool, Refusal_reason>> m_results;
+  std::unordered_set<Element_handle, Handle_hash> m_deleted, m_created;
 };
 
 } // namespace internal
