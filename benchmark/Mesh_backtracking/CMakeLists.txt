@@ -38,6 +38,18 @@ target_include_directories(mesh_backtracking_benchmark PRIVATE
   "${CMAKE_CURRENT_SOURCE_DIR}" "${_mb_root}/test/Mesh_backtracking/include")
 target_compile_definitions(mesh_backtracking_benchmark PRIVATE
   "MESH_BACKTRACKING_DATA_DIR=\"${MESH_BACKTRACKING_DATA_DIR}\"")
+# The parallel mode with TBB (Debian package libtbb-dev), when found.
+if(NOT TARGET CGAL::TBB_support)
+  find_package(TBB QUIET)
+  if(TBB_FOUND)
+    include(CGAL_TBB_support)
+  endif()
+endif()
+if(TARGET CGAL::TBB_support)
+  target_link_libraries(mesh_backtracking_benchmark PRIVATE CGAL::TBB_support)
+else()
+  message(STATUS "Mesh_backtracking benchmark: TBB not found (apt-get install libtbb-dev); no parallel mode")
+endif()
 # Release with -O3 whatever the build type of the rest of the project (NDEBUG: no assertions).
 target_compile_options(mesh_backtracking_benchmark PRIVATE -O3 -DNDEBUG)
 if(MESH_BACKTRACKING_GMSH_INCLUDE_DIR AND MESH_BACKTRACKING_GMSH_LIBRARY)

@@ -19,6 +19,12 @@
 #include <CGAL/Kernel_traits.h>
 #include <CGAL/enum.h>
 #include <CGAL/Mesh_optimization_return_code.h>
+#include <CGAL/backtrack_optimize_mesh_3.h>
+#include <CGAL/tags.h>
+
+#ifdef CGAL_LINKED_WITH_TBB
+#  include <tbb/task_arena.h>
+#endif
 
 #include <algorithm>
 #include <array>
@@ -206,6 +212,37 @@ inline const char* to_string(CGAL::Mesh_optimization_return_code c)
   }
 }
 
+// The parallel mode (CGAL::Parallel_tag) is measured when the program is linked with TBB.
+inline bool benchmark_has_parallel_mode()
+{
+#ifdef CGAL_LINKED_WITH_TBB
+  return true;
+#else
+  return false;
+#endif
+}
+
+// The threads the parallel mode may use.
+inline int benchmark_threads()
+{
+#ifdef CGAL_LINKED_WITH_TBB
+  return tbb::this_task_arena::max_concurrency();
+#else
+  return 1;
+#endif
+}
+
+// `backtrack_optimize_mesh_3<CGAL::Parallel_tag>()` (never called without TBB).
+template <class Mesh, class NamedParameters>
+CGAL::Mesh_optimization_return_code backtrack_in_parallel(Mesh& mesh, const NamedParameters& np)
+{
+#ifdef CGAL_LINKED_WITH_TBB
+  return CGAL::backtrack_optimize_mesh_3<CGAL::Parallel_tag>(mesh, np);
+#else
+  return CGAL::backtrack_optimize_mesh_3(mesh, np);
+#endif
+}
+
 inline void add_statistics(Record& r, const MB::Backtracking_statistics& s)
 {
   r.add("bt_scanned", s.number_of_elements_scanned)
@@ -213,6 +250,7 @@ inline void add_statistics(Record& r, const MB::Backtracking_statistics& s)
     .add("bt_ill_after", s.number_of_ill_shaped_elements_after)
     .add("bt_already_removed", s.number_of_elements_already_removed)
     .add("bt_regions_tried", s.number_of_regions_tried)
+    .add("bt_regions_postponed", s.number_of_regions_postponed)
     .add("bt_regions_accepted", s.number_of_regions_remeshed)
     .add("bt_regions_accepted_without_new_vertex", s.number_of_regions_remeshed_without_new_vertex)
     .add("bt_regions_refused", s.number_of_regions_refused())

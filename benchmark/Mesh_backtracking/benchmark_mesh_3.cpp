@@ -24,6 +24,9 @@
 #include <CGAL/Mesh_criteria_3.h>
 #include <CGAL/Mesh_triangulation_3.h>
 #include <CGAL/Polyhedral_mesh_domain_with_features_3.h>
+// With TBB, CGAL 5.5's Slivers_exuder.h (exude_mesh_3.h) uses the worksharing data structures
+// without including their header.
+#include <CGAL/Mesh_3/Worksharing_data_structures.h>
 #include <CGAL/exude_mesh_3.h>
 #include <CGAL/lloyd_optimize_mesh_3.h>
 #include <CGAL/make_mesh_3.h>
@@ -88,6 +91,8 @@ std::string describe_step(const std::string& step, const Optimizer_settings& o)
     os << "backtrack_optimize_mesh_3(paper_settings())";
   else if(step == "bt")
     os << "backtrack_optimize_mesh_3(default_values())";
+  else if(step == "bt_parallel")
+    os << "backtrack_optimize_mesh_3<CGAL::Parallel_tag>(default_values()), " << benchmark_threads() << " threads";
   else if(step == "bt_dihedral")
     os << "backtrack_optimize_mesh_3(quality_measure(Minimum_dihedral_angle_3()))";
   else
@@ -122,10 +127,12 @@ void run_step(const std::string& step, C3T3& c3t3, const Domain& domain, const O
   else if(step == "exude")
     code = CGAL::exude_mesh_3(c3t3, cp::time_limit = o.exude_time_limit);
 #endif
-  else if(step == "bt" || step == "bt_paper" || step == "bt_dihedral") {
+  else if(step == "bt" || step == "bt_paper" || step == "bt_dihedral" || step == "bt_parallel") {
     MB::Backtracking_statistics st;
     if(step == "bt")
       code = CGAL::backtrack_optimize_mesh_3(c3t3, domain, params::default_values().statistics(&st));
+    else if(step == "bt_parallel")
+      code = backtrack_in_parallel(c3t3, params::default_values().statistics(&st));
     else if(step == "bt_dihedral")
       code = CGAL::backtrack_optimize_mesh_3(
         c3t3, domain, params::quality_measure(MB::Minimum_dihedral_angle_3()).statistics(&st));
@@ -157,13 +164,15 @@ std::vector<Node> configuration_tree()
   Node ope{"odt+perturb+exude", "exude", {ope_bt}};
   Node op{"odt+perturb", "perturb", {ope}};
   Node odt{"odt", "odt", {op}};
-  return {Node{"none", "none", {}},
-          Node{"lloyd", "lloyd", {}},
-          odt,
-          p,
-          Node{"exude", "exude", {}},
-          Node{"backtrack (paper settings)", "bt_paper", {}},
-          Node{"backtrack (defaults)", "bt", {Node{"backtrack+backtrack (dihedral)", "bt_dihedral", {}}}}};
+  std::vector<Node> nodes = {Node{"none", "none", {}},
+                             Node{"lloyd", "lloyd", {}},
+                             odt,
+                             p,
+                             Node{"exude", "exude", {}},
+                             Node{"backtrack (paper settings)", "bt_paper", {}},
+                             Node{"backtrack (defaults)", "bt", {Node{"backtrack+backtrack (dihedral)", "bt_dihedral", {}}}}};
+  if(benchmark_has_parallel_mode()) nodes.push_back(Node{"backtrack (defaults, parallel)", "bt_parallel", {}});
+  return nodes;
 }
 
 struct Context
@@ -503,6 +512,7 @@ int run_scaling_benchmark(const Arguments& args)
 
   std::vector<Node> nodes = {Node{"backtrack (defaults)", "bt", {}}, Node{"backtrack (paper settings)", "bt_paper", {}},
                              Node{"perturb", "perturb", {}}, Node{"exude", "exude", {}}};
+  if(benchmark_has_parallel_mode()) nodes.push_back(Node{"backtrack (defaults, parallel)", "bt_parallel", {}});
   run_tree(c3t3, domain, nodes, "", "", 0., ctx);
 
   // Profile of the hot path: back-tracking with the defaults under `perf record -g`.

@@ -197,11 +197,17 @@ void report_failure(const Context& ctx, const std::string& config, const std::st
   rec.append_to(ctx.out);
 }
 
-void run_backtracking(Medit_tr& mt, const Context& ctx, bool paper)
+// `mode`: 0 the paper's settings, 1 the defaults, 2 the defaults in parallel (CGAL::Parallel_tag).
+void run_backtracking(Medit_tr& mt, const Context& ctx, int mode)
 {
-  const std::string config = paper ? "backtrack (paper settings)" : "backtrack (defaults)";
-  const std::string parameters = paper ? "backtrack_optimize_mesh_3(tr, paper_settings() + the reader's constraint maps)"
-                                       : "backtrack_optimize_mesh_3(tr, default_values() + the reader's constraint maps)";
+  const bool paper = mode == 0;
+  const std::string config = paper ? "backtrack (paper settings)"
+                                   : (mode == 1 ? "backtrack (defaults)" : "backtrack (defaults, parallel)");
+  const std::string parameters =
+    paper ? "backtrack_optimize_mesh_3(tr, paper_settings() + the reader's constraint maps)"
+          : (mode == 1 ? "backtrack_optimize_mesh_3(tr, default_values() + the reader's constraint maps)"
+                       : "backtrack_optimize_mesh_3<CGAL::Parallel_tag>(tr, default_values() + the reader's constraint maps), " +
+                           std::to_string(benchmark_threads()) + " threads");
   std::cerr << "  " << ctx.input << ": " << config << std::endl;
   const std::string error = run_in_child([&] {
     Record rec = base_record(ctx, config, parameters);
@@ -212,16 +218,18 @@ void run_backtracking(Medit_tr& mt, const Context& ctx, bool paper)
     const double c0 = cpu_time();
     const double t0 = now();
     CGAL::Mesh_optimization_return_code code;
+    const auto with_constraints = [&](const auto& np) {
+      return np.statistics(&st)
+        .facet_is_constrained_map(mt.facet_is_constrained_map())
+        .edge_is_constrained_map(mt.edge_is_constrained_map())
+        .vertex_is_constrained_map(mt.vertex_is_constrained_map());
+    };
     if(paper)
-      code = CGAL::backtrack_optimize_mesh_3(mt.triangulation(), params::paper_settings().statistics(&st)
-                                               .facet_is_constrained_map(mt.facet_is_constrained_map())
-                                               .edge_is_constrained_map(mt.edge_is_constrained_map())
-                                               .vertex_is_constrained_map(mt.vertex_is_constrained_map()));
+      code = CGAL::backtrack_optimize_mesh_3(mt.triangulation(), with_constraints(params::paper_settings()));
+    else if(mode == 1)
+      code = CGAL::backtrack_optimize_mesh_3(mt.triangulation(), with_constraints(params::default_values()));
     else
-      code = CGAL::backtrack_optimize_mesh_3(mt.triangulation(), params::default_values().statistics(&st)
-                                               .facet_is_constrained_map(mt.facet_is_constrained_map())
-                                               .edge_is_constrained_map(mt.edge_is_constrained_map())
-                                               .vertex_is_constrained_map(mt.vertex_is_constrained_map()));
+      code = backtrack_in_parallel(mt.triangulation(), with_constraints(params::default_values()));
     const double t = now() - t0;
     rec.add("cpu_step", cpu_time() - c0);
     mem.stop();
@@ -355,7 +363,8 @@ int run_tetgen_benchmark(const Arguments& args)
 #else
   report_failure(ctx, "gmsh optimize", "", "not built with Gmsh (apt-get install libgmsh-dev)");
 #endif
-  run_backtracking(mt, ctx, true);
-  run_backtracking(mt, ctx, false);
+  run_backtracking(mt, ctx, 0);
+  run_backtracking(mt, ctx, 1);
+  if(benchmark_has_parallel_mode()) run_backtracking(mt, ctx, 2);
   return 0;
 }

@@ -18,12 +18,13 @@ import subprocess
 MESH3_ORDER = [
     "none", "lloyd", "odt", "perturb", "exude", "perturb+exude", "odt+perturb+exude",
     "backtrack (paper settings)", "backtrack (defaults)", "perturb+exude+backtrack",
-    "odt+perturb+exude+backtrack", "backtrack+backtrack (dihedral)",
+    "odt+perturb+exude+backtrack", "backtrack+backtrack (dihedral)", "backtrack (defaults, parallel)",
 ]
 MESH3_EXTRA = ["odt+perturb"]  # intermediate step of a chain: in the extra figures only
-TETGEN_ORDER = ["none", "tetgen -rYq1000O9/7", "gmsh optimize", "backtrack (paper settings)", "backtrack (defaults)"]
+TETGEN_ORDER = ["none", "tetgen -rYq1000O9/7", "gmsh optimize", "backtrack (paper settings)", "backtrack (defaults)",
+                "backtrack (defaults, parallel)"]
 BT_CONFIGS = {"backtrack (paper settings)", "backtrack (defaults)", "perturb+exude+backtrack", "odt+perturb+exude+backtrack",
-              "backtrack+backtrack (dihedral)"}
+              "backtrack+backtrack (dihedral)", "backtrack (defaults, parallel)"}
 
 
 def load(results):
@@ -295,7 +296,8 @@ def main():
               "`backtrack_optimize_mesh_3(c3t3, domain, paper_settings())`, the procedure as published; "
               "`backtrack (defaults)` and the chains ending in `backtrack` use the package's defaults; "
               "`backtrack+backtrack (dihedral)` follows the defaults with a second run whose measure is "
-              "`Minimum_dihedral_angle_3` (threshold 20 degrees).\n")
+              "`Minimum_dihedral_angle_3` (threshold 20 degrees); `backtrack (defaults, parallel)` is the "
+              "defaults with `CGAL::Parallel_tag` (see the section on the parallel mode).\n")
     for inp in mesh3_inputs:
         recs = by[("mesh3", inp)]
         base = recs.get("none", {})
@@ -353,7 +355,8 @@ def main():
             if c in BT_CONFIGS:
                 prev = {"backtrack (paper settings)": "none", "backtrack (defaults)": "none",
                         "perturb+exude+backtrack": "perturb+exude", "odt+perturb+exude+backtrack": "odt+perturb+exude",
-                        "backtrack+backtrack (dihedral)": "backtrack (defaults)"}[c]
+                        "backtrack+backtrack (dihedral)": "backtrack (defaults)",
+                        "backtrack (defaults, parallel)": "none"}[c]
                 if prev in recs and recs[prev].get("ok"):
                     v0 = q(recs[prev], "volume_per_subdomain") or {}
                     v1 = q(r, "volume_per_subdomain") or {}
@@ -539,6 +542,45 @@ def main():
                              m1 is not None and m0 is not None and m1 <= max(4 * m0, m0 + 4096),
                              f"{fmt(mb(m0), 1)} MB → {fmt(mb(m1), 1)} MB for {c1 / c0:.0f}× the cells (largest cavity {l0} → {l1}; "
                              f"the growth follows the {i1} queued cells and {g1:+d} new cells)"))
+
+    # --- Parallel mode -----------------------------------------------------------------------------
+    par_rows = []
+    for key in by:
+        group, inp = key
+        recs = by[key]
+        seq, par = recs.get("backtrack (defaults)"), recs.get("backtrack (defaults, parallel)")
+        if not (seq and seq.get("ok") and par and par.get("ok")):
+            continue
+        fs_, fp_ = flat(seq), flat(par)
+        threads = re.search(r"(\d+) threads", par.get("parameters", ""))
+        speedup = seq["time_step"] / par["time_step"] if par.get("time_step") else None
+        par_rows.append([group, inp, threads.group(1) if threads else "-",
+                         fmt(seq.get("time_step"), 3), fmt(par.get("time_step"), 3), f"{speedup:.2f}×" if speedup else "-",
+                         fmt(seq.get("cpu_step"), 3), fmt(par.get("cpu_step"), 3), par.get("bt_regions_postponed", "-"),
+                         f"{seq.get('bt_regions_tried', '-')} / {par.get('bt_regions_tried', '-')}",
+                         f"{fs_['cells']} / {fp_['cells']}",
+                         f"{fmt(fs_['min_dihedral_deg'], 2)} / {fmt(fp_['min_dihedral_deg'], 2)}",
+                         f"{fs_['dihedral_below_20']} / {fp_['dihedral_below_20']}",
+                         f"{fmt(fs_['radius_ratio_min'], 4)} / {fmt(fp_['radius_ratio_min'], 4)}",
+                         f"{fmt(fs_['percent_alpha_below_0.1'], 2)} / {fmt(fp_['percent_alpha_below_0.1'], 2)}"])
+        if speedup:
+            same = (fp_["dihedral_below_20"] <= fs_["dihedral_below_20"] + max(1, fs_["dihedral_below_20"] // 100)
+                    and fp_["min_dihedral_deg"] >= fs_["min_dihedral_deg"] - 0.5)
+            verdicts.append((f"{inp} ({group})", "parallel mode: the quality of the sequential run", same,
+                             f"min dihedral {fmt(fp_['min_dihedral_deg'], 2)}° vs {fmt(fs_['min_dihedral_deg'], 2)}°, "
+                             f"cells < 20° {fp_['dihedral_below_20']} vs {fs_['dihedral_below_20']}"))
+            verdicts.append((f"{inp} ({group})", "parallel mode: faster than the sequential run (wall)", speedup > 1.0,
+                             f"{speedup:.2f}× on {threads.group(1) if threads else '?'} threads "
+                             f"({fmt(par['time_step'], 3)} s vs {fmt(seq['time_step'], 3)} s)"))
+    if par_rows:
+        md.append("## Parallel mode\n")
+        md.append("`backtrack_optimize_mesh_3<CGAL::Parallel_tag>()` with the defaults, against the sequential run with "
+                  "the defaults, each on a copy of the same input in its own process, one after the other. Each figure "
+                  "pair is sequential / parallel. *Postponed*: regions grown concurrently and put back in the queue because "
+                  "an earlier region of their batch changed them.\n")
+        md.append(md_table(["group", "input", "threads", "wall seq. (s)", "wall par. (s)", "speed-up", "CPU seq. (s)",
+                            "CPU par. (s)", "postponed", "regions tried", "cells", "min dih (°)", "cells < 20°", "α min",
+                            "% α<0.1"], par_rows))
 
     # --- Profile ---------------------------------------------------------------------------------
     top = profile_top(os.path.join(results, "perf-report.txt"))

@@ -211,6 +211,13 @@ rely on the empty-sphere property (`insert()`, `remove()`, `move()`, `nearest_po
 `perturb_mesh_3()`, `exude_mesh_3()`, `lloyd_optimize_mesh_3()` and `odt_optimize_mesh_3()`) must
 not be called afterwards: run those optimizers before back-tracking.
 
+@tparam ConcurrencyTag `CGAL::Sequential_tag` (the default), `CGAL::Parallel_tag` (needs TBB: link
+        `CGAL::TBB_support`) or `CGAL::Parallel_if_available_tag`. In parallel, the regions of up to 32
+        ill-shaped cells are grown concurrently, then applied one at a time in the order of the queue;
+        a region that an earlier one of its batch changed is put back in the queue. Every guarantee
+        holds, and the result does not depend on the number of threads (see the user manual, section
+        "The Parallel Mode"). The kernel, the measure and the property maps are called concurrently:
+        the kernel must allow it, as `CGAL::Exact_predicates_inexact_constructions_kernel` does.
 @tparam Mesh a C3T3 or a `Triangulation_3`, as above
 @tparam NamedParameters a sequence of \ref bgl_namedparameters "Named Parameters"
 

@@ -12,6 +12,11 @@ else()
   target_link_libraries(backtrack_mesh PRIVATE CGAL::Mesh_backtracking)
 endif()
 
+# The parallel mode (--threads) with TBB, when found.
+if(TARGET CGAL::TBB_support)
+  target_link_libraries(backtrack_mesh PRIVATE CGAL::TBB_support)
+endif()
+
 include(GNUInstallDirs)
 # OPTIONAL: installing a build tree in which the program was not built is no error.
 install(TARGETS backtrack_mesh RUNTIME DESTINATION "${CMAKE_INSTALL_BINDIR}" OPTIONAL)

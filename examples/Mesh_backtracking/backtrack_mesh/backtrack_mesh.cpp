@@ -18,6 +18,11 @@
 #include <CGAL/Mesh_backtracking/IO/medit.h>
 #include <CGAL/Mesh_backtracking/Quality_report.h>
 
+#ifdef CGAL_LINKED_WITH_TBB
+#  include <tbb/global_control.h>
+#  include <tbb/task_arena.h>
+#endif
+
 #include <algorithm>
 #include <array>
 #include <charconv>
@@ -128,6 +133,7 @@ struct Options
   Given<bool> requeue, from_boundary_vertex, expand_when_not_better, retry_other_regions;
   bool reorient = false;
   bool quiet = false;
+  std::size_t threads = 1; // 1: sequential; otherwise the parallel mode on that many threads (0: all)
   std::string report_json, report_csv, histogram;
 
   // The settings of the run: the preset, then the options given.
@@ -240,6 +246,13 @@ void print_help(std::ostream& os)
      << "  --retry-other-regions, --no-retry-other-regions\n"
      << "                         when a region is refused, grow it again from the two other initial\n"
      << "                         regions " << both(on_off(d.retry_other_regions), on_off(p.retry_other_regions)) << "\n"
+     << "  --threads N            1 for the sequential mode (default); N >= 2 for the parallel mode\n"
+     << "                         (CGAL::Parallel_tag) on N threads, 0 on every core; the parallel\n"
+     << "                         mode gives the same mesh whatever the number of threads"
+#ifndef CGAL_LINKED_WITH_TBB
+     << " (not in\n                         this build: it needs TBB)"
+#endif
+     << "\n"
      << "\n"
      << "Exit status: 0 on success, 1 on a bad input or a failed output, 2 on a bad command line,\n"
      << "128 + the signal number when interrupted (130 for SIGINT, 143 for SIGTERM). A failure or an\n"
@@ -374,6 +387,14 @@ Options parse_options(int argc, char** argv, bool& help)
     else if(arg == "--no-expand-when-not-better") { no_value(); o.expand_when_not_better.set(false); }
     else if(arg == "--retry-other-regions") { no_value(); o.retry_other_regions.set(true); }
     else if(arg == "--no-retry-other-regions") { no_value(); o.retry_other_regions.set(false); }
+    else if(arg == "--threads") {
+      o.threads = parse_count(arg, need_value());
+#ifndef CGAL_LINKED_WITH_TBB
+      if(o.threads != 1)
+        throw Usage_error("--threads: this program was built without TBB (the parallel mode needs it; Debian: "
+                          "libtbb-dev), only --threads 1 is possible");
+#endif
+    }
     else if(arg == "--reorient") { no_value(); o.reorient = true; }
     else if(arg == "--quiet") { no_value(); o.quiet = true; }
     else if(arg == "--report-json") o.report_json = need_value();
@@ -553,6 +574,7 @@ void write_json(std::ostream& os, const Options& o, const std::string& input_nam
      << ", \"from_boundary_vertex\": " << (x.from_boundary_vertex ? "true" : "false")
      << ", \"expand_when_not_better\": " << (x.expand_when_not_better ? "true" : "false")
      << ", \"retry_other_regions\": " << (x.retry_other_regions ? "true" : "false")
+     << ", \"threads\": " << o.threads
      << ", \"reorient\": " << (o.reorient ? "true" : "false") << "},\n"
      << "  \"result\": " << json_escape(result) << ",\n"
      << "  \"statistics\": {";
@@ -751,8 +773,7 @@ CGAL::Mesh_optimization_return_code optimize(Medit_tr& mt, const Options& o, con
     if(c->subdomain_index() != 0 &&
        measure(c->vertex(0)->point(), c->vertex(1)->point(), c->vertex(2)->point(), c->vertex(3)->point()) < threshold)
       ++visitor.total;
-  return CGAL::backtrack_optimize_mesh_3(
-    mt.triangulation(),
+  const auto np =
     params::quality_measure(measure)
       .quality_threshold(threshold)
       .maximum_number_of_expansions(x.max_expansions)
@@ -768,7 +789,15 @@ CGAL::Mesh_optimization_return_code optimize(Medit_tr& mt, const Options& o, con
       .statistics(&st)
       .facet_is_constrained_map(mt.facet_is_constrained_map())
       .edge_is_constrained_map(mt.edge_is_constrained_map())
-      .vertex_is_constrained_map(mt.vertex_is_constrained_map()));
+      .vertex_is_constrained_map(mt.vertex_is_constrained_map());
+#ifdef CGAL_LINKED_WITH_TBB
+  if(o.threads != 1) {
+    const std::size_t n = o.threads == 0 ? static_cast<std::size_t>(tbb::this_task_arena::max_concurrency()) : o.threads;
+    tbb::global_control limit(tbb::global_control::max_allowed_parallelism, n);
+    return CGAL::backtrack_optimize_mesh_3<CGAL::Parallel_tag>(mt.triangulation(), np);
+  }
+#endif
+  return CGAL::backtrack_optimize_mesh_3(mt.triangulation(), np);
 }
 
 // The options of a run, as a command line.
@@ -782,7 +811,7 @@ std::string settings_line(const Options& o)
      << (x.requeue ? " --requeue" : " --no-requeue")
      << (x.from_boundary_vertex ? " --from-boundary-vertex" : " --no-from-boundary-vertex")
      << (x.expand_when_not_better ? " --expand-when-not-better" : " --no-expand-when-not-better")
-     << (x.retry_other_regions ? " --retry-other-regions" : " --no-retry-other-regions");
+     << (x.retry_other_regions ? " --retry-other-regions" : " --no-retry-other-regions") << " --threads " << o.threads;
   return os.str();
 }
 

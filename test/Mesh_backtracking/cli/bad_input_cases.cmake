@@ -18,7 +18,7 @@ set(MB_CLI_BAD_INPUT_CASES
   edge_not_an_edge
   # command line
   negative_threshold unknown_measure missing_argument bad_number unknown_option no_input
-  two_inputs demo_and_input zero_passes unknown_placement unknown_output_format bad_histogram_format
+  two_inputs demo_and_input zero_passes bad_threads unknown_placement unknown_output_format bad_histogram_format
   no_gnuplot output_directory_missing)
 # Runs that must succeed.
-set(MB_CLI_GOOD_CASES valid_cube reorient gmsh_style cgal_style help)
+set(MB_CLI_GOOD_CASES valid_cube reorient gmsh_style cgal_style threads help)

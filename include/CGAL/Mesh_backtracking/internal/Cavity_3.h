@@ -175,9 +175,10 @@ public:
   // configurations can never replace each other back and forth.
   double evaluate(std::array<Bare_point, 4> p) const
   {
+    const auto compare_xyz = m_tr.geom_traits().compare_xyz_3_object();
     bool odd = false;
     for(int i = 1; i < 4; ++i)
-      for(int j = i; j > 0 && CGAL::compare_xyz(p[j], p[j - 1]) == CGAL::SMALLER; --j) {
+      for(int j = i; j > 0 && compare_xyz(p[j], p[j - 1]) == CGAL::SMALLER; --j) {
         std::swap(p[j], p[j - 1]);
         odd = !odd;
       }
