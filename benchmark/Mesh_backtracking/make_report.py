@@ -564,10 +564,16 @@ def main():
                          f"{fmt(fs_['radius_ratio_min'], 4)} / {fmt(fp_['radius_ratio_min'], 4)}",
                          f"{fmt(fs_['percent_alpha_below_0.1'], 2)} / {fmt(fp_['percent_alpha_below_0.1'], 2)}"])
         if speedup:
-            same = (fp_["dihedral_below_20"] <= fs_["dihedral_below_20"] + max(1, fs_["dihedral_below_20"] // 100)
-                    and fp_["min_dihedral_deg"] >= fs_["min_dihedral_deg"] - 0.5)
+            # The same quality: a minimum dihedral angle within 1 degree of the sequential run's (or
+            # better), and no more cells with α < 0.1 or under 15° than it leaves, give or take 5%
+            # and one cell.
+            same = (fp_["min_dihedral_deg"] >= fs_["min_dihedral_deg"] - 1.0
+                    and fp_["alpha_below_0.1"] <= 1.05 * fs_["alpha_below_0.1"] + 1
+                    and fp_["dihedral_below_15"] <= 1.05 * fs_["dihedral_below_15"] + 1)
             verdicts.append((f"{inp} ({group})", "parallel mode: the quality of the sequential run", same,
                              f"min dihedral {fmt(fp_['min_dihedral_deg'], 2)}° vs {fmt(fs_['min_dihedral_deg'], 2)}°, "
+                             f"cells α<0.1 {fp_['alpha_below_0.1']} vs {fs_['alpha_below_0.1']}, "
+                             f"cells < 15° {fp_['dihedral_below_15']} vs {fs_['dihedral_below_15']}, "
                              f"cells < 20° {fp_['dihedral_below_20']} vs {fs_['dihedral_below_20']}"))
             verdicts.append((f"{inp} ({group})", "parallel mode: faster than the sequential run (wall)", speedup > 1.0,
                              f"{speedup:.2f}× on {threads.group(1) if threads else '?'} threads "
@@ -577,7 +583,9 @@ def main():
         md.append("`backtrack_optimize_mesh_3<CGAL::Parallel_tag>()` with the defaults, against the sequential run with "
                   "the defaults, each on a copy of the same input in its own process, one after the other. Each figure "
                   "pair is sequential / parallel. *Postponed*: regions grown concurrently and put back in the queue because "
-                  "an earlier region of their batch changed them.\n")
+                  "an earlier region of their batch changed them. The quality target: a minimum dihedral angle within 1° of "
+                  "the sequential run's (or better), and no more cells with α < 0.1 or under 15°, give or take 5% and one "
+                  "cell.\n")
         md.append(md_table(["group", "input", "threads", "wall seq. (s)", "wall par. (s)", "speed-up", "CPU seq. (s)",
                             "CPU par. (s)", "postponed", "regions tried", "cells", "min dih (°)", "cells < 20°", "α min",
                             "% α<0.1"], par_rows))

@@ -155,10 +155,16 @@ public:
   template <class F>
   void for_each_element(F f)
   {
+    for_each_changeable_element([&](Cell_handle c) { f(c, quality(c)); });
+  }
+
+  // `f(c)` for every changeable cell, without its quality (the parallel mode's scans).
+  template <class F>
+  void for_each_changeable_element(F f)
+  {
     for(auto cit = m_tr.finite_cells_begin(), end = m_tr.finite_cells_end(); cit != end; ++cit) {
       Cell_handle c = cit;
-      if(!m_ad.is_changeable(c)) continue;
-      f(c, quality(c));
+      if(m_ad.is_changeable(c)) f(c);
     }
   }
 
@@ -417,6 +423,7 @@ public:
     // The points of every boundary facet's cell, read once per candidate star.
     void cache_boundary_points()
     {
+      m_worst_facet = 0;
       m_fpts.resize(m_boundary.size());
       for(std::size_t b = 0; b < m_boundary.size(); ++b)
         for(int k = 0; k < 4; ++k) m_fpts[b][k] = m_e->point(m_boundary[b].first->vertex(k));
@@ -430,14 +437,26 @@ public:
     }
 
     // The worst new cell of the star of `p`; stops as soon as a cell is not better than `bar`.
+    // The facets are visited from the one whose cell was the worst at the previous call, which
+    // is most often the worst again for a nearby point: the early exit then comes at once. The
+    // order changes nothing else (a minimum, or some value not above `bar`).
     double worst_new_quality(const Bare_point& p,
                              double bar = -(std::numeric_limits<double>::max)()) const
     {
       double w = (std::numeric_limits<double>::max)();
-      for(std::size_t b = 0; b < m_boundary.size(); ++b) {
-        w = (std::min)(w, new_quality(b, p));
-        if(w <= bar) return w;
+      const std::size_t n = m_boundary.size();
+      const std::size_t start = m_worst_facet < n ? m_worst_facet : 0;
+      std::size_t worst = start;
+      for(std::size_t k = 0; k < n; ++k) {
+        const std::size_t b = start + k < n ? start + k : start + k - n;
+        const double q = new_quality(b, p);
+        if(q < w) {
+          w = q;
+          worst = b;
+        }
+        if(w <= bar) break;
       }
+      m_worst_facet = worst;
       return w;
     }
 
@@ -703,6 +722,7 @@ public:
     std::vector<std::pair<int, int>> m_link;
     std::vector<std::array<Bare_point, 4>> m_fpts;
     std::vector<std::pair<double, std::size_t>> m_order;
+    mutable std::size_t m_worst_facet = 0; // where worst_new_quality() starts (a hint)
     Vertex_handle m_apex;
     Bare_point m_point;
   };

@@ -96,7 +96,9 @@ struct Handle_hash
     std::size_t number_of_elements();
 
   With `ConcurrencyTag` = `CGAL::Parallel_tag`, the engine also provides region growers that
-  only read the mesh, so that several regions can be grown at the same time:
+  only read the mesh, so that several regions can be grown at the same time, and the elements
+  without their qualities, which the scans then compute concurrently:
+    template <class F> void for_each_changeable_element(F f);   // f(h)
     Region_grower make_grower() const;
     // grower.grow(seed, info) -> std::pair<bool, Refusal_reason>, grower.cells()
     template <class OnRemoved, class OnCreated>
@@ -130,7 +132,7 @@ public:
 
     stats.worst_quality_before = (std::numeric_limits<double>::max)();
     std::vector<std::pair<double, Element_handle>> queue;
-    m_engine.for_each_element([&](Element_handle h, double q) {
+    scan([&](Element_handle h, double q) {
       ++stats.number_of_elements_scanned;
       stats.worst_quality_before = (std::min)(stats.worst_quality_before, q);
       if(q < m_options.threshold) {
@@ -215,7 +217,7 @@ public:
       // have changed since it was tried).
       m_pending.clear();
       seq = 0;
-      m_engine.for_each_element([&](Element_handle h2, double q2) {
+      scan([&](Element_handle h2, double q2) {
         if(q2 < m_options.threshold) {
           heap.push(Entry(std::make_pair(q2, seq++), h2));
           m_pending.insert(h2);
@@ -232,7 +234,7 @@ public:
     stats.number_of_regions_remeshed_without_new_vertex = m_engine.number_of_regions_without_new_vertex();
     double worst = (std::numeric_limits<double>::max)();
     std::size_t ill = 0, n = 0;
-    m_engine.for_each_element([&](Element_handle, double q) {
+    scan([&](Element_handle, double q) {
       ++n;
       worst = (std::min)(worst, q);
       if(q < m_options.threshold) ++ill;
@@ -269,6 +271,28 @@ private:
     }
     stats.count_refusal(res.second);
     return m_visitor.region_refused(info, res.second);
+  }
+
+  // `f(h, quality)` for every changeable element, in the engine's order; in the parallel mode the
+  // qualities are computed concurrently.
+  template <class F>
+  void scan(const F& f)
+  {
+    if constexpr(is_parallel) {
+      m_scanned.clear();
+      m_engine.for_each_changeable_element([&](Element_handle h) { m_scanned.push_back(h); });
+      m_scanned_quality.resize(m_scanned.size());
+      for_each_index_concurrently(m_scanned.size(), [&](std::size_t i) {
+        m_scanned_quality[i] = m_engine.quality(m_scanned[i]);
+      });
+      for(std::size_t i = 0; i < m_scanned.size(); ++i) f(m_scanned[i], m_scanned_quality[i]);
+      m_scanned.clear();
+      m_scanned.shrink_to_fit();
+      m_scanned_quality.clear();
+      m_scanned_quality.shrink_to_fit();
+    } else {
+      m_engine.for_each_element(f);
+    }
   }
 
   // One step of the parallel mode (see above); false stops the run.
@@ -344,6 +368,8 @@ private:
 
   // The parallel mode's buffers.
   std::vector<std::pair<Element_handle, double>> m_batch;
+  std::vector<Element_handle> m_scanned;
+  std::vector<double> m_scanned_quality;
   std::vector<typename Region_grower_of<Engine>::type> m_growers;
   std::vector<Region_info> m_infos;
   std::vector<std::pair<bool, Refusal_reason>> m_results;
