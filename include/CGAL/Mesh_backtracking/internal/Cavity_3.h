@@ -148,6 +148,9 @@ public:
   Cavity_engine_3(Adaptor& adaptor, const QualityMeasure& measure, const Cavity_options& options)
     : m_ad(adaptor), m_tr(adaptor.triangulation()), m_q(measure), m_opt(options), m_grower(*this)
   {}
+  // The growers point to their engine.
+  Cavity_engine_3(const Cavity_engine_3&) = delete;
+  Cavity_engine_3& operator=(const Cavity_engine_3&) = delete;
 
   class Region_grower;
 
@@ -197,7 +200,6 @@ public:
   std::size_t number_of_vertices_created() const { return m_vertices_created; }
   std::size_t number_of_vertices_removed() const { return m_vertices_removed; }
   std::size_t number_of_regions_without_new_vertex() const { return m_regions_without_new_vertex; }
-
 
   // The sequential step: grow and decide the region of `seed`, and apply it if it is accepted.
   template <class OnRemoved, class OnCreated>

@@ -186,17 +186,9 @@ public:
           }
           continue;
         }
-        const Element_handle h = heap.top().second;
-        heap.pop();
-        auto it = m_pending.find(h);
-        if(it == m_pending.end()) {
-          ++stats.number_of_elements_already_removed;
-          continue;
-        }
-        m_pending.erase(it);
-        // The handle may denote an element created later at the same place: use its own quality.
-        const double q = m_engine.quality(h);
-        if(!(q < m_options.threshold)) continue;
+        Element_handle h;
+        double q;
+        if(!pop_ill_shaped(heap, stats, h, q)) continue;
 
         Region_info info;
         info.seed_quality = q;
@@ -259,6 +251,22 @@ private:
   };
   typedef std::priority_queue<Entry, std::vector<Entry>, Entry_greater> Heap;
 
+  // Pops the top of the queue; true if it is still pending and ill-shaped, with its quality (the
+  // handle may denote an element created later at the same place: its own quality is used).
+  bool pop_ill_shaped(Heap& heap, Backtracking_statistics& stats, Element_handle& h, double& q)
+  {
+    h = heap.top().second;
+    heap.pop();
+    auto it = m_pending.find(h);
+    if(it == m_pending.end()) {
+      ++stats.number_of_elements_already_removed;
+      return false;
+    }
+    m_pending.erase(it);
+    q = m_engine.quality(h);
+    return q < m_options.threshold;
+  }
+
   // The statistics and the visitor after a decision; false stops the run.
   bool record(const std::pair<bool, Refusal_reason>& res, const Region_info& info,
               std::size_t& remeshed_in_pass, Backtracking_statistics& stats)
@@ -302,16 +310,9 @@ private:
   {
     m_batch.clear();
     while(m_batch.size() < concurrent_batch_size && !heap.empty()) {
-      const Element_handle h = heap.top().second;
-      heap.pop();
-      auto it = m_pending.find(h);
-      if(it == m_pending.end()) {
-        ++stats.number_of_elements_already_removed;
-        continue;
-      }
-      m_pending.erase(it);
-      const double q = m_engine.quality(h);
-      if(q < m_options.threshold) m_batch.emplace_back(h, q);
+      Element_handle h;
+      double q;
+      if(pop_ill_shaped(heap, stats, h, q)) m_batch.emplace_back(h, q);
     }
     const std::size_t n = m_batch.size();
     if(n == 0) return true;
