@@ -345,8 +345,9 @@ not be called afterwards: run those optimizers before back-tracking.
 */
 template <class ConcurrencyTag = CGAL::Sequential_tag, class Mesh,
           class NamedParameters = Mesh_backtracking::parameters::Default_named_parameters>
-std::enable_if_t<Mesh_backtracking::internal::Is_c3t3<Mesh>::value ||
-                   Mesh_backtracking::internal::Is_triangulation_3<Mesh>::value,
+std::enable_if_t<(Mesh_backtracking::internal::Is_c3t3<Mesh>::value ||
+                  Mesh_backtracking::internal::Is_triangulation_3<Mesh>::value) &&
+                   Mesh_backtracking::internal::Is_named_parameters<NamedParameters>::value,
                  Mesh_optimization_return_code>
 backtrack_optimize_mesh_3(Mesh& mesh,
                           const NamedParameters& np = Mesh_backtracking::parameters::default_values())

@@ -209,6 +209,11 @@ void chaining_compiles(C3t3& c3t3)
                                           .quality_threshold(0.02));
   CGAL::backtrack_optimize_mesh_3(c3t3, CGAL::parameters::number_of_iterations(1));
   CGAL::backtrack_optimize_mesh_3(c3t3);
+  // The concurrency tags: Parallel_if_available_tag compiles with and without TBB.
+  CGAL::backtrack_optimize_mesh_3<CGAL::Sequential_tag>(c3t3, params::number_of_iterations(1));
+  CGAL::backtrack_optimize_mesh_3<CGAL::Parallel_if_available_tag>(c3t3, params::number_of_iterations(1));
+  CGAL::backtrack_optimize_mesh_3<CGAL::Parallel_if_available_tag>(c3t3, Mesh_domain::create_implicit_mesh_domain(
+    std::function<FT(const Point&)>(sphere_function), K::Sphere_3(CGAL::ORIGIN, 4.)));
 }
 
 // A hand-made cavity whose centroid lies exactly on the plane of a boundary facet.
