@@ -197,17 +197,23 @@ void report_failure(const Context& ctx, const std::string& config, const std::st
   rec.append_to(ctx.out);
 }
 
-// `mode`: 0 the paper's settings, 1 the defaults, 2 the defaults in parallel (CGAL::Parallel_tag).
+// `mode`: 0 the paper's settings, 1 the defaults, 2 the defaults in parallel (CGAL::Parallel_tag),
+// 3 the angle-only recipe (the defaults, then a second run with Minimum_dihedral_angle_3).
 void run_backtracking(Medit_tr& mt, const Context& ctx, int mode)
 {
   const bool paper = mode == 0;
-  const std::string config = paper ? "backtrack (paper settings)"
-                                   : (mode == 1 ? "backtrack (defaults)" : "backtrack (defaults, parallel)");
+  static const char* const configs[] = {"backtrack (paper settings)", "backtrack (defaults)",
+                                        "backtrack (defaults, parallel)", "backtrack+backtrack (dihedral)"};
+  const std::string config = configs[mode];
+  const std::string constraints = " + the reader's constraint maps)";
   const std::string parameters =
-    paper ? "backtrack_optimize_mesh_3(tr, paper_settings() + the reader's constraint maps)"
-          : (mode == 1 ? "backtrack_optimize_mesh_3(tr, default_values() + the reader's constraint maps)"
-                       : "backtrack_optimize_mesh_3<CGAL::Parallel_tag>(tr, default_values() + the reader's constraint maps), " +
-                           std::to_string(benchmark_threads()) + " threads");
+    mode == 0   ? "backtrack_optimize_mesh_3(tr, paper_settings()" + constraints
+    : mode == 1 ? "backtrack_optimize_mesh_3(tr, default_values()" + constraints
+    : mode == 2 ? "backtrack_optimize_mesh_3<CGAL::Parallel_tag>(tr, default_values()" + constraints + ", " +
+                    std::to_string(benchmark_threads()) + " threads"
+                : "backtrack_optimize_mesh_3(tr, default_values()" + constraints +
+                    ", then backtrack_optimize_mesh_3(tr, quality_measure(Minimum_dihedral_angle_3())" + constraints +
+                    " (the statistics are the second run's)";
   std::cerr << "  " << ctx.input << ": " << config << std::endl;
   const std::string error = run_in_child([&] {
     Record rec = base_record(ctx, config, parameters);
@@ -228,8 +234,13 @@ void run_backtracking(Medit_tr& mt, const Context& ctx, int mode)
       code = CGAL::backtrack_optimize_mesh_3(mt.triangulation(), with_constraints(params::paper_settings()));
     else if(mode == 1)
       code = CGAL::backtrack_optimize_mesh_3(mt.triangulation(), with_constraints(params::default_values()));
-    else
+    else if(mode == 2)
       code = backtrack_in_parallel(mt.triangulation(), with_constraints(params::default_values()));
+    else {
+      CGAL::backtrack_optimize_mesh_3(mt.triangulation(), with_constraints(params::default_values()));
+      code = CGAL::backtrack_optimize_mesh_3(mt.triangulation(),
+                                             with_constraints(params::quality_measure(MB::Minimum_dihedral_angle_3())));
+    }
     const double t = now() - t0;
     rec.add("cpu_step", cpu_time() - c0);
     mem.stop();
@@ -366,5 +377,6 @@ int run_tetgen_benchmark(const Arguments& args)
   run_backtracking(mt, ctx, 0);
   run_backtracking(mt, ctx, 1);
   if(benchmark_has_parallel_mode()) run_backtracking(mt, ctx, 2);
+  run_backtracking(mt, ctx, 3);
   return 0;
 }

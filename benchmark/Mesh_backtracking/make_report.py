@@ -22,7 +22,7 @@ MESH3_ORDER = [
 ]
 MESH3_EXTRA = ["odt+perturb"]  # intermediate step of a chain: in the extra figures only
 TETGEN_ORDER = ["none", "tetgen -rYq1000O9/7", "gmsh optimize", "backtrack (paper settings)", "backtrack (defaults)",
-                "backtrack (defaults, parallel)"]
+                "backtrack (defaults, parallel)", "backtrack+backtrack (dihedral)"]
 BT_CONFIGS = {"backtrack (paper settings)", "backtrack (defaults)", "perturb+exude+backtrack", "odt+perturb+exude+backtrack",
               "backtrack+backtrack (dihedral)", "backtrack (defaults, parallel)"}
 
@@ -472,6 +472,14 @@ def main():
                 verdicts.append((inp, "min dihedral ≥ 15° (where the boundary allows)", f["dihedral_below_15"] == 0,
                                  f"min dihedral {fmt(f['min_dihedral_deg'], 2)}°, {f['dihedral_below_15']} cells < 15° "
                                  f"({nf} with a boundary facet, {nb} with 4 boundary vertices){allows_angle}"))
+                rc = recs.get("backtrack+backtrack (dihedral)")
+                if rc and rc.get("ok"):
+                    fr = flat(rc)
+                    verdicts.append((inp, "angle-only recipe: < 0.5% α < 0.1 and min dihedral ≥ 15°",
+                                     fr["percent_alpha_below_0.1"] < 0.5 and fr["dihedral_below_15"] == 0,
+                                     f"{fmt(fr['percent_alpha_below_0.1'], 3)}% α<0.1 ({fr['alpha_below_0.1']} cells), min dihedral "
+                                     f"{fmt(fr['min_dihedral_deg'], 2)}°, {fr['dihedral_below_15']} cells < 15°, {fr['cells']} cells, "
+                                     f"{fmt(rc.get('time_step'), 2)} s"))
 
     # --- Scaling ---------------------------------------------------------------------------------
     sc = sorted((k[1] for k in by if k[0] == "scaling"), key=lambda s: by[("scaling", s)].get("floor", {}).get("input_cells", 0))
