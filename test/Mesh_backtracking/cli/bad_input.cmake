@@ -252,7 +252,7 @@ elseif(CASE STREQUAL "cgal_style")
   file(WRITE "${in}" "MeshVersionFormatted 1\nDimension 3\n# a comment\n${V}Triangles\n2\n1 3 2 1\n1 2 3 0\n${T}End\n")
   set(good TRUE)
 elseif(CASE STREQUAL "threads")
-  # The parallel mode when the program has it, else the refusal of --threads 2.
+  # The parallel mode (registered only when the program is built with TBB).
   file(WRITE "${in}" "${H}${V}${T}Triangles\n2\n1 3 2 5\n1 2 3 0\nEnd\n")
   list(APPEND args --threshold 2 --threads 2)
   set(good TRUE)

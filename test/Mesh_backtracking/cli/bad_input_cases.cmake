@@ -21,4 +21,8 @@ set(MB_CLI_BAD_INPUT_CASES
   two_inputs demo_and_input zero_passes bad_threads unknown_placement unknown_output_format bad_histogram_format
   no_gnuplot output_directory_missing)
 # Runs that must succeed.
-set(MB_CLI_GOOD_CASES valid_cube reorient gmsh_style cgal_style threads help)
+set(MB_CLI_GOOD_CASES valid_cube reorient gmsh_style cgal_style help)
+# The parallel mode, when the program is built with TBB (without it, --threads 2 is refused).
+if(TARGET CGAL::TBB_support)
+  list(APPEND MB_CLI_GOOD_CASES threads)
+endif()

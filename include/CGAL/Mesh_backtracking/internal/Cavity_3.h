@@ -103,6 +103,26 @@ struct Cavity_options
   double threshold = 0.;
 };
 
+// Grows and decides the region of one seed from `options.initial_region`, then, when it is
+// refused and `retry_other_initial_regions` is set, from each of the two other initial regions
+// (nothing is modified before a region is accepted, so every attempt starts from the same mesh: a
+// smaller cavity has fewer boundary facets to see, a larger one a wider kernel). The first
+// accepted attempt is kept; when every attempt is refused, the first refusal is returned.
+// `grow(kind)` grows and decides the region from the initial region `kind`. Shared by the engines.
+template <class Grow>
+std::pair<bool, Refusal_reason> grow_from_initial_regions(const Cavity_options& options, Grow grow)
+{
+  const std::pair<bool, Refusal_reason> res = grow(options.initial_region);
+  if(res.first || !options.retry_other_initial_regions) return res;
+  for(Initial_region other : {Initial_region::ELEMENT_ONLY, Initial_region::FACET_NEIGHBORS,
+                              Initial_region::FACET_AND_EDGE_NEIGHBORS}) {
+    if(other == options.initial_region) continue;
+    const std::pair<bool, Refusal_reason> again = grow(other);
+    if(again.first) return again;
+  }
+  return res;
+}
+
 /*
   The cavity machinery for tetrahedra, on any CGAL `Triangulation_3` (the triangulation of a
   C3T3 or a plain one). Everything that depends on what the cells mean (domain, subdomains,
@@ -248,22 +268,11 @@ public:
   public:
     explicit Region_grower(const Cavity_engine_3& engine) : m_e(&engine) {}
 
-    // Grows the region of `seed` from the initial region, then, if it is refused and the option
-    // is set, from the two others (nothing was modified: the same seed, grown from another
-    // start, may give a better star; a smaller cavity has fewer boundary facets to see, a larger
-    // one a wider kernel). The first accepted attempt is kept.
+    // Grows and decides the region of `seed` (see `grow_from_initial_regions()`).
     std::pair<bool, Refusal_reason> grow(Cell_handle seed, Region_info& info)
     {
-      std::pair<bool, Refusal_reason> res = grow_and_decide(seed, info, m_e->m_opt.initial_region);
-      if(!res.first && m_e->m_opt.retry_other_initial_regions) {
-        for(Initial_region other : {Initial_region::ELEMENT_ONLY, Initial_region::FACET_NEIGHBORS,
-                                    Initial_region::FACET_AND_EDGE_NEIGHBORS}) {
-          if(other == m_e->m_opt.initial_region) continue;
-          const std::pair<bool, Refusal_reason> again = grow_and_decide(seed, info, other);
-          if(again.first) { res = again; break; }
-        }
-      }
-      return res;
+      return grow_from_initial_regions(
+        m_e->m_opt, [&](Initial_region kind) { return grow_and_decide(seed, info, kind); });
     }
 
     // The cells of the last region grown.

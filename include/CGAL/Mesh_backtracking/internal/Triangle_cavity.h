@@ -119,16 +119,8 @@ public:
   std::pair<bool, Refusal_reason> try_region(Element_handle seed, Region_info& info,
                                              OnRemoved on_removed, OnCreated on_created)
   {
-    std::pair<bool, Refusal_reason> res = grow_and_decide(m_ad.face(seed), info, m_opt.initial_region);
-    if(!res.first && m_opt.retry_other_initial_regions) {
-      // Nothing was modified: grow the same seed from the other initial regions.
-      for(Initial_region other : {Initial_region::ELEMENT_ONLY, Initial_region::FACET_NEIGHBORS,
-                                  Initial_region::FACET_AND_EDGE_NEIGHBORS}) {
-        if(other == m_opt.initial_region) continue;
-        const std::pair<bool, Refusal_reason> again = grow_and_decide(m_ad.face(seed), info, other);
-        if(again.first) { res = again; break; }
-      }
-    }
+    const std::pair<bool, Refusal_reason> res = grow_from_initial_regions(
+      m_opt, [&](Initial_region kind) { return grow_and_decide(m_ad.face(seed), info, kind); });
     if(!res.first) return res;
     for(Face f : m_faces) on_removed(m_ad.element(f));
     commit();
