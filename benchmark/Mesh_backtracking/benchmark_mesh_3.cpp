@@ -95,6 +95,8 @@ std::string describe_step(const std::string& step, const Optimizer_settings& o)
     os << "backtrack_optimize_mesh_3<CGAL::Parallel_tag>(default_values()), " << benchmark_threads() << " threads";
   else if(step == "bt_dihedral")
     os << "backtrack_optimize_mesh_3(quality_measure(Minimum_dihedral_angle_3()))";
+  else if(step == "bt_raised")
+    os << "backtrack_optimize_mesh_3(final_quality_threshold(0.4))";
   else
     os << step;
   return os.str();
@@ -127,7 +129,7 @@ void run_step(const std::string& step, C3T3& c3t3, const Domain& domain, const O
   else if(step == "exude")
     code = CGAL::exude_mesh_3(c3t3, cp::time_limit = o.exude_time_limit);
 #endif
-  else if(step == "bt" || step == "bt_paper" || step == "bt_dihedral" || step == "bt_parallel") {
+  else if(step == "bt" || step == "bt_paper" || step == "bt_dihedral" || step == "bt_parallel" || step == "bt_raised") {
     MB::Backtracking_statistics st;
     if(step == "bt")
       code = CGAL::backtrack_optimize_mesh_3(c3t3, domain, params::default_values().statistics(&st));
@@ -136,6 +138,8 @@ void run_step(const std::string& step, C3T3& c3t3, const Domain& domain, const O
     else if(step == "bt_dihedral")
       code = CGAL::backtrack_optimize_mesh_3(
         c3t3, domain, params::quality_measure(MB::Minimum_dihedral_angle_3()).statistics(&st));
+    else if(step == "bt_raised")
+      code = CGAL::backtrack_optimize_mesh_3(c3t3, domain, params::final_quality_threshold(0.4).statistics(&st));
     else
       code = CGAL::backtrack_optimize_mesh_3(c3t3, domain, params::paper_settings().statistics(&st));
     add_statistics(rec, st);
@@ -170,7 +174,8 @@ std::vector<Node> configuration_tree()
                              p,
                              Node{"exude", "exude", {}},
                              Node{"backtrack (paper settings)", "bt_paper", {}},
-                             Node{"backtrack (defaults)", "bt", {Node{"backtrack+backtrack (dihedral)", "bt_dihedral", {}}}}};
+                             Node{"backtrack (defaults)", "bt", {Node{"backtrack+backtrack (dihedral)", "bt_dihedral", {}}}},
+                             Node{"backtrack (final threshold 0.4)", "bt_raised", {}}};
   if(benchmark_has_parallel_mode()) nodes.push_back(Node{"backtrack (defaults, parallel)", "bt_parallel", {}});
   return nodes;
 }

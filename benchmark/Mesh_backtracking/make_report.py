@@ -18,13 +18,15 @@ import subprocess
 MESH3_ORDER = [
     "none", "lloyd", "odt", "perturb", "exude", "perturb+exude", "odt+perturb+exude",
     "backtrack (paper settings)", "backtrack (defaults)", "perturb+exude+backtrack",
-    "odt+perturb+exude+backtrack", "backtrack+backtrack (dihedral)", "backtrack (defaults, parallel)",
+    "odt+perturb+exude+backtrack", "backtrack+backtrack (dihedral)", "backtrack (final threshold 0.4)",
+    "backtrack (defaults, parallel)",
 ]
+RECIPE = "backtrack (final threshold 0.4)"  # the user manual's recipe for a minimum radius ratio of 0.35
 MESH3_EXTRA = ["odt+perturb"]  # intermediate step of a chain: in the extra figures only
 TETGEN_ORDER = ["none", "tetgen -rYq1000O9/7", "gmsh optimize", "backtrack (paper settings)", "backtrack (defaults)",
                 "backtrack (defaults, parallel)", "backtrack+backtrack (dihedral)"]
 BT_CONFIGS = {"backtrack (paper settings)", "backtrack (defaults)", "perturb+exude+backtrack", "odt+perturb+exude+backtrack",
-              "backtrack+backtrack (dihedral)", "backtrack (defaults, parallel)"}
+              "backtrack+backtrack (dihedral)", "backtrack (defaults, parallel)", RECIPE}
 
 
 def load(results):
@@ -296,7 +298,10 @@ def main():
               "`backtrack_optimize_mesh_3(c3t3, domain, paper_settings())`, the procedure as published; "
               "`backtrack (defaults)` and the chains ending in `backtrack` use the package's defaults; "
               "`backtrack+backtrack (dihedral)` follows the defaults with a second run whose measure is "
-              "`Minimum_dihedral_angle_3` (threshold 20 degrees); `backtrack (defaults, parallel)` is the "
+              "`Minimum_dihedral_angle_3` (threshold 20 degrees); `backtrack (final threshold 0.4)` is the "
+              "defaults with `final_quality_threshold(0.4)` (rounds of passes at thresholds raised from 0.3 "
+              "to 0.4, the user manual's recipe for a minimum radius ratio of 0.35); "
+              "`backtrack (defaults, parallel)` is the "
               "defaults with `CGAL::Parallel_tag` (see the section on the parallel mode).\n")
     for inp in mesh3_inputs:
         recs = by[("mesh3", inp)]
@@ -356,7 +361,7 @@ def main():
                 prev = {"backtrack (paper settings)": "none", "backtrack (defaults)": "none",
                         "perturb+exude+backtrack": "perturb+exude", "odt+perturb+exude+backtrack": "odt+perturb+exude",
                         "backtrack+backtrack (dihedral)": "backtrack (defaults)",
-                        "backtrack (defaults, parallel)": "none"}[c]
+                        "backtrack (defaults, parallel)": "none", RECIPE: "none"}[c]
                 if prev in recs and recs[prev].get("ok"):
                     v0 = q(recs[prev], "volume_per_subdomain") or {}
                     v1 = q(r, "volume_per_subdomain") or {}
@@ -371,39 +376,40 @@ def main():
         if png:
             md.append(f"![alpha histogram of {inp}]({png})\n")
 
-        # Targets of the recommended settings.
-        bt = recs.get("backtrack (defaults)")
+        # Targets, for the defaults and for the recipe (the defaults with raised rounds).
         ope = recs.get("odt+perturb+exude")
-        if bt and bt.get("ok") and ope and ope.get("ok"):
-            fb, fo = flat(bt), flat(ope)
-            verdicts.append((inp, "no cell under 15° (aim 20°)", fb["dihedral_below_15"] == 0,
-                             f"min dihedral {fmt(fb['min_dihedral_deg'], 2)}°, {fb['dihedral_below_15']} cells < 15°, {fb['dihedral_below_20']} < 20°"))
-            allowed = ""
-            if bt.get("boundary_alpha_bound") is not None:
-                allowed = (f" (the boundary triangles allow at most {fmt(bt['boundary_alpha_bound'], 4)}; "
-                           f"{bt['boundary_triangles_below_035']} boundary triangles allow less than 0.35)")
-            verdicts.append((inp, "min α ≥ 0.35", fb["radius_ratio_min"] >= 0.35, f"min α {fmt(fb['radius_ratio_min'], 4)}{allowed}"))
-            verdicts.append((inp, "fewer cells < 20° than ODT+perturb+exude", fb["dihedral_below_20"] < fo["dihedral_below_20"],
-                             f"{fb['dihedral_below_20']} vs {fo['dihedral_below_20']}"))
-            growth = 100.0 * (fb["cells"] - bt["input_cells"]) / bt["input_cells"]
-            verdicts.append((inp, "≤ 10% more cells than the input", growth <= 10.0, f"{growth:+.1f}% ({bt['input_cells']} → {fb['cells']})"))
-            cpu = lambda r: r.get("cpu_step") if r.get("cpu_step") is not None else r.get("time_step")
-            ope_cpu = sum(cpu(recs[c]) or 0 for c in ("odt", "odt+perturb", "odt+perturb+exude") if c in recs)
-            verdicts.append((inp, "time ≤ ODT+perturb+exude (CPU)", cpu(bt) <= ope_cpu,
-                             f"CPU {fmt(cpu(bt), 2)} s vs {fmt(ope_cpu, 2)} s (wall {fmt(bt['time_step'], 2)} s vs {fmt(ope['time_chain'], 2)} s)"))
-            for peer in ("perturb", "exude"):
-                p = recs.get(peer)
-                if p and p.get("ok"):
-                    fp = flat(p)
-                    ok = cpu(bt) < cpu(p) and fb["alpha_below_0.1"] <= fp["alpha_below_0.1"]
-                    tie = " (a tie at 0 counts as met)" if fb["alpha_below_0.1"] == fp["alpha_below_0.1"] == 0 else ""
-                    verdicts.append((inp, f"faster than {peer} with fewer cells α<0.1", ok,
-                                     f"CPU {fmt(cpu(bt), 2)} s vs {fmt(cpu(p), 2)} s (wall {fmt(bt['time_step'], 2)} vs {fmt(p['time_step'], 2)}); "
-                                     f"α<0.1: {fb['alpha_below_0.1']} vs {fp['alpha_below_0.1']}{tie}"))
-            if bt.get("bt_regions_tried"):
-                per = cpu(bt) / bt["bt_regions_tried"]
-                verdicts.append((inp, "≤ 80 µs per region (1000× faster than the paper's 80 ms)", per <= 80e-6,
-                                 f"{per * 1e6:.0f} µs CPU per region tried ({bt['time_step'] / bt['bt_regions_tried'] * 1e6:.0f} µs wall)"))
+        for cfg_name, bt in (("defaults", recs.get("backtrack (defaults)")), ("recipe", recs.get(RECIPE))):
+          tag = lambda t: f"{t} [{cfg_name}]"
+          if bt and bt.get("ok") and ope and ope.get("ok"):
+              fb, fo = flat(bt), flat(ope)
+              verdicts.append((inp, tag("no cell under 15° (aim 20°)"), fb["dihedral_below_15"] == 0,
+                               f"min dihedral {fmt(fb['min_dihedral_deg'], 2)}°, {fb['dihedral_below_15']} cells < 15°, {fb['dihedral_below_20']} < 20°"))
+              allowed = ""
+              if bt.get("boundary_alpha_bound") is not None:
+                  allowed = (f" (the boundary triangles allow at most {fmt(bt['boundary_alpha_bound'], 4)}; "
+                             f"{bt['boundary_triangles_below_035']} boundary triangles allow less than 0.35)")
+              verdicts.append((inp, tag("min α ≥ 0.35"), fb["radius_ratio_min"] >= 0.35, f"min α {fmt(fb['radius_ratio_min'], 4)}{allowed}"))
+              verdicts.append((inp, tag("fewer cells < 20° than ODT+perturb+exude"), fb["dihedral_below_20"] < fo["dihedral_below_20"],
+                               f"{fb['dihedral_below_20']} vs {fo['dihedral_below_20']}"))
+              growth = 100.0 * (fb["cells"] - bt["input_cells"]) / bt["input_cells"]
+              verdicts.append((inp, tag("≤ 10% more cells than the input"), growth <= 10.0, f"{growth:+.1f}% ({bt['input_cells']} → {fb['cells']})"))
+              cpu = lambda r: r.get("cpu_step") if r.get("cpu_step") is not None else r.get("time_step")
+              ope_cpu = sum(cpu(recs[c]) or 0 for c in ("odt", "odt+perturb", "odt+perturb+exude") if c in recs)
+              verdicts.append((inp, tag("time ≤ ODT+perturb+exude (CPU)"), cpu(bt) <= ope_cpu,
+                               f"CPU {fmt(cpu(bt), 2)} s vs {fmt(ope_cpu, 2)} s (wall {fmt(bt['time_step'], 2)} s vs {fmt(ope['time_chain'], 2)} s)"))
+              for peer in (("perturb", "exude") if cfg_name == "defaults" else ()):
+                  p = recs.get(peer)
+                  if p and p.get("ok"):
+                      fp = flat(p)
+                      ok = cpu(bt) < cpu(p) and fb["alpha_below_0.1"] <= fp["alpha_below_0.1"]
+                      tie = " (a tie at 0 counts as met)" if fb["alpha_below_0.1"] == fp["alpha_below_0.1"] == 0 else ""
+                      verdicts.append((inp, tag(f"faster than {peer} with fewer cells α<0.1"), ok,
+                                       f"CPU {fmt(cpu(bt), 2)} s vs {fmt(cpu(p), 2)} s (wall {fmt(bt['time_step'], 2)} vs {fmt(p['time_step'], 2)}); "
+                                       f"α<0.1: {fb['alpha_below_0.1']} vs {fp['alpha_below_0.1']}{tie}"))
+              if bt.get("bt_regions_tried") and cfg_name == "defaults":
+                  per = cpu(bt) / bt["bt_regions_tried"]
+                  verdicts.append((inp, tag("≤ 80 µs per region (1000× faster than the paper's 80 ms)"), per <= 80e-6,
+                                   f"{per * 1e6:.0f} µs CPU per region tried ({bt['time_step'] / bt['bt_regions_tried'] * 1e6:.0f} µs wall)"))
 
     if volume_checks:
         worst = max(volume_checks, key=lambda x: x[2])

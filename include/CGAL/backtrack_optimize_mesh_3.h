@@ -84,6 +84,7 @@ Mesh_optimization_return_code run_backtracking(Engine_factory make_engine, const
 
   Driver_options dopt;
   dopt.threshold = choose_parameter(get_parameter(np, mnp::quality_threshold), default_threshold_of(measure));
+  dopt.final_threshold = choose_parameter(get_parameter(np, mnp::final_quality_threshold), dopt.threshold);
   dopt.maximum_number_of_passes = choose_parameter(get_parameter(np, cnp::number_of_iterations), 2);
   dopt.maximum_running_time = choose_parameter(get_parameter(np, cnp::maximum_running_time), 0.);
   dopt.requeue_new_elements = choose_parameter(get_parameter(np, mnp::do_requeue_new_elements), true);
@@ -97,6 +98,7 @@ Mesh_optimization_return_code run_backtracking(Engine_factory make_engine, const
   copt.remesh_from_boundary_vertex = choose_parameter(get_parameter(np, mnp::do_remesh_from_boundary_vertex), true);
   copt.expand_when_not_better = choose_parameter(get_parameter(np, mnp::do_expand_when_not_better), true);
   copt.retry_other_initial_regions = choose_parameter(get_parameter(np, mnp::do_retry_other_initial_regions), true);
+  copt.relocate_vertices = choose_parameter(get_parameter(np, mnp::do_relocate_vertices), true);
 
   typedef typename CGAL::internal_np::Lookup_named_param_def<cnp::visitor_t, NamedParameters, Default_visitor>::type Visitor_param;
   Visitor_param visitor_param = choose_parameter<Default_visitor>(get_parameter(np, cnp::visitor));
@@ -244,6 +246,18 @@ not be called afterwards: run those optimizers before back-tracking.
                       20 degrees for `Minimum_dihedral_angle_3`, the paper's `8.5*30` on raw gamma,
                       about 0.0333, for `Normalized_gamma_3`, 0.1 for `Radius_ratio_3`), else 0.1}
   \cgalParamNEnd
+  \cgalParamNBegin{final_quality_threshold}
+    \cgalParamDescription{when above `quality_threshold`, the passes at `quality_threshold` are
+                          followed by rounds of passes at thresholds raised by 0.05 up to this value,
+                          as long as each raised round re-meshes some cell. Every region still needs
+                          new cells better than the worst cell it replaces, so the worst cell never
+                          gets worse; the raised rounds lift the worst cells that the first round
+                          left just above `quality_threshold`. The cells counted as ill-shaped in the
+                          statistics and the return code are still those below `quality_threshold`}
+    \cgalParamType{`double`}
+    \cgalParamDefault{`quality_threshold` (no raised round); 0.4 with the default measure is the
+                      recipe of the user manual for a minimum radius ratio of 0.35}
+  \cgalParamNEnd
   \cgalParamNBegin{maximum_number_of_expansions}
     \cgalParamDescription{the step cap: the maximum number of cells added to a cavity after the
                           initial region before the region is given up}
@@ -282,9 +296,21 @@ not be called afterwards: run those optimizers before back-tracking.
     \cgalParamType{`bool`}
     \cgalParamDefault{`true`}
   \cgalParamNEnd
+  \cgalParamNBegin{do_relocate_vertices}
+    \cgalParamDescription{before growing a region around an ill-shaped cell, try to relocate each
+                          of its vertices: the region is then the star of the vertex, re-meshed from a
+                          point searched from the vertex's own place (or from one of the star's
+                          boundary vertices, which collapses an edge). The first relocation accepted
+                          is kept. A relocation keeps the number of cells (or lowers it), where a new
+                          vertex adds cells. Vertices on a constrained facet, edge or vertex, or on the
+                          boundary of a subdomain, are never moved}
+    \cgalParamType{`bool`}
+    \cgalParamDefault{`true`}
+  \cgalParamNEnd
   \cgalParamNBegin{number_of_iterations}
-    \cgalParamDescription{the maximum number of passes; after the first, every cell still
-                          ill-shaped is queued again, as long as the previous pass changed something}
+    \cgalParamDescription{the maximum number of passes at each threshold (see
+                          `final_quality_threshold`); after the first, every cell still ill-shaped is
+                          queued again, as long as the previous pass changed something}
     \cgalParamType{`std::size_t`}
     \cgalParamDefault{2 (the paper makes one)}
   \cgalParamNEnd

@@ -155,6 +155,15 @@ Property maps other than the ones below are not updated for new elements.
     \cgalParamDefault{the measure's `default_threshold()` if it has one, else
                       `CGAL::Mesh_backtracking::default_triangle_quality_threshold()`, 0.3}
   \cgalParamNEnd
+  \cgalParamNBegin{final_quality_threshold}
+    \cgalParamDescription{when above `quality_threshold`, the passes at `quality_threshold` are
+                          followed by rounds of passes at thresholds raised by 0.05 up to this value,
+                          as long as each raised round re-meshes some triangle; the triangles counted as
+                          ill-shaped in the statistics and the return code are still those below
+                          `quality_threshold`}
+    \cgalParamType{`double`}
+    \cgalParamDefault{`quality_threshold` (no raised round)}
+  \cgalParamNEnd
   \cgalParamNBegin{maximum_number_of_expansions}
     \cgalParamDescription{the step cap: the maximum number of triangles added to a cavity after
                           the initial region before the region is given up}
@@ -195,7 +204,7 @@ Property maps other than the ones below are not updated for new elements.
     \cgalParamDefault{`true`}
   \cgalParamNEnd
   \cgalParamNBegin{number_of_iterations}
-    \cgalParamDescription{the maximum number of passes; after the first, every triangle still
+    \cgalParamDescription{the maximum number of passes at each threshold; after the first, every triangle still
                           ill-shaped is queued again, as long as the previous pass changed something}
     \cgalParamType{`std::size_t`}
     \cgalParamDefault{2 (the paper makes one)}

@@ -194,6 +194,49 @@ void test_parallel()
 }
 #endif
 
+// The relocation of vertices and the raised rounds of passes, each against a run without it on a
+// copy of the same input: every invariant; relocations are made, and the mesh ends with no more
+// cells than new vertices alone leave; the raised rounds start with the run at the threshold and
+// may only lift its worst cell, so their worst cell is never below it (and the parallel mode
+// follows them).
+void test_relocation_and_raised_rounds()
+{
+  const double dthr = MB::Dihedral_and_radius_ratio_3::default_threshold();
+  const C3t3 input = mesh_two_balls(0.12);
+  C3t3 with = input, without = input, raised = input;
+  const MB::Backtracking_statistics sw =
+    run_and_check(with, MB::Dihedral_and_radius_ratio_3(), dthr, params::default_values(), "two subdomains (relocation)");
+  const MB::Backtracking_statistics so =
+    run_and_check(without, MB::Dihedral_and_radius_ratio_3(), dthr, params::do_relocate_vertices(false),
+                  "two subdomains (no relocation)");
+  std::cout << "relocations " << sw.number_of_vertex_relocations << " of " << sw.number_of_regions_remeshed
+            << " regions; cells " << input.number_of_cells_in_complex() << " -> "
+            << with.number_of_cells_in_complex() << " with relocation, " << without.number_of_cells_in_complex()
+            << " without" << std::endl;
+  MB_CHECK(sw.number_of_vertex_relocations > 0);
+  MB_CHECK(sw.number_of_vertex_relocations <= sw.number_of_regions_remeshed);
+  MB_CHECK_EQUAL(so.number_of_vertex_relocations, std::size_t(0));
+  MB_CHECK(with.number_of_cells_in_complex() <= without.number_of_cells_in_complex());
+
+  const MB::Backtracking_statistics sr =
+    run_and_check(raised, MB::Dihedral_and_radius_ratio_3(), dthr, params::final_quality_threshold(0.4),
+                  "two subdomains (raised to 0.4)");
+  MB_CHECK(sr.number_of_passes > sw.number_of_passes);
+  MB_CHECK(sr.number_of_regions_remeshed > sw.number_of_regions_remeshed);
+  MB_CHECK_MSG(sr.worst_quality_after >= sw.worst_quality_after,
+               "raised rounds: worst " << sr.worst_quality_after << ", below the run at the threshold ("
+                                        << sw.worst_quality_after << ")");
+  // A final threshold not above the threshold: no raised round, the same mesh as without it.
+  C3t3 same = input;
+  run_and_check(same, MB::Dihedral_and_radius_ratio_3(), dthr, params::final_quality_threshold(0.2),
+                "two subdomains (final threshold below the threshold)");
+  MB_CHECK_MSG(dump(same) == dump(with), "a final threshold below the threshold changed the run");
+#ifdef CGAL_LINKED_WITH_TBB
+  check_parallel(input, MB::Dihedral_and_radius_ratio_3(), dthr, params::final_quality_threshold(0.4),
+                 "two subdomains (raised to 0.4)");
+#endif
+}
+
 // Compile-time chaining: the package's names after CGAL's and CGAL's after the package's.
 void chaining_compiles(C3t3& c3t3)
 {
@@ -274,6 +317,7 @@ int main()
     MB_CHECK(st.number_of_regions_remeshed > 0);
     // Each ill-shaped cell of the original mesh examined once, worst first.
     MB_CHECK(st.number_of_regions_tried + st.number_of_elements_already_removed == st.number_of_ill_shaped_elements);
+    MB_CHECK_EQUAL(st.number_of_vertex_relocations, std::size_t(0)); // not in the paper
     // The defaults (minimum dihedral angle and radius ratio, 0.3).
     st = run_and_check(c3t3, MB::Dihedral_and_radius_ratio_3(), MB::Dihedral_and_radius_ratio_3::default_threshold(),
                        params::default_values(), "sphere (defaults)");
@@ -343,6 +387,7 @@ int main()
     mb_test::check_triangulation(c3t3.triangulation());
   }
   centroid_on_facet_plane();
+  test_relocation_and_raised_rounds();
 #ifdef CGAL_LINKED_WITH_TBB
   test_parallel();
 #else

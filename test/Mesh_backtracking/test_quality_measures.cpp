@@ -268,6 +268,15 @@ void test_random_against_reference(CGAL::Random& rng)
     MB_CHECK_CLOSE(MB::Radius_ratio_3()(t[0], t[1], t[2], t[3]), ref_alpha(t), 1e-9);
     MB_CHECK_CLOSE(MB::Minimum_dihedral_angle_3()(t[0], t[1], t[2], t[3]), ref_min_dihedral_normalized(t), 1e-7);
     MB_CHECK_CLOSE(MB::Mean_ratio_3()(t[0], t[1], t[2], t[3]), ref_mean_ratio(t), 1e-9);
+    // The combined measure, computed in one go: the smaller of the two references; its bounded
+    // evaluation is the measure above the bar and not above the bar otherwise.
+    const double combined = MB::Dihedral_and_radius_ratio_3()(t[0], t[1], t[2], t[3]);
+    MB_CHECK_CLOSE(combined, (std::min)(ref_alpha(t), ref_min_dihedral_normalized(t)), 1e-7);
+    for(double bar : {-0.5, 0., 0.1, 0.3, 0.6, rng.get_double(-1, 1)}) {
+      const double b = MB::Dihedral_and_radius_ratio_3().bounded(t[0], t[1], t[2], t[3], bar);
+      if(combined > bar) MB_CHECK_EQUAL(b, combined);
+      else MB_CHECK(b <= bar);
+    }
     double mn, mx;
     ref_dihedral_angles(t, mn, mx);
     MB_CHECK_CLOSE(MB::Minimum_dihedral_angle_3::degrees(t[0], t[1], t[2], t[3]), mn, 1e-6);

@@ -73,6 +73,10 @@ struct Backtracking_statistics
   std::size_t number_of_regions_remeshed = 0;
   /// of which re-meshed from an existing boundary vertex (no new vertex)
   std::size_t number_of_regions_remeshed_without_new_vertex = 0;
+  /// of which the star of a vertex of the ill-shaped element, re-meshed from a point searched
+  /// from the vertex (a relocation of the vertex, see `do_relocate_vertices`) or from a vertex of
+  /// the star's boundary (then also counted above)
+  std::size_t number_of_vertex_relocations = 0;
   /// regions left as they were, by reason
   std::size_t number_of_regions_refused_step_cap = 0;
   std::size_t number_of_regions_refused_constraints = 0;
@@ -122,7 +126,8 @@ struct Backtracking_statistics
        << "regions tried             " << number_of_regions_tried << "\n"
        << "regions postponed         " << number_of_regions_postponed << "\n"
        << "regions re-meshed         " << number_of_regions_remeshed << " ("
-       << number_of_regions_remeshed_without_new_vertex << " without a new vertex)\n"
+       << number_of_regions_remeshed_without_new_vertex << " without a new vertex, "
+       << number_of_vertex_relocations << " vertex relocations)\n"
        << "regions refused           " << number_of_regions_refused()
        << " (step cap " << number_of_regions_refused_step_cap
        << ", constraints " << number_of_regions_refused_constraints

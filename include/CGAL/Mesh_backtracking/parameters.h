@@ -50,6 +50,7 @@ namespace internal_np {
 // clash with a tag that a later CGAL release adds.
 enum quality_measure_t { quality_measure };
 enum quality_threshold_t { quality_threshold };
+enum final_quality_threshold_t { final_quality_threshold };
 enum maximum_number_of_expansions_t { maximum_number_of_expansions };
 enum initial_region_t { initial_region };
 enum vertex_placement_t { vertex_placement };
@@ -58,6 +59,7 @@ enum do_requeue_new_elements_t { do_requeue_new_elements };
 enum do_remesh_from_boundary_vertex_t { do_remesh_from_boundary_vertex };
 enum do_expand_when_not_better_t { do_expand_when_not_better };
 enum do_retry_other_initial_regions_t { do_retry_other_initial_regions };
+enum do_relocate_vertices_t { do_relocate_vertices };
 
 } // namespace internal_np
 
@@ -88,6 +90,7 @@ struct Named_function_parameters : CGAL::Named_function_parameters<T, Tag, Base>
   // The package's own names.
   CGAL_MESH_BACKTRACKING_NP_MEMBER(internal_np::quality_measure_t, quality_measure)
   CGAL_MESH_BACKTRACKING_NP_MEMBER(internal_np::quality_threshold_t, quality_threshold)
+  CGAL_MESH_BACKTRACKING_NP_MEMBER(internal_np::final_quality_threshold_t, final_quality_threshold)
   CGAL_MESH_BACKTRACKING_NP_MEMBER(internal_np::maximum_number_of_expansions_t, maximum_number_of_expansions)
   CGAL_MESH_BACKTRACKING_NP_MEMBER(internal_np::initial_region_t, initial_region)
   CGAL_MESH_BACKTRACKING_NP_MEMBER(internal_np::vertex_placement_t, vertex_placement)
@@ -96,6 +99,7 @@ struct Named_function_parameters : CGAL::Named_function_parameters<T, Tag, Base>
   CGAL_MESH_BACKTRACKING_NP_MEMBER(internal_np::do_remesh_from_boundary_vertex_t, do_remesh_from_boundary_vertex)
   CGAL_MESH_BACKTRACKING_NP_MEMBER(internal_np::do_expand_when_not_better_t, do_expand_when_not_better)
   CGAL_MESH_BACKTRACKING_NP_MEMBER(internal_np::do_retry_other_initial_regions_t, do_retry_other_initial_regions)
+  CGAL_MESH_BACKTRACKING_NP_MEMBER(internal_np::do_relocate_vertices_t, do_relocate_vertices)
   // CGAL's names that the package reads, so that a chain started with the package's
   // parameters stays a chain of this type.
   CGAL_MESH_BACKTRACKING_NP_MEMBER(CGAL::internal_np::number_of_iterations_t, number_of_iterations)
@@ -142,6 +146,7 @@ extend(const CGAL::Named_function_parameters<T, Tag, Base>& np)
 
 CGAL_MESH_BACKTRACKING_NP_FREE(internal_np::quality_measure_t, quality_measure)
 CGAL_MESH_BACKTRACKING_NP_FREE(internal_np::quality_threshold_t, quality_threshold)
+CGAL_MESH_BACKTRACKING_NP_FREE(internal_np::final_quality_threshold_t, final_quality_threshold)
 CGAL_MESH_BACKTRACKING_NP_FREE(internal_np::maximum_number_of_expansions_t, maximum_number_of_expansions)
 CGAL_MESH_BACKTRACKING_NP_FREE(internal_np::initial_region_t, initial_region)
 CGAL_MESH_BACKTRACKING_NP_FREE(internal_np::vertex_placement_t, vertex_placement)
@@ -150,6 +155,7 @@ CGAL_MESH_BACKTRACKING_NP_FREE(internal_np::do_requeue_new_elements_t, do_requeu
 CGAL_MESH_BACKTRACKING_NP_FREE(internal_np::do_remesh_from_boundary_vertex_t, do_remesh_from_boundary_vertex)
 CGAL_MESH_BACKTRACKING_NP_FREE(internal_np::do_expand_when_not_better_t, do_expand_when_not_better)
 CGAL_MESH_BACKTRACKING_NP_FREE(internal_np::do_retry_other_initial_regions_t, do_retry_other_initial_regions)
+CGAL_MESH_BACKTRACKING_NP_FREE(internal_np::do_relocate_vertices_t, do_relocate_vertices)
 CGAL_MESH_BACKTRACKING_NP_FREE(CGAL::internal_np::number_of_iterations_t, number_of_iterations)
 CGAL_MESH_BACKTRACKING_NP_FREE(CGAL::internal_np::maximum_running_time_t, maximum_running_time)
 CGAL_MESH_BACKTRACKING_NP_FREE(CGAL::internal_np::visitor_t, visitor)
@@ -169,7 +175,8 @@ The settings of the paper, exactly: the normalized gamma measure with the thresh
 gamma, a step cap of 10, the initial region made of the element and the elements sharing a facet
 or an edge with it, the new vertex at the centroid, one pass over the ill-shaped elements of the
 original mesh, each examined once, and no re-meshing from a boundary vertex, growth of a region
-that is star-shaped but not better, or second try from another initial region. Parameters chained after it override it, e.g.
+that is star-shaped but not better, second try from another initial region, relocation of a
+vertex, or raised threshold. Parameters chained after it override it, e.g.
 `paper_settings().statistics(&s)`.
 */
 inline auto paper_settings()
@@ -184,6 +191,7 @@ inline auto paper_settings()
     .do_requeue_new_elements(false)
     .do_expand_when_not_better(false)
     .do_retry_other_initial_regions(false)
+    .do_relocate_vertices(false)
     .do_remesh_from_boundary_vertex(false);
 }
 

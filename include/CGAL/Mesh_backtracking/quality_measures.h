@@ -295,9 +295,73 @@ struct Dihedral_and_radius_ratio_3
   template <class Point_3>
   double operator()(const Point_3& p, const Point_3& q, const Point_3& r, const Point_3& s) const
   {
-    return (std::min)(Minimum_dihedral_angle_3()(p, q, r, s), Radius_ratio_3()(p, q, r, s));
+    return bounded(p, q, r, s, -(std::numeric_limits<double>::max)());
+  }
+
+  /// The measure, computed once for both parts (the face normals serve the dihedral angles and
+  /// the inscribed radius). When the radius ratio alone is not above `bar`, returns it without
+  /// computing the dihedral angles: the result is then some value not above `bar`, which is all
+  /// that a caller comparing with `bar` needs to know.
+  template <class Point_3>
+  double bounded(const Point_3& p, const Point_3& q, const Point_3& r, const Point_3& s, double bar) const
+  {
+    using namespace internal;
+    const std::array<Vec3, 4> v = normalized_tetrahedron(p, q, r, s);
+    const double vol = signed_volume(v[0], v[1], v[2], v[3]);
+    if(vol == 0.) return 0.;
+    const double sgn = sign_of(vol);
+    // Normals of the faces, the one opposite to vertex k oriented away from it, and their lengths
+    // (twice the areas of the faces).
+    std::array<Vec3, 4> n;
+    std::array<double, 4> len;
+    for(int k = 0; k < 4; ++k) {
+      const Vec3& a = v[(k + 1) % 4];
+      const Vec3& b = v[(k + 2) % 4];
+      const Vec3& c = v[(k + 3) % 4];
+      n[k] = cross(sub(b, a), sub(c, a));
+      if(dot(n[k], sub(v[k], a)) > 0) n[k] = {-n[k].x, -n[k].y, -n[k].z};
+      len[k] = norm(n[k]);
+    }
+    // Radius ratio, as `Radius_ratio_3` computes it.
+    const double av = std::abs(vol);
+    const double ri = 3. * av / (0.5 * (len[0] + len[1] + len[2] + len[3]));
+    const double e1 = norm(sub(v[0], v[1])) * norm(sub(v[2], v[3]));
+    const double e2 = norm(sub(v[0], v[2])) * norm(sub(v[1], v[3]));
+    const double e3 = norm(sub(v[0], v[3])) * norm(sub(v[1], v[2]));
+    const double prod = (e1 + e2 + e3) * (e1 + e2 - e3) * (e1 - e2 + e3) * (-e1 + e2 + e3);
+    const double rc = std::sqrt((std::max)(0., prod)) / (24. * av);
+    const double rr = rc > 0 ? sgn * (std::min)(1., finite_or_zero(3. * ri / rc)) : 0.;
+    if(rr <= bar) return rr;
+    // Minimum dihedral angle, normalized, as `Minimum_dihedral_angle_3` computes it.
+    double max_cos = -1.;
+    if(!(len[0] > 0 && len[1] > 0 && len[2] > 0 && len[3] > 0)) return (std::min)(0., rr);
+    for(int k = 0; k < 4; ++k)
+      for(int l = k + 1; l < 4; ++l)
+        max_cos = (std::max)(max_cos, -dot(n[k], n[l]) / (len[k] * len[l]));
+    max_cos = (std::max)(-1., (std::min)(1., max_cos));
+    const double dihedral = sgn * (std::min)(1., std::acos(max_cos) * 180. / CGAL_PI / regular_tetrahedron_dihedral_angle);
+    return (std::min)(dihedral, rr);
   }
 };
+
+namespace internal {
+
+// `m.bounded(p, q, r, s, bar)` for a measure that has it (a value that is the measure when the
+// measure is above `bar`, and not above `bar` otherwise), else the measure itself.
+template <class Measure, class Point_3>
+auto evaluate_bounded(const Measure& m, const Point_3& p, const Point_3& q, const Point_3& r,
+                      const Point_3& s, double bar, int) -> decltype(m.bounded(p, q, r, s, bar))
+{
+  return m.bounded(p, q, r, s, bar);
+}
+template <class Measure, class Point_3>
+double evaluate_bounded(const Measure& m, const Point_3& p, const Point_3& q, const Point_3& r,
+                        const Point_3& s, double, long)
+{
+  return m(p, q, r, s);
+}
+
+} // namespace internal
 
 /// \ingroup PkgMeshBacktrackingQuality
 /// The unsigned maximum dihedral angle of a tetrahedron, in degrees.

@@ -100,6 +100,9 @@ struct Cavity_options
   // When the region grown from `initial_region` is refused, grow it again from the other two
   // initial regions (the element alone, then the facet and edge neighbours) before giving up.
   bool retry_other_initial_regions = false;
+  // Before growing a region, try to relocate each vertex of the ill-shaped element: the star of
+  // the vertex re-meshed from a better point (tetrahedra only).
+  bool relocate_vertices = false;
   double threshold = 0.;
 };
 
@@ -202,7 +205,10 @@ public:
   // so that the orientation is kept), so that a cell gets the same value whatever the order of
   // its vertices: a star and the cells it replaces are compared without rounding noise, and two
   // configurations can never replace each other back and forth.
-  double evaluate(std::array<Bare_point, 4> p) const
+  // With `bar`, the value is exact when the measure is above `bar`, and only known to be not above
+  // `bar` otherwise (see `evaluate_bounded()`).
+  double evaluate(std::array<Bare_point, 4> p,
+                  double bar = -(std::numeric_limits<double>::max)()) const
   {
     const auto compare_xyz = m_tr.geom_traits().compare_xyz_3_object();
     bool odd = false;
@@ -212,14 +218,18 @@ public:
         odd = !odd;
       }
     if(odd) std::swap(p[2], p[3]);
-    return m_q(p[0], p[1], p[2], p[3]);
+    return evaluate_bounded(m_q, p[0], p[1], p[2], p[3], bar, 0);
   }
+
+  // The threshold of the options (the driver raises it between rounds of passes).
+  void set_threshold(double t) { m_opt.threshold = t; }
 
   std::size_t number_of_elements_deleted() const { return m_cells_deleted; }
   std::size_t number_of_elements_created() const { return m_cells_created; }
   std::size_t number_of_vertices_created() const { return m_vertices_created; }
   std::size_t number_of_vertices_removed() const { return m_vertices_removed; }
   std::size_t number_of_regions_without_new_vertex() const { return m_regions_without_new_vertex; }
+  std::size_t number_of_relocations() const { return m_relocations; }
 
   // The sequential step: grow and decide the region of `seed`, and apply it if it is accepted.
   template <class OnRemoved, class OnCreated>
@@ -268,9 +278,18 @@ public:
   public:
     explicit Region_grower(const Cavity_engine_3& engine) : m_e(&engine) {}
 
-    // Grows and decides the region of `seed` (see `grow_from_initial_regions()`).
+    // Grows and decides the region of `seed`: with `relocate_vertices`, first the star of each of
+    // its vertices (the first one accepted is kept), then the regions of
+    // `grow_from_initial_regions()`.
     std::pair<bool, Refusal_reason> grow(Cell_handle seed, Region_info& info)
     {
+      m_relocation = m_e->m_opt.relocate_vertices;
+      if(m_relocation)
+        for(int k = 0; k < 4; ++k) {
+          const std::pair<bool, Refusal_reason> res = grow_vertex_star(seed, seed->vertex(k), info);
+          if(res.first) return res;
+        }
+      m_relocation = false;
       return grow_from_initial_regions(
         m_e->m_opt, [&](Initial_region kind) { return grow_and_decide(seed, info, kind); });
     }
@@ -440,11 +459,14 @@ public:
         for(int k = 0; k < 4; ++k) m_fpts[b][k] = m_e->point(m_boundary[b].first->vertex(k));
     }
 
-    double new_quality(std::size_t b, const Bare_point& p) const
+    // The quality of the new cell on boundary facet `b` with apex `p` (exact above `bar`, see
+    // `evaluate()`).
+    double new_quality(std::size_t b, const Bare_point& p,
+                       double bar = -(std::numeric_limits<double>::max)()) const
     {
       std::array<Bare_point, 4> pts = m_fpts[b];
       pts[m_boundary[b].second] = p;
-      return m_e->evaluate(pts);
+      return m_e->evaluate(pts, bar);
     }
 
     // The worst new cell of the star of `p`; stops as soon as a cell is not better than `bar`.
@@ -460,7 +482,7 @@ public:
       std::size_t worst = start;
       for(std::size_t k = 0; k < n; ++k) {
         const std::size_t b = start + k < n ? start + k : start + k - n;
-        const double q = new_quality(b, p);
+        const double q = new_quality(b, p, bar);
         if(q < w) {
           w = q;
           worst = b;
@@ -664,6 +686,37 @@ public:
       }
     }
 
+    // The relocation of a vertex `v` of the seed: the region is the star of `v` (every cell
+    // around it), and its search starts from `v` itself, which sees every boundary facet (the
+    // cells around it are positive). Refused when a cell of the star may not change (a
+    // constraint, another subdomain, the outside, a vertex that must stay).
+    std::pair<bool, Refusal_reason> grow_vertex_star(Cell_handle seed, Vertex_handle v, Region_info& info)
+    {
+      m_cells.clear();
+      m_marks.clear();
+      const Region_index r = m_e->m_ad.region(seed);
+      add(seed);
+      for(std::size_t k = 0; k < m_cells.size(); ++k) {
+        Cell_handle c = m_cells[k];
+        const int iv = c->index(v);
+        for(int j = 0; j < 4; ++j) {
+          if(j == iv) continue;
+          Cell_handle n = c->neighbor(j);
+          if(in_cavity(n)) continue;
+          if(!is_addable(n, r)) return std::make_pair(false, Refusal_reason::BLOCKED_BY_CONSTRAINTS);
+          add(n);
+        }
+      }
+      if(m_e->m_ad.has_vertex_constraints() && !m_e->m_ad.is_vertex_removable(v))
+        return std::make_pair(false, Refusal_reason::BLOCKED_BY_CONSTRAINTS);
+      compute_boundary();
+      info.size = m_cells.size();
+      info.expansions = 0;
+      const Bare_point c = m_e->point(v);
+      if(!sees_all(c) || !is_ball()) return std::make_pair(false, Refusal_reason::NOT_A_BALL);
+      return decide(c, info);
+    }
+
     std::pair<bool, Refusal_reason> decide(const Bare_point& c, Region_info& info)
     {
       double worst_old = (std::numeric_limits<double>::max)();
@@ -701,7 +754,7 @@ public:
           for(std::size_t b = 0; b < m_boundary.size(); ++b) {
             const Facet& f = m_boundary[b];
             if(f.first->has_vertex(v) && f.first->index(v) != f.second) continue; // incident facet
-            const double q = new_quality(b, pv);
+            const double q = new_quality(b, pv, best_w);
             if(q <= best_w) { valid = false; break; }
             if(m_e->orientation_with(f.first, f.second, pv) != CGAL::POSITIVE) { valid = false; break; }
             if(q < m_e->m_opt.threshold) ++ill;
@@ -736,6 +789,7 @@ public:
     mutable std::size_t m_worst_facet = 0; // where worst_new_quality() starts (a hint)
     Vertex_handle m_apex;
     Bare_point m_point;
+    bool m_relocation = false; // the region accepted is the star of a vertex of the seed
   };
 
 private:
@@ -771,6 +825,7 @@ private:
     m_ad.before_remove(g.m_cells);
 
     const bool new_vertex = (g.m_apex == Vertex_handle());
+    if(g.m_relocation) ++m_relocations;
     Vertex_handle apex = g.m_apex;
     if(new_vertex) {
       apex = tds.create_vertex();
@@ -891,7 +946,7 @@ private:
   std::vector<Face_entry> m_faces;
 
   std::size_t m_cells_deleted = 0, m_cells_created = 0, m_vertices_created = 0, m_vertices_removed = 0,
-              m_regions_without_new_vertex = 0;
+              m_regions_without_new_vertex = 0, m_relocations = 0;
 };
 
 } // namespace internal

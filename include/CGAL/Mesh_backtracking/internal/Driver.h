@@ -38,7 +38,11 @@ namespace internal {
 struct Driver_options
 {
   double threshold = 0.;
-  std::size_t maximum_number_of_passes = 1;
+  // Raised rounds of passes up to this threshold (none when it is not above `threshold`), by
+  // steps of `threshold_step`.
+  double final_threshold = 0.;
+  double threshold_step = 0.05;
+  std::size_t maximum_number_of_passes = 1; // in each round
   double maximum_running_time = 0.; // 0: no limit
   bool requeue_new_elements = false;
   bool verbose = false;
@@ -94,6 +98,8 @@ struct Handle_hash
                                                OnRemoved on_removed, OnCreated on_created);
         // on_removed(h) before an element is deleted, on_created(h, quality) after one is created
     std::size_t number_of_elements();
+    std::size_t number_of_relocations();                  // regions that were a vertex's star
+    void set_threshold(double);                           // between rounds of passes
 
   With `ConcurrencyTag` = `CGAL::Parallel_tag`, the engine also provides region growers that
   only read the mesh, so that several regions can be grown at the same time, and the elements
@@ -168,54 +174,75 @@ public:
       }
     };
 
+    // Rounds of passes: the first at the threshold, then, while the final threshold is above it,
+    // at thresholds raised by `threshold_step` up to the final one, as long as each raised round
+    // re-meshes something. (Stopping as soon as a round leaves the worst element as it was stops
+    // too early: the worst element is often one that no region can improve yet, and the rounds at
+    // higher thresholds change its neighbourhood until it can be.)
     const std::size_t max_passes = (std::max<std::size_t>)(1, m_options.maximum_number_of_passes);
-    for(std::size_t pass = 0; pass < max_passes && !stop && !heap.empty(); ++pass) {
-      ++stats.number_of_passes;
-      std::size_t remeshed_in_pass = 0;
-      while(!heap.empty()) {
-        if(m_options.maximum_running_time > 0 && timer.time() > m_options.maximum_running_time) {
-          code = TIME_LIMIT_REACHED;
-          stop = true;
-          break;
-        }
-        if constexpr(is_parallel) {
-          if(!run_batch(heap, seq, pass, remeshed_in_pass, stats, on_removed, on_created)) {
+    const double base_threshold = m_options.threshold;
+    const double final_threshold = (std::max)(base_threshold, m_options.final_threshold);
+    std::size_t pass = 0;
+    for(std::size_t round = 0; !stop; ++round) {
+      const std::size_t remeshed_before_round = stats.number_of_regions_remeshed;
+      for(std::size_t pass_in_round = 0; pass_in_round < max_passes && !heap.empty(); ++pass_in_round, ++pass) {
+        ++stats.number_of_passes;
+        std::size_t remeshed_in_pass = 0;
+        while(!heap.empty()) {
+          if(m_options.maximum_running_time > 0 && timer.time() > m_options.maximum_running_time) {
             code = TIME_LIMIT_REACHED;
             stop = true;
             break;
           }
-          continue;
+          if constexpr(is_parallel) {
+            if(!run_batch(heap, seq, pass, remeshed_in_pass, stats, on_removed, on_created)) {
+              code = TIME_LIMIT_REACHED;
+              stop = true;
+              break;
+            }
+            continue;
+          }
+          Element_handle h;
+          double q;
+          if(!pop_ill_shaped(heap, stats, h, q)) continue;
+
+          Region_info info;
+          info.seed_quality = q;
+          info.pass = pass;
+          if(!m_visitor.region_attempted(info)) { code = TIME_LIMIT_REACHED; stop = true; break; }
+          ++stats.number_of_regions_tried;
+
+          const std::pair<bool, Refusal_reason> res = m_engine.try_region(h, info, on_removed, on_created);
+          if(!record(res, info, remeshed_in_pass, stats)) { code = TIME_LIMIT_REACHED; stop = true; break; }
         }
-        Element_handle h;
-        double q;
-        if(!pop_ill_shaped(heap, stats, h, q)) continue;
+        if(m_options.verbose)
+          std::cerr << "[backtracking] pass " << pass << " (threshold " << m_options.threshold << "): "
+                    << remeshed_in_pass << " re-meshed, " << timer.time() << " s\n";
+        if(!stop && !m_visitor.pass_done(pass, remeshed_in_pass)) { code = TIME_LIMIT_REACHED; stop = true; }
+        if(stop || remeshed_in_pass == 0 || pass_in_round + 1 >= max_passes) {
+          ++pass;
+          break;
+        }
 
-        Region_info info;
-        info.seed_quality = q;
-        info.pass = pass;
-        if(!m_visitor.region_attempted(info)) { code = TIME_LIMIT_REACHED; stop = true; break; }
-        ++stats.number_of_regions_tried;
-
-        const std::pair<bool, Refusal_reason> res = m_engine.try_region(h, info, on_removed, on_created);
-        if(!record(res, info, remeshed_in_pass, stats)) { code = TIME_LIMIT_REACHED; stop = true; break; }
+        // Next pass: every element still ill-shaped (the neighbourhood of a refused region may
+        // have changed since it was tried).
+        refill(heap, seq);
       }
-      if(m_options.verbose)
-        std::cerr << "[backtracking] pass " << pass << ": " << remeshed_in_pass << " re-meshed, "
-                  << timer.time() << " s\n";
-      if(!stop && !m_visitor.pass_done(pass, remeshed_in_pass)) { code = TIME_LIMIT_REACHED; stop = true; }
-      if(stop || remeshed_in_pass == 0 || pass + 1 >= max_passes) break;
+      if(stop || !(m_options.threshold < final_threshold)) break;
 
-      // Next pass: every element still ill-shaped (the neighbourhood of a refused region may
-      // have changed since it was tried).
-      m_pending.clear();
-      seq = 0;
-      scan([&](Element_handle h2, double q2) {
-        if(q2 < m_options.threshold) {
-          heap.push(Entry(std::make_pair(q2, seq++), h2));
-          m_pending.insert(h2);
-        }
-      });
+      if(round > 0 && stats.number_of_regions_remeshed == remeshed_before_round) break;
+
+      // The next round, at a raised threshold (the last step reaches the final threshold exactly,
+      // without a rounding residue).
+      const double next = base_threshold + static_cast<double>(round + 1) * m_options.threshold_step;
+      set_threshold(!(m_options.threshold_step > 0) || next > final_threshold - 1e-6 * m_options.threshold_step
+                      ? final_threshold : next);
+      refill(heap, seq);
+      if(m_options.verbose)
+        std::cerr << "[backtracking] threshold raised to " << m_options.threshold << ": " << heap.size()
+                  << " elements below\n";
     }
+    set_threshold(base_threshold);
     m_pending.clear();
 
     // Final figures.
@@ -224,6 +251,7 @@ public:
     stats.number_of_vertices_created = m_engine.number_of_vertices_created();
     stats.number_of_vertices_removed = m_engine.number_of_vertices_removed();
     stats.number_of_regions_remeshed_without_new_vertex = m_engine.number_of_regions_without_new_vertex();
+    stats.number_of_vertex_relocations = m_engine.number_of_relocations();
     double worst = (std::numeric_limits<double>::max)();
     std::size_t ill = 0, n = 0;
     scan([&](Element_handle, double q) {
@@ -265,6 +293,29 @@ private:
     m_pending.erase(it);
     q = m_engine.quality(h);
     return q < m_options.threshold;
+  }
+
+  // Refills the queue with every element below the threshold; returns the worst quality.
+  double refill(Heap& heap, std::size_t& seq)
+  {
+    double worst = (std::numeric_limits<double>::max)();
+    heap = Heap();
+    m_pending.clear();
+    seq = 0;
+    scan([&](Element_handle h, double q) {
+      worst = (std::min)(worst, q);
+      if(q < m_options.threshold) {
+        heap.push(Entry(std::make_pair(q, seq++), h));
+        m_pending.insert(h);
+      }
+    });
+    return worst;
+  }
+
+  void set_threshold(double t)
+  {
+    m_options.threshold = t;
+    m_engine.set_threshold(t);
   }
 
   // The statistics and the visitor after a decision; false stops the run.

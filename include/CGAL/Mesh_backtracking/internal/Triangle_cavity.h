@@ -109,11 +109,15 @@ public:
 
   double quality(Element_handle h) const { return face_quality(m_ad.face(h)); }
 
+  // The threshold of the options (the driver raises it between rounds of passes).
+  void set_threshold(double t) { m_opt.threshold = t; }
+
   std::size_t number_of_elements_deleted() const { return m_faces_deleted; }
   std::size_t number_of_elements_created() const { return m_faces_created; }
   std::size_t number_of_vertices_created() const { return m_vertices_created; }
   std::size_t number_of_vertices_removed() const { return m_vertices_removed; }
   std::size_t number_of_regions_without_new_vertex() const { return m_regions_without_new_vertex; }
+  std::size_t number_of_relocations() const { return 0; } // no relocation for triangles yet
 
   template <class OnRemoved, class OnCreated>
   std::pair<bool, Refusal_reason> try_region(Element_handle seed, Region_info& info,
