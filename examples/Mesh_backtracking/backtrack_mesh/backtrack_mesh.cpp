@@ -81,18 +81,19 @@ struct Settings
   bool from_boundary_vertex;
   bool expand_when_not_better;
   bool retry_other_regions;
+  bool relocate_vertices;
 };
 
 Settings library_defaults()
 {
   return Settings{Measure::DIHEDRAL_ALPHA, 20, 2, MB::Vertex_placement::OPTIMIZED,
-                  MB::Initial_region::FACET_NEIGHBORS, true, true, true, true};
+                  MB::Initial_region::FACET_NEIGHBORS, true, true, true, true, true};
 }
 
 Settings paper_settings()
 {
   return Settings{Measure::GAMMA, 10, 1, MB::Vertex_placement::CENTROID,
-                  MB::Initial_region::FACET_AND_EDGE_NEIGHBORS, false, false, false, false};
+                  MB::Initial_region::FACET_AND_EDGE_NEIGHBORS, false, false, false, false, false};
 }
 
 // The default threshold of a measure: the library's (the measure's default_threshold()).
@@ -126,11 +127,12 @@ struct Options
   bool paper = false;
   Given<Measure> measure;
   Given<double> threshold;
+  Given<double> final_threshold; // not given: the threshold (no raise), with either preset
   Given<std::size_t> max_expansions, passes;
   double time_limit = 0.;
   Given<MB::Vertex_placement> placement;
   Given<MB::Initial_region> initial_region;
-  Given<bool> requeue, from_boundary_vertex, expand_when_not_better, retry_other_regions;
+  Given<bool> requeue, from_boundary_vertex, expand_when_not_better, retry_other_regions, relocate_vertices;
   bool reorient = false;
   bool quiet = false;
   std::size_t threads = 1; // 1: sequential; otherwise the parallel mode on that many threads (0: all)
@@ -145,9 +147,11 @@ struct Options
                     initial_region.or_default(base.initial_region), requeue.or_default(base.requeue),
                     from_boundary_vertex.or_default(base.from_boundary_vertex),
                     expand_when_not_better.or_default(base.expand_when_not_better),
-                    retry_other_regions.or_default(base.retry_other_regions)};
+                    retry_other_regions.or_default(base.retry_other_regions),
+                    relocate_vertices.or_default(base.relocate_vertices)};
   }
   double run_threshold() const { return threshold.or_default(default_threshold(settings().measure)); }
+  double run_final_threshold() const { return final_threshold.or_default(run_threshold()); }
 };
 
 struct Usage_error : std::runtime_error
@@ -225,10 +229,14 @@ void print_help(std::ostream& os)
      << "                         mean-ratio " << both(measure_name(d.measure), measure_name(p.measure)) << "\n"
      << "  --threshold T          a tetrahedron is ill-shaped when its quality is below T, T >= 0\n"
      << "                         (default: the measure's: " << thresholds.str() << ")\n"
+     << "  --final-threshold T    after the passes at the threshold, run further rounds of passes (up\n"
+     << "                         to --passes each) at thresholds raised by 0.05 up to T, as long as\n"
+     << "                         each raised round re-meshes something; T must not be below the\n"
+     << "                         threshold (default, and with --paper: the threshold, no raise)\n"
      << "  --max-expansions N     step cap: cells added to a cavity before it is given up\n"
      << "                         " << both(std::to_string(d.max_expansions), std::to_string(p.max_expansions)) << "\n"
-     << "  --passes N             maximum number of passes, N >= 1 "
-     << both(std::to_string(d.passes), std::to_string(p.passes)) << "\n"
+     << "  --passes N             maximum number of passes (in each round of --final-threshold),\n"
+     << "                         N >= 1 " << both(std::to_string(d.passes), std::to_string(p.passes)) << "\n"
      << "  --time-limit S         stop after S seconds, 0 for none (default: 0)\n"
      << "  --placement P          new vertex: centroid or optimized "
      << both(placement_name(d.placement), placement_name(p.placement)) << "\n"
@@ -246,6 +254,10 @@ void print_help(std::ostream& os)
      << "  --retry-other-regions, --no-retry-other-regions\n"
      << "                         when a region is refused, grow it again from the two other initial\n"
      << "                         regions " << both(on_off(d.retry_other_regions), on_off(p.retry_other_regions)) << "\n"
+     << "  --relocate-vertices, --no-relocate-vertices\n"
+     << "                         before growing a region around an ill-shaped tetrahedron, try moving\n"
+     << "                         each of its vertices: the star of the vertex re-meshed from an\n"
+     << "                         optimized point " << both(on_off(d.relocate_vertices), on_off(p.relocate_vertices)) << "\n"
      << "  --threads N            1 for the sequential mode (default); N >= 2 for the parallel mode\n"
      << "                         (CGAL::Parallel_tag) on N threads, 0 on every core; the parallel\n"
      << "                         mode gives the same mesh whatever the number of threads"
@@ -357,6 +369,11 @@ Options parse_options(int argc, char** argv, bool& help)
       o.threshold.set(parse_number(arg, v));
       if(o.threshold.value < 0.) throw Usage_error("--threshold: negative value '" + v + "'");
     }
+    else if(arg == "--final-threshold") {
+      const std::string v = need_value();
+      o.final_threshold.set(parse_number(arg, v));
+      if(o.final_threshold.value < 0.) throw Usage_error("--final-threshold: negative value '" + v + "'");
+    }
     else if(arg == "--max-expansions") o.max_expansions.set(parse_count(arg, need_value()));
     else if(arg == "--passes") {
       o.passes.set(parse_count(arg, need_value()));
@@ -387,6 +404,8 @@ Options parse_options(int argc, char** argv, bool& help)
     else if(arg == "--no-expand-when-not-better") { no_value(); o.expand_when_not_better.set(false); }
     else if(arg == "--retry-other-regions") { no_value(); o.retry_other_regions.set(true); }
     else if(arg == "--no-retry-other-regions") { no_value(); o.retry_other_regions.set(false); }
+    else if(arg == "--relocate-vertices") { no_value(); o.relocate_vertices.set(true); }
+    else if(arg == "--no-relocate-vertices") { no_value(); o.relocate_vertices.set(false); }
     else if(arg == "--threads") {
       o.threads = parse_count(arg, need_value());
 #ifndef CGAL_LINKED_WITH_TBB
@@ -407,6 +426,20 @@ Options parse_options(int argc, char** argv, bool& help)
   if(inputs.size() > 1) throw Usage_error("more than one input file ('" + inputs[0] + "', '" + inputs[1] + "')");
   if(!o.demo && inputs.empty()) throw Usage_error("no input file (give INPUT.mesh or --demo; see --help)");
   if(!inputs.empty()) o.input = inputs[0];
+  // The threshold is known once every option is read (--threshold, or the default of the measure
+  // of --measure or of the preset), whatever their order.
+  if(o.final_threshold.given && o.final_threshold.value < o.run_threshold()) {
+    // The shortest text that reads back as the value: the two never print the same.
+    auto text = [](double v) {
+      char buf[32];
+      const auto r = std::to_chars(buf, buf + sizeof(buf), v);
+      return std::string(buf, r.ptr);
+    };
+    std::string m = "--final-threshold must not be below --threshold (" + text(o.final_threshold.value) + " < " +
+                    text(o.run_threshold());
+    if(!o.threshold.given) m += std::string(", the default threshold of --measure ") + measure_name(o.settings().measure);
+    throw Usage_error(m + ")");
+  }
   if(!o.output.empty() && MIO::mesh_file_format(o.output) == MIO::Mesh_file_format::UNKNOWN)
     throw Usage_error(o.output + ": unknown output format '" + lower_extension(o.output) + "' (expected .mesh or .vtu)");
   if(!o.histogram.empty()) {
@@ -499,6 +532,7 @@ std::vector<std::pair<std::string, double>> statistics_fields(const MB::Backtrac
           {"number_of_regions_tried", double(s.number_of_regions_tried)},
           {"number_of_regions_remeshed", double(s.number_of_regions_remeshed)},
           {"number_of_regions_remeshed_without_new_vertex", double(s.number_of_regions_remeshed_without_new_vertex)},
+          {"number_of_vertex_relocations", double(s.number_of_vertex_relocations)},
           {"number_of_regions_refused_step_cap", double(s.number_of_regions_refused_step_cap)},
           {"number_of_regions_refused_constraints", double(s.number_of_regions_refused_constraints)},
           {"number_of_regions_refused_not_a_ball", double(s.number_of_regions_refused_not_a_ball)},
@@ -566,7 +600,8 @@ void write_json(std::ostream& os, const Options& o, const std::string& input_nam
      << "  \"output\": " << (o.output.empty() ? std::string("null") : json_escape(o.output)) << ",\n"
      << "  \"options\": {\"paper\": " << (o.paper ? "true" : "false")
      << ", \"measure\": " << json_escape(measure_name(x.measure))
-     << ", \"threshold\": " << number(o.run_threshold()) << ", \"max_expansions\": " << x.max_expansions
+     << ", \"threshold\": " << number(o.run_threshold())
+     << ", \"final_threshold\": " << number(o.run_final_threshold()) << ", \"max_expansions\": " << x.max_expansions
      << ", \"passes\": " << x.passes << ", \"time_limit\": " << number(o.time_limit)
      << ", \"placement\": " << json_escape(placement_name(x.placement))
      << ", \"initial_region\": " << json_escape(region_name(x.initial_region))
@@ -574,6 +609,7 @@ void write_json(std::ostream& os, const Options& o, const std::string& input_nam
      << ", \"from_boundary_vertex\": " << (x.from_boundary_vertex ? "true" : "false")
      << ", \"expand_when_not_better\": " << (x.expand_when_not_better ? "true" : "false")
      << ", \"retry_other_regions\": " << (x.retry_other_regions ? "true" : "false")
+     << ", \"relocate_vertices\": " << (x.relocate_vertices ? "true" : "false")
      << ", \"threads\": " << o.threads
      << ", \"reorient\": " << (o.reorient ? "true" : "false") << "},\n"
      << "  \"result\": " << json_escape(result) << ",\n"
@@ -776,6 +812,7 @@ CGAL::Mesh_optimization_return_code optimize(Medit_tr& mt, const Options& o, con
   const auto np =
     params::quality_measure(measure)
       .quality_threshold(threshold)
+      .final_quality_threshold(o.run_final_threshold())
       .maximum_number_of_expansions(x.max_expansions)
       .number_of_iterations(x.passes)
       .maximum_running_time(o.time_limit)
@@ -785,6 +822,7 @@ CGAL::Mesh_optimization_return_code optimize(Medit_tr& mt, const Options& o, con
       .do_remesh_from_boundary_vertex(x.from_boundary_vertex)
       .do_expand_when_not_better(x.expand_when_not_better)
       .do_retry_other_initial_regions(x.retry_other_regions)
+      .do_relocate_vertices(x.relocate_vertices)
       .visitor(std::ref(visitor))
       .statistics(&st)
       .facet_is_constrained_map(mt.facet_is_constrained_map())
@@ -805,13 +843,15 @@ std::string settings_line(const Options& o)
 {
   const Settings x = o.settings();
   std::ostringstream os;
-  os << "--measure " << measure_name(x.measure) << " --threshold " << o.run_threshold() << " --max-expansions "
+  os << "--measure " << measure_name(x.measure) << " --threshold " << o.run_threshold() << " --final-threshold "
+     << o.run_final_threshold() << " --max-expansions "
      << x.max_expansions << " --passes " << x.passes << " --time-limit " << o.time_limit << " --placement "
      << placement_name(x.placement) << " --initial-region " << region_name(x.initial_region)
      << (x.requeue ? " --requeue" : " --no-requeue")
      << (x.from_boundary_vertex ? " --from-boundary-vertex" : " --no-from-boundary-vertex")
      << (x.expand_when_not_better ? " --expand-when-not-better" : " --no-expand-when-not-better")
-     << (x.retry_other_regions ? " --retry-other-regions" : " --no-retry-other-regions") << " --threads " << o.threads;
+     << (x.retry_other_regions ? " --retry-other-regions" : " --no-retry-other-regions")
+     << (x.relocate_vertices ? " --relocate-vertices" : " --no-relocate-vertices") << " --threads " << o.threads;
   return os.str();
 }
 

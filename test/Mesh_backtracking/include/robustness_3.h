@@ -21,6 +21,7 @@
 
 #include <algorithm>
 #include <array>
+#include <cmath>
 #include <cstdint>
 #include <functional>
 #include <limits>
@@ -133,6 +134,8 @@ struct Run_options
   CGAL::Mesh_backtracking::Initial_region region = CGAL::Mesh_backtracking::Initial_region::FACET_NEIGHBORS;
   bool requeue = true, from_boundary_vertex = true, expand_when_not_better = true, retry_other_regions = true;
   bool parallel = false; // CGAL::Parallel_tag (when the program is linked with TBB)
+  bool relocate = true;
+  double final_threshold = -1.; // below 0: the threshold (no raised round)
   std::size_t passes = 2;
   std::size_t stop_after = (std::numeric_limits<std::size_t>::max)(); // the visitor stops the run at this region
   double time_limit = 0.;
@@ -142,7 +145,8 @@ struct Run_options
     std::ostringstream os;
     os << "measure " << measure << ", threshold " << threshold << ", cap " << max_expansions << ", placement "
        << static_cast<int>(placement) << ", region " << static_cast<int>(region) << ", requeue " << requeue
-       << ", boundary vertex " << from_boundary_vertex << ", expand " << expand_when_not_better << ", retry " << retry_other_regions << ", parallel " << parallel << ", passes "
+       << ", boundary vertex " << from_boundary_vertex << ", expand " << expand_when_not_better << ", retry " << retry_other_regions << ", parallel " << parallel
+       << ", relocate " << relocate << ", final threshold " << final_threshold << ", passes "
        << passes << ", stop after " << stop_after << ", time limit " << time_limit;
     return os.str();
   }
@@ -169,6 +173,9 @@ Run_options random_run_options(Rng& rng)
 #ifdef CGAL_LINKED_WITH_TBB
   o.parallel = coin(rng) != 0;
 #endif
+  o.relocate = coin(rng) != 0;
+  // A raised final threshold in a quarter of the runs (a threshold above it means no raise).
+  if(coin(rng) && coin(rng)) o.final_threshold = std::uniform_real_distribution<double>(0.1, 0.7)(rng);
   o.passes = std::uniform_int_distribution<std::size_t>(1, 3)(rng);
   return o;
 }
@@ -230,6 +237,8 @@ Run_result optimize_and_check_with(Robust_tr& mt, const Measure& m, const Run_op
                     .do_remesh_from_boundary_vertex(o.from_boundary_vertex)
                     .do_expand_when_not_better(o.expand_when_not_better)
                     .do_retry_other_initial_regions(o.retry_other_regions)
+                    .do_relocate_vertices(o.relocate)
+                    .final_quality_threshold(o.final_threshold < 0 ? threshold : o.final_threshold)
                     .number_of_iterations(o.passes)
                     .maximum_running_time(o.time_limit)
                     .visitor(std::ref(vis))
@@ -247,7 +256,11 @@ Run_result optimize_and_check_with(Robust_tr& mt, const Measure& m, const Run_op
   // The visitor saw what the statistics count; a stopped run says so.
   MB_CHECK_EQUAL(vis.accepted, st.number_of_regions_remeshed);
   MB_CHECK_EQUAL(vis.refused, st.number_of_regions_refused());
-  MB_CHECK(st.number_of_passes <= (std::max<std::size_t>)(1, o.passes));
+  // At most `passes` passes at each threshold: the threshold, then up to the final threshold by
+  // steps of 0.05.
+  const double final_threshold = o.final_threshold < 0 ? threshold : (std::max)(threshold, o.final_threshold);
+  const std::size_t rounds = 1 + static_cast<std::size_t>(std::ceil((final_threshold - threshold) / 0.05 - 1e-9));
+  MB_CHECK(st.number_of_passes <= (std::max<std::size_t>)(1, o.passes) * rounds);
   if(vis.attempted >= o.stop_after) {
     MB_CHECK(code == CGAL::TIME_LIMIT_REACHED);
     MB_CHECK_EQUAL(st.number_of_regions_tried + 1, vis.attempted);
