@@ -573,6 +573,53 @@ void test_paper_gamma()
                  srms * srms * srms / ref_volume(r), 1e-9);
 }
 
+// Nearly flat tetrahedra, in every vertex order that keeps the orientation: the dihedral measures
+// must find the small angle in each. Deciding the side of each face's normal on its own gave, in
+// some orders, the angles of a good tetrahedron (on one cell that back-tracking made of a TetGen
+// pinion with the dihedral measure, 70.5 degrees instead of 0, so that it was kept as a good cell).
+void test_nearly_flat(CGAL::Random& rng)
+{
+  std::cout << "nearly flat tetrahedra in every order" << std::endl;
+  static const int even[12][4] = {{0, 1, 2, 3}, {0, 2, 3, 1}, {0, 3, 1, 2}, {1, 0, 3, 2}, {1, 2, 0, 3}, {1, 3, 2, 0},
+                                  {2, 0, 1, 3}, {2, 1, 3, 0}, {2, 3, 0, 1}, {3, 0, 2, 1}, {3, 1, 0, 2}, {3, 2, 1, 0}};
+  auto check = [&](const Tet& t) {
+    for(const auto& e : even) {
+      const Point_3 &a = t[e[0]], &b = t[e[1]], &c = t[e[2]], &d = t[e[3]];
+      MB_CHECK_MSG(MB::Minimum_dihedral_angle_3::degrees(a, b, c, d) < 1e-3,
+                   "nearly flat tetrahedron with a minimum dihedral angle of "
+                     << MB::Minimum_dihedral_angle_3::degrees(a, b, c, d) << " degrees");
+      MB_CHECK(std::abs(MB::Minimum_dihedral_angle_3()(a, b, c, d)) < 1e-4);
+      MB_CHECK(std::abs(MB::Dihedral_and_radius_ratio_3()(a, b, c, d)) < 1e-4);
+      MB_CHECK(MB::maximum_dihedral_angle_degrees(a, b, c, d) > 179.);
+    }
+  };
+  // The cell of the TetGen pinion (its four points are nearly coplanar; CGAL's orientation is
+  // positive).
+  check(Tet{Point_3(0.225618, 0.229957, -0.518352), Point_3(-0.602124, -0.084093, -0.053362),
+            Point_3(0.184094, 0.270504, -0.564884), Point_3(-0.643648, -0.043546, -0.099894)});
+  // Random points of a plane, one lifted off it by a tiny height.
+  int n = 0;
+  for(int i = 0; i < 2000; ++i) {
+    const Vector_3 u(rng.get_double(-1, 1), rng.get_double(-1, 1), rng.get_double(-1, 1));
+    const Vector_3 w(rng.get_double(-1, 1), rng.get_double(-1, 1), rng.get_double(-1, 1));
+    const Vector_3 nrm = CGAL::cross_product(u, w);
+    if(nrm.squared_length() < 1e-2) continue;
+    const Point_3 o(rng.get_double(-1, 1), rng.get_double(-1, 1), rng.get_double(-1, 1));
+    Tet t;
+    for(int k = 0; k < 4; ++k) t[k] = o + rng.get_double(-1, 1) * u + rng.get_double(-1, 1) * w;
+    t[3] = t[3] + (1e-12 / std::sqrt(nrm.squared_length())) * nrm;
+    // A face with a tiny angle is a needle, not a flat tetrahedron: keep well-shaped faces.
+    bool faces_ok = true;
+    for(int k = 0; k < 4 && faces_ok; ++k)
+      faces_ok = reference::triangle_radius_ratio(t[(k + 1) % 4], t[(k + 2) % 4], t[(k + 3) % 4]) > 0.05;
+    if(!faces_ok) continue;
+    ++n;
+    check(t);
+  }
+  std::cout << "  " << n << " random nearly flat tetrahedra" << std::endl;
+  MB_CHECK(n > 200);
+}
+
 int main(int argc, char* argv[])
 {
   const unsigned int seed = (argc > 1) ? static_cast<unsigned int>(std::strtoul(argv[1], nullptr, 10))
@@ -590,6 +637,7 @@ int main(int argc, char* argv[])
   test_extreme_coordinates();
   test_gamma_and_alpha_agree(rng);
   test_paper_gamma();
+  test_nearly_flat(rng);
 
   std::cout << "test_quality_measures: all checks passed" << std::endl;
   return EXIT_SUCCESS;

@@ -103,20 +103,43 @@ inline double sum_squared_edge_lengths(const Vec3& p, const Vec3& q, const Vec3&
 
 // Largest and smallest cosine of the six dihedral angles (one acos is then enough).
 // Returns false for a degenerate tetrahedron (a zero-area face).
+// A face whose normal `n = (b - a) x (c - a)` is this short next to its edges is degenerate: the
+// rounding error of `n` (about the machine epsilon times |b - a| |c - a|) is then no longer small
+// against `n`, whose direction is noise. The tetrahedron on it is flat: its volume is the area of
+// the face times a height over three.
+inline bool is_degenerate_face(const Vec3& n, const Vec3& a, const Vec3& b, const Vec3& c)
+{
+  const Vec3 u = sub(b, a), w = sub(c, a);
+  const double nn = dot(n, n);
+  return !(nn > 1e-18 * dot(u, u) * dot(w, w));
+}
+
+// Whether `(b - a) x (c - a)`, for the face (a, b, c) = (v[k+1], v[k+2], v[k+3]) (indices modulo
+// 4) opposite to vertex k, points towards v[k], given `v6`, the signed volume times six of
+// (v[0], v[1], v[2], v[3]): the test `dot((b - a) x (c - a), v[k] - a) > 0` is the determinant of
+// the points in the order (k+1, k+2, k+3, k), which is `-v6` for even k and `v6` for odd k.
+// Deciding all four faces from the one sign of the volume keeps them consistent on a nearly flat
+// tetrahedron, where the four determinants, each rounded, may disagree and give a flat
+// tetrahedron the dihedral angles of a good one.
+inline bool outward_normal_flip(int k, double v6) { return (k % 2 == 1) == (v6 > 0); }
+
 inline bool dihedral_cosine_range(const Vec3& p, const Vec3& q, const Vec3& r, const Vec3& s,
                                   double& max_cos, double& min_cos)
 {
   const std::array<Vec3, 4> v = {p, q, r, s};
-  // Unit normal of the face opposite to vertex k, oriented away from vertex k.
+  const double v6 = dot(sub(q, p), cross(sub(r, p), sub(s, p)));
+  if(v6 == 0.) return false;
+  // Unit normal of the face opposite to vertex k, oriented away from vertex k (see
+  // `outward_normal_flip()`).
   std::array<Vec3, 4> n;
   for(int k = 0; k < 4; ++k) {
     const Vec3& a = v[(k + 1) % 4];
     const Vec3& b = v[(k + 2) % 4];
     const Vec3& c = v[(k + 3) % 4];
     Vec3 nk = cross(sub(b, a), sub(c, a));
-    if(dot(nk, sub(v[k], a)) > 0) nk = {-nk.x, -nk.y, -nk.z};
+    if(outward_normal_flip(k, v6)) nk = {-nk.x, -nk.y, -nk.z};
     const double l = norm(nk);
-    if(!(l > 0)) return false;
+    if(!(l > 0) || is_degenerate_face(nk, a, b, c)) return false;
     n[k] = {nk.x / l, nk.y / l, nk.z / l};
   }
   max_cos = -1.;
@@ -319,7 +342,7 @@ struct Dihedral_and_radius_ratio_3
       const Vec3& b = v[(k + 2) % 4];
       const Vec3& c = v[(k + 3) % 4];
       n[k] = cross(sub(b, a), sub(c, a));
-      if(dot(n[k], sub(v[k], a)) > 0) n[k] = {-n[k].x, -n[k].y, -n[k].z};
+      if(outward_normal_flip(k, vol)) n[k] = {-n[k].x, -n[k].y, -n[k].z};
       len[k] = norm(n[k]);
     }
     // Radius ratio, as `Radius_ratio_3` computes it.
@@ -334,7 +357,9 @@ struct Dihedral_and_radius_ratio_3
     if(rr <= bar) return rr;
     // Minimum dihedral angle, normalized, as `Minimum_dihedral_angle_3` computes it.
     double max_cos = -1.;
-    if(!(len[0] > 0 && len[1] > 0 && len[2] > 0 && len[3] > 0)) return (std::min)(0., rr);
+    for(int k = 0; k < 4; ++k)
+      if(!(len[k] > 0) || is_degenerate_face(n[k], v[(k + 1) % 4], v[(k + 2) % 4], v[(k + 3) % 4]))
+        return (std::min)(0., rr);
     for(int k = 0; k < 4; ++k)
       for(int l = k + 1; l < 4; ++l)
         max_cos = (std::max)(max_cos, -dot(n[k], n[l]) / (len[k] * len[l]));

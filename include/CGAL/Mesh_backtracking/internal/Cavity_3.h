@@ -698,6 +698,8 @@ public:
     {
       m_cells.clear();
       m_marks.clear();
+      if(m_e->m_ad.has_vertex_constraints() && !m_e->m_ad.is_vertex_removable(v))
+        return std::make_pair(false, Refusal_reason::BLOCKED_BY_CONSTRAINTS);
       const Region_index r = m_e->m_ad.region(seed);
       add(seed);
       for(std::size_t k = 0; k < m_cells.size(); ++k) {
@@ -711,8 +713,6 @@ public:
           add(n);
         }
       }
-      if(m_e->m_ad.has_vertex_constraints() && !m_e->m_ad.is_vertex_removable(v))
-        return std::make_pair(false, Refusal_reason::BLOCKED_BY_CONSTRAINTS);
       compute_boundary();
       info.size = m_cells.size();
       info.expansions = 0;
