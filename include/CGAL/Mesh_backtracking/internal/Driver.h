@@ -176,7 +176,7 @@ public:
 
     // Rounds of passes: the first at the threshold, then, while the final threshold is above it,
     // at thresholds raised by `threshold_step` up to the final one, as long as each raised round
-    // re-meshes something. (Stopping as soon as a round leaves the worst element as it was stops
+    // with elements below its threshold re-meshes something. (Stopping as soon as a round leaves the worst element as it was stops
     // too early: the worst element is often one that no region can improve yet, and the rounds at
     // higher thresholds change its neighbourhood until it can be.)
     const std::size_t max_passes = (std::max<std::size_t>)(1, m_options.maximum_number_of_passes);
@@ -185,6 +185,7 @@ public:
     std::size_t pass = 0;
     for(std::size_t round = 0; !stop; ++round) {
       const std::size_t remeshed_before_round = stats.number_of_regions_remeshed;
+      const std::size_t passes_before_round = stats.number_of_passes;
       for(std::size_t pass_in_round = 0; pass_in_round < max_passes && !heap.empty(); ++pass_in_round, ++pass) {
         ++stats.number_of_passes;
         std::size_t remeshed_in_pass = 0;
@@ -230,7 +231,11 @@ public:
       }
       if(stop || !(m_options.threshold < final_threshold)) break;
 
-      if(round > 0 && stats.number_of_regions_remeshed == remeshed_before_round) break;
+      // A raised round that found elements below its threshold and re-meshed none ends the raise
+      // (a round with none below its threshold goes on to the next one).
+      if(round > 0 && stats.number_of_passes > passes_before_round &&
+         stats.number_of_regions_remeshed == remeshed_before_round)
+        break;
 
       // The next round, at a raised threshold (the last step reaches the final threshold exactly,
       // without a rounding residue).
