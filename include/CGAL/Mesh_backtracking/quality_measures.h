@@ -174,6 +174,22 @@ inline double max_dihedral_angle_degrees(const Vec3& p, const Vec3& q, const Vec
 
 inline double sign_of(double v) { return v > 0 ? 1. : (v < 0 ? -1. : 0.); }
 
+// The signed radius ratio `3 R_i / R_c` of the tetrahedron `v` of signed volume `vol` (not 0) and
+// total face area `area`: the inscribed radius from the volume and the area, the circumradius
+// from the products of opposite edge lengths.
+inline double radius_ratio_of(const std::array<Vec3, 4>& v, double vol, double area)
+{
+  const double av = std::abs(vol);
+  const double ri = 3. * av / area;
+  const double e1 = norm(sub(v[0], v[1])) * norm(sub(v[2], v[3]));
+  const double e2 = norm(sub(v[0], v[2])) * norm(sub(v[1], v[3]));
+  const double e3 = norm(sub(v[0], v[3])) * norm(sub(v[1], v[2]));
+  const double prod = (e1 + e2 + e3) * (e1 + e2 - e3) * (e1 - e2 + e3) * (-e1 + e2 + e3);
+  const double rc = std::sqrt((std::max)(0., prod)) / (24. * av);
+  if(!(rc > 0)) return 0.;
+  return sign_of(vol) * (std::min)(1., finite_or_zero(3. * ri / rc));
+}
+
 } // namespace internal
 
 /*!
@@ -246,16 +262,7 @@ struct Radius_ratio_3
     if(v == 0.) return 0.;
     const double area = 0.5 * (norm(cross(sub(b, a), sub(c, a))) + norm(cross(sub(b, a), sub(d, a))) +
                                norm(cross(sub(c, a), sub(d, a))) + norm(cross(sub(c, b), sub(d, b))));
-    const double av = std::abs(v);
-    const double ri = 3. * av / area;
-    // Circumradius from the products of opposite edge lengths.
-    const double e1 = norm(sub(a, b)) * norm(sub(c, d));
-    const double e2 = norm(sub(a, c)) * norm(sub(b, d));
-    const double e3 = norm(sub(a, d)) * norm(sub(b, c));
-    const double prod = (e1 + e2 + e3) * (e1 + e2 - e3) * (e1 - e2 + e3) * (-e1 + e2 + e3);
-    const double rc = std::sqrt((std::max)(0., prod)) / (24. * av);
-    if(!(rc > 0)) return 0.;
-    return sign_of(v) * (std::min)(1., finite_or_zero(3. * ri / rc));
+    return radius_ratio_of(pts, v, area);
   }
 };
 
@@ -345,15 +352,7 @@ struct Dihedral_and_radius_ratio_3
       if(outward_normal_flip(k, vol)) n[k] = {-n[k].x, -n[k].y, -n[k].z};
       len[k] = norm(n[k]);
     }
-    // Radius ratio, as `Radius_ratio_3` computes it.
-    const double av = std::abs(vol);
-    const double ri = 3. * av / (0.5 * (len[0] + len[1] + len[2] + len[3]));
-    const double e1 = norm(sub(v[0], v[1])) * norm(sub(v[2], v[3]));
-    const double e2 = norm(sub(v[0], v[2])) * norm(sub(v[1], v[3]));
-    const double e3 = norm(sub(v[0], v[3])) * norm(sub(v[1], v[2]));
-    const double prod = (e1 + e2 + e3) * (e1 + e2 - e3) * (e1 - e2 + e3) * (-e1 + e2 + e3);
-    const double rc = std::sqrt((std::max)(0., prod)) / (24. * av);
-    const double rr = rc > 0 ? sgn * (std::min)(1., finite_or_zero(3. * ri / rc)) : 0.;
+    const double rr = radius_ratio_of(v, vol, 0.5 * (len[0] + len[1] + len[2] + len[3]));
     if(rr <= bar) return rr;
     // Minimum dihedral angle, normalized, as `Minimum_dihedral_angle_3` computes it.
     double max_cos = -1.;

@@ -300,21 +300,18 @@ private:
     return q < m_options.threshold;
   }
 
-  // Refills the queue with every element below the threshold; returns the worst quality.
-  double refill(Heap& heap, std::size_t& seq)
+  // Refills the queue with every element below the threshold.
+  void refill(Heap& heap, std::size_t& seq)
   {
-    double worst = (std::numeric_limits<double>::max)();
     heap = Heap();
     m_pending.clear();
     seq = 0;
     scan([&](Element_handle h, double q) {
-      worst = (std::min)(worst, q);
       if(q < m_options.threshold) {
         heap.push(Entry(std::make_pair(q, seq++), h));
         m_pending.insert(h);
       }
     });
-    return worst;
   }
 
   void set_threshold(double t)
