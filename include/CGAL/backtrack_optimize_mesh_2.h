@@ -149,7 +149,7 @@ A triangulation of dimension lower than 2 is left as it is.
     \cgalParamDescription{the step cap: the maximum number of faces added to a cavity after the
                           initial region before the region is given up}
     \cgalParamType{`std::size_t`}
-    \cgalParamDefault{20 (the paper uses 10), as for `backtrack_optimize_mesh_3()`}
+    \cgalParamDefault{20 (the paper uses 10; `backtrack_optimize_mesh_3()` uses 40)}
   \cgalParamNEnd
   \cgalParamNBegin{initial_region}
     \cgalParamDescription{the initial region around an ill-shaped face: the face alone, with the

@@ -92,7 +92,8 @@ Mesh_optimization_return_code run_backtracking(Engine_factory make_engine, const
 
   Cavity_options copt;
   copt.threshold = dopt.threshold;
-  copt.maximum_number_of_expansions = choose_parameter(get_parameter(np, mnp::maximum_number_of_expansions), 20);
+  copt.maximum_number_of_expansions = choose_parameter(get_parameter(np, mnp::maximum_number_of_expansions),
+                                                         Engine_factory::default_maximum_number_of_expansions);
   copt.initial_region = choose_parameter(get_parameter(np, mnp::initial_region), Initial_region::FACET_NEIGHBORS);
   copt.vertex_placement = choose_parameter(get_parameter(np, mnp::vertex_placement), Vertex_placement::OPTIMIZED);
   copt.remesh_from_boundary_vertex = choose_parameter(get_parameter(np, mnp::do_remesh_from_boundary_vertex), true);
@@ -125,6 +126,7 @@ template <class Adaptor>
 struct Engine_factory_3
 {
   typedef Dihedral_and_radius_ratio_3 Default_measure;
+  static constexpr std::size_t default_maximum_number_of_expansions = 40;
   Adaptor* adaptor;
   template <class Measure>
   std::unique_ptr<Cavity_engine_3<Adaptor, Measure>> operator()(const Measure& m, const Cavity_options& o) const
@@ -262,9 +264,11 @@ not be called afterwards: run those optimizers before back-tracking.
     \cgalParamDescription{the step cap: the maximum number of cells added to a cavity after the
                           initial region before the region is given up}
     \cgalParamType{`std::size_t`}
-    \cgalParamDefault{20 (the paper uses 10): with the growth of regions that are star-shaped but
+    \cgalParamDefault{40 (the paper uses 10): with the growth of regions that are star-shaped but
                       not better, a larger cap repairs more cells, and on meshes full of slivers it is
-                      also faster, fewer regions being given up and tried again}
+                      also faster, fewer regions being given up and tried again. On TetGen meshes,
+                      a cap of 20 left one cell below 15 degrees on the elephant and the fandisk,
+                      40 leaves none}
   \cgalParamNEnd
   \cgalParamNBegin{initial_region}
     \cgalParamDescription{the initial region around an ill-shaped cell}

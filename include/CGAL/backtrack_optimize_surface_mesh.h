@@ -168,7 +168,7 @@ Property maps other than the ones below are not updated for new elements.
     \cgalParamDescription{the step cap: the maximum number of triangles added to a cavity after
                           the initial region before the region is given up}
     \cgalParamType{`std::size_t`}
-    \cgalParamDefault{20 (the paper uses 10), as for `backtrack_optimize_mesh_3()`}
+    \cgalParamDefault{20 (the paper uses 10; `backtrack_optimize_mesh_3()` uses 40)}
   \cgalParamNEnd
   \cgalParamNBegin{initial_region}
     \cgalParamDescription{the initial region around an ill-shaped triangle: the triangle alone,

@@ -86,7 +86,7 @@ struct Settings
 
 Settings library_defaults()
 {
-  return Settings{Measure::DIHEDRAL_ALPHA, 20, 2, MB::Vertex_placement::OPTIMIZED,
+  return Settings{Measure::DIHEDRAL_ALPHA, 40, 2, MB::Vertex_placement::OPTIMIZED,
                   MB::Initial_region::FACET_NEIGHBORS, true, true, true, true, true};
 }
 

@@ -633,6 +633,7 @@ template <class Adaptor>
 struct Engine_factory_triangles
 {
   typedef Triangle_radius_ratio Default_measure;
+  static constexpr std::size_t default_maximum_number_of_expansions = 20;
   Adaptor* adaptor;
   template <class Measure>
   std::unique_ptr<Triangle_cavity_engine<Adaptor, Measure>> operator()(const Measure& m, const Cavity_options& o) const
