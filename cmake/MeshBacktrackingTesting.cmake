@@ -16,14 +16,20 @@
 #                              [NEEDS_DATA]               # skip the test when no data is found
 #                              [WILL_FAIL])               # the test passes when the program fails
 #
-# Every test is compiled with `-O2 -g` and without `NDEBUG`, whatever the build type, so that
-# `assert`, `CGAL_assertion` and `CGAL_precondition` stay active. The test gets the data folder
+# Every test is compiled with `-O2`, the debug information of `MESH_BACKTRACKING_TEST_DEBUG_FLAG`
+# and without `NDEBUG`, whatever the build type, so that `assert`, `CGAL_assertion` and
+# `CGAL_precondition` stay active. The test gets the data folder
 # both as the compile definition `MESH_BACKTRACKING_DATA_DIR="..."` and as the environment
 # variable `MESH_BACKTRACKING_DATA_DIR`; it runs in the build folder of its CMakeLists.txt.
 # The target `<name>` is created, so more properties can be set after the call.
 
 set(MESH_BACKTRACKING_TEST_TIMEOUT 300 CACHE STRING
     "Default timeout, in seconds, of a Mesh_backtracking test")
+# Line tables only by default: the backtraces of the sanitizers and of a debugger still give files
+# and lines, and the CGAL translation units compile about 30% faster than with `-g`
+# (test_surface_mesh.cpp with the sanitizers: 244 s against 352 s). `-g` for a debugging session.
+set(MESH_BACKTRACKING_TEST_DEBUG_FLAG "-g1" CACHE STRING
+    "Debug information of the Mesh_backtracking tests (GCC and Clang): -g1 (line tables), -g, or -g0")
 
 function(mesh_backtracking_add_test name)
   cmake_parse_arguments(PARSE_ARGV 1 MBT
@@ -56,7 +62,7 @@ function(mesh_backtracking_add_test name)
   if(MSVC)
     target_compile_options(${name} PRIVATE /O2 /Zi /UNDEBUG)
   else()
-    target_compile_options(${name} PRIVATE -O2 -g -UNDEBUG)
+    target_compile_options(${name} PRIVATE -O2 ${MESH_BACKTRACKING_TEST_DEBUG_FLAG} -UNDEBUG)
   endif()
   target_compile_definitions(${name} PRIVATE
     "MESH_BACKTRACKING_DATA_DIR=\"${MESH_BACKTRACKING_DATA_DIR}\"" ${MBT_DEFINITIONS})
