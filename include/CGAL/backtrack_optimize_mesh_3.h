@@ -268,7 +268,9 @@ not be called afterwards: run those optimizers before back-tracking.
                       not better, a larger cap repairs more cells, and on meshes full of slivers it is
                       also faster, fewer regions being given up and tried again. On TetGen meshes,
                       a cap of 20 left one cell below 15 degrees on the elephant and the fandisk,
-                      40 leaves none}
+                      40 leaves none. Where the boundary triangles bound the quality of most
+                      ill-shaped cells, their regions grow to the cap before they are given up,
+                      and a lower cap is faster for the same result}
   \cgalParamNEnd
   \cgalParamNBegin{initial_region}
     \cgalParamDescription{the initial region around an ill-shaped cell}
