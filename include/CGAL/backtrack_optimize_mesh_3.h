@@ -270,7 +270,7 @@ not be called afterwards: run those optimizers before back-tracking.
                       a cap of 20 left one cell below 15 degrees on the elephant and the fandisk,
                       40 leaves none. Where the boundary triangles bound the quality of most
                       ill-shaped cells, their regions grow to the cap before they are given up,
-                      and a lower cap is faster for the same result}
+                      and a lower cap is faster for about the same result}
   \cgalParamNEnd
   \cgalParamNBegin{initial_region}
     \cgalParamDescription{the initial region around an ill-shaped cell}
