@@ -226,25 +226,22 @@ void test_relocation_and_raised_rounds()
   MB_CHECK_MSG(sr.worst_quality_after >= sw.worst_quality_after,
                "raised rounds: worst " << sr.worst_quality_after << ", below the run at the threshold ("
                                         << sw.worst_quality_after << ")");
-  // Raised rounds on the optimized mesh from a low threshold: the first rounds find no cell below
-  // their thresholds (the worst is above 0.3), the raise goes on and the later rounds lift the
-  // worst cell.
-  // (A copy of an optimized C3T3 would fail the copy constructor's check that the triangulation
-  // is regular, in a build with assertions: the copy is made before, and optimized again.)
-  C3t3 again = input;
-  run_and_check(again, MB::Dihedral_and_radius_ratio_3(), dthr, params::default_values(),
-                "two subdomains (relocation, again)");
-  const MB::Backtracking_statistics sa =
-    run_and_check(again, MB::Dihedral_and_radius_ratio_3(), 0.1,
-                  params::quality_threshold(0.1).final_quality_threshold(0.4),
-                  "two subdomains, optimized (threshold 0.1 raised to 0.4)");
-  MB_CHECK(sa.number_of_regions_remeshed > 0);
-  MB_CHECK(sa.worst_quality_after > sw.worst_quality_after);
   // A final threshold not above the threshold: no raised round, the same mesh as without it.
   C3t3 same = input;
   run_and_check(same, MB::Dihedral_and_radius_ratio_3(), dthr, params::final_quality_threshold(0.2),
                 "two subdomains (final threshold below the threshold)");
   MB_CHECK_MSG(dump(same) == dump(with), "a final threshold below the threshold changed the run");
+  // Raised rounds on the optimized mesh from a low threshold: the first rounds find no cell below
+  // their thresholds (the worst is above 0.3), the raise goes on and the later rounds lift the
+  // worst cell. (`with` is optimized in place: a copy of an optimized C3T3 would fail the copy
+  // constructor's check that the triangulation is regular, in a build with assertions.)
+  const MB::Backtracking_statistics sa =
+    run_and_check(with, MB::Dihedral_and_radius_ratio_3(), 0.1,
+                  params::quality_threshold(0.1).final_quality_threshold(0.4),
+                  "two subdomains, optimized (threshold 0.1 raised to 0.4)");
+  MB_CHECK(sa.worst_quality_before >= dthr);
+  MB_CHECK(sa.number_of_regions_remeshed > 0);
+  MB_CHECK(sa.worst_quality_after > sa.worst_quality_before);
 #ifdef CGAL_LINKED_WITH_TBB
   check_parallel(input, MB::Dihedral_and_radius_ratio_3(), dthr, params::final_quality_threshold(0.4),
                  "two subdomains (raised to 0.4)");

@@ -176,9 +176,9 @@ public:
 
     // Rounds of passes: the first at the threshold, then, while the final threshold is above it,
     // at thresholds raised by `threshold_step` up to the final one, as long as each raised round
-    // with elements below its threshold re-meshes something. (Stopping as soon as a round leaves the worst element as it was stops
-    // too early: the worst element is often one that no region can improve yet, and the rounds at
-    // higher thresholds change its neighbourhood until it can be.)
+    // with elements below its threshold re-meshes something. (Stopping as soon as a round leaves
+    // the worst element as it was stops too early: the worst element is often one that no region
+    // can improve yet, and the rounds at higher thresholds change its neighbourhood until it can.)
     const std::size_t max_passes = (std::max<std::size_t>)(1, m_options.maximum_number_of_passes);
     const double base_threshold = m_options.threshold;
     const double final_threshold = (std::max)(base_threshold, m_options.final_threshold);
