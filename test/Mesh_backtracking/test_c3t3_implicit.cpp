@@ -258,7 +258,7 @@ void chaining_compiles(C3t3& c3t3)
   CGAL::backtrack_optimize_mesh_3(c3t3, params::quality_threshold(0.05).number_of_iterations(1)
                                           .initial_region(MB::Initial_region::FACET_NEIGHBORS)
                                           .cell_is_selected_map(CGAL::Constant_property_map<Tr::Cell_handle, bool>(true))
-                                          .visitor(MB::Default_visitor()).random_seed(3));
+                                          .visitor(MB::Default_visitor()));
   CGAL::backtrack_optimize_mesh_3(c3t3, params::extend(CGAL::parameters::verbose(false).number_of_iterations(1))
                                           .quality_threshold(0.02));
   CGAL::backtrack_optimize_mesh_3(c3t3, CGAL::parameters::number_of_iterations(1));
