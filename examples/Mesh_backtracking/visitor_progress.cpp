@@ -37,7 +37,7 @@ struct Progress_visitor
   std::size_t budget = 0;         // the number of regions to try
   std::size_t ill_shaped = 0;     // the ill-shaped cells before the run, for the percentages
   std::size_t tried = 0, accepted = 0, refused = 0;
-  std::size_t refused_by_reason[4] = {0, 0, 0, 0};
+  std::size_t refused_by_reason[5] = {0, 0, 0, 0, 0};
 
   bool region_attempted(const MB::Region_info&)
   {
@@ -111,7 +111,8 @@ int main(int argc, char* argv[])
             << " refused (step cap " << visitor.refused_by_reason[int(MB::Refusal_reason::STEP_CAP_REACHED)]
             << ", not better " << visitor.refused_by_reason[int(MB::Refusal_reason::NOT_BETTER)] << ", other "
             << visitor.refused_by_reason[int(MB::Refusal_reason::BLOCKED_BY_CONSTRAINTS)] +
-                 visitor.refused_by_reason[int(MB::Refusal_reason::NOT_A_BALL)]
+                 visitor.refused_by_reason[int(MB::Refusal_reason::NOT_A_BALL)] +
+                 visitor.refused_by_reason[int(MB::Refusal_reason::FACES_NOT_PAIRED)]
             << ")\n"
             << "ill-shaped cells: " << statistics.number_of_ill_shaped_elements << " before, "
             << statistics.number_of_ill_shaped_elements_after << " after\n";

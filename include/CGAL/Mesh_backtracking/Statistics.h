@@ -10,8 +10,12 @@
 #ifndef CGAL_MESH_BACKTRACKING_STATISTICS_H
 #define CGAL_MESH_BACKTRACKING_STATISTICS_H
 
+#include <cmath>
 #include <cstddef>
 #include <ostream>
+#include <sstream>
+#include <stdexcept>
+#include <string>
 
 namespace CGAL {
 namespace Mesh_backtracking {
@@ -28,7 +32,12 @@ enum class Refusal_reason
   /// the star-shaped cavity is not a topological ball (disk in 2D)
   NOT_A_BALL,
   /// some new element would not be strictly better than the worst element it replaces
-  NOT_BETTER
+  NOT_BETTER,
+  /// the faces of the new tetrahedra would not pair up (each face shared by exactly two new
+  /// tetrahedra, or by a new one and one outside the cavity): checked in every build before the
+  /// mesh is touched, it guards the data structure against a defect of the ball test and is not
+  /// expected to happen (tetrahedra only)
+  FACES_NOT_PAIRED
 };
 
 /// \ingroup PkgMeshBacktrackingRef
@@ -40,9 +49,51 @@ inline const char* to_string(Refusal_reason r)
   case Refusal_reason::BLOCKED_BY_CONSTRAINTS: return "blocked by constraints";
   case Refusal_reason::NOT_A_BALL: return "not a ball";
   case Refusal_reason::NOT_BETTER: return "not better";
+  case Refusal_reason::FACES_NOT_PAIRED: return "faces not paired";
   }
   return "unknown";
 }
+
+/*!
+\ingroup PkgMeshBacktrackingRef
+
+Thrown by the optimizers when the quality measure returns a value that is not finite (a NaN or an
+infinity): such a value compares false with everything, so it would pass the acceptance test of
+a region and hide an element from the threshold. The measure concepts require a finite value for
+any points (`TetrahedronQualityMeasure_3`, `TriangleQualityMeasure`). When it is thrown, the mesh
+is valid and holds every region accepted before (the value is checked before any region is
+applied, and the elements created by a region are evaluated after it is complete).
+*/
+class Non_finite_quality_error : public std::domain_error
+{
+public:
+  /// `what()` names the value and the points of the element it was computed on.
+  explicit Non_finite_quality_error(const std::string& what) : std::domain_error(what) {}
+};
+
+namespace internal {
+
+// Throws a `Non_finite_quality_error` for the value `q` of the element of the points `pts...`.
+template <class... Points>
+[[noreturn]] void throw_non_finite_quality(double q, const Points&... pts)
+{
+  std::ostringstream os;
+  os.precision(17);
+  os << "CGAL::Mesh_backtracking: the quality measure returned " << q << " (not a finite number) for the element";
+  ((os << " (" << pts << ")"), ...);
+  os << "; a quality measure must return a finite value for any points";
+  throw Non_finite_quality_error(os.str());
+}
+
+// `q`, checked to be finite.
+template <class... Points>
+double checked_quality(double q, const Points&... pts)
+{
+  if(!std::isfinite(q)) throw_non_finite_quality(q, pts...);
+  return q;
+}
+
+} // namespace internal
 
 /*!
 \ingroup PkgMeshBacktrackingRef
@@ -82,6 +133,7 @@ struct Backtracking_statistics
   std::size_t number_of_regions_refused_constraints = 0;
   std::size_t number_of_regions_refused_not_a_ball = 0;
   std::size_t number_of_regions_refused_not_better = 0;
+  std::size_t number_of_regions_refused_faces_not_paired = 0;
   /// elements deleted (the sum of the accepted cavities' sizes) and created
   std::size_t number_of_elements_deleted = 0;
   std::size_t number_of_elements_created = 0;
@@ -103,7 +155,8 @@ struct Backtracking_statistics
   std::size_t number_of_regions_refused() const
   {
     return number_of_regions_refused_step_cap + number_of_regions_refused_constraints +
-           number_of_regions_refused_not_a_ball + number_of_regions_refused_not_better;
+           number_of_regions_refused_not_a_ball + number_of_regions_refused_not_better +
+           number_of_regions_refused_faces_not_paired;
   }
 
   void count_refusal(Refusal_reason r)
@@ -113,6 +166,7 @@ struct Backtracking_statistics
     case Refusal_reason::BLOCKED_BY_CONSTRAINTS: ++number_of_regions_refused_constraints; break;
     case Refusal_reason::NOT_A_BALL: ++number_of_regions_refused_not_a_ball; break;
     case Refusal_reason::NOT_BETTER: ++number_of_regions_refused_not_better; break;
+    case Refusal_reason::FACES_NOT_PAIRED: ++number_of_regions_refused_faces_not_paired; break;
     }
   }
 
@@ -132,7 +186,8 @@ struct Backtracking_statistics
        << " (step cap " << number_of_regions_refused_step_cap
        << ", constraints " << number_of_regions_refused_constraints
        << ", not a ball " << number_of_regions_refused_not_a_ball
-       << ", not better " << number_of_regions_refused_not_better << ")\n"
+       << ", not better " << number_of_regions_refused_not_better
+       << ", faces not paired " << number_of_regions_refused_faces_not_paired << ")\n"
        << "elements deleted/created  " << number_of_elements_deleted << " / "
        << number_of_elements_created << "\n"
        << "vertices created/removed  " << number_of_vertices_created << " / "

@@ -90,6 +90,51 @@ private:
   int m_shift;
 };
 
+/*
+  The thresholds of a run so far: the base threshold, then the threshold of each raised round up
+  to the current one (ascending). A region is accepted only if, at each of them, its new elements
+  are no more numerous below it than the elements they replace: a raised round may then not add
+  elements below the base threshold or below the threshold of an earlier round (a region
+  {0.25, 0.32, 0.32, 0.32} replaced by {0.26, 0.26, 0.36, ...} has one ill element fewer at 0.35
+  but one more at 0.3). The counts are kept in vectors of one entry per threshold.
+*/
+class Run_thresholds
+{
+public:
+  explicit Run_thresholds(double base) : m_t(1, base) {}
+
+  // The threshold of the current round.
+  double current() const { return m_t.back(); }
+  const std::vector<double>& thresholds() const { return m_t; }
+
+  // The next round's threshold: above the current one it is added; below, the thresholds above it
+  // are forgotten (the driver goes back to the base threshold at the end of a run).
+  void set(double t)
+  {
+    while(!m_t.empty() && m_t.back() > t) m_t.pop_back();
+    if(m_t.empty() || m_t.back() < t) m_t.push_back(t);
+  }
+
+  void reset(std::vector<std::size_t>& counts) const { counts.assign(m_t.size(), 0); }
+
+  // Counts `q` below each threshold it is below.
+  void count(double q, std::vector<std::size_t>& counts) const
+  {
+    for(std::size_t k = m_t.size(); k-- > 0 && q < m_t[k];) ++counts[k];
+  }
+
+  // At no threshold more elements of `counts` than of `reference`.
+  static bool not_more(const std::vector<std::size_t>& counts, const std::vector<std::size_t>& reference)
+  {
+    for(std::size_t k = 0; k < counts.size(); ++k)
+      if(counts[k] > reference[k]) return false;
+    return true;
+  }
+
+private:
+  std::vector<double> m_t;
+};
+
 struct Cavity_options
 {
   std::size_t maximum_number_of_expansions = 10;
@@ -124,6 +169,58 @@ std::pair<bool, Refusal_reason> grow_from_initial_regions(const Cavity_options& 
     if(again.first) return again;
   }
   return res;
+}
+
+// The three vertices of a face (their addresses, sorted), to pair the faces of a star.
+typedef std::array<const void*, 3> Face_key;
+
+inline bool faces_pair_up(std::vector<Face_key>& keys)
+{
+  std::sort(keys.begin(), keys.end());
+  if(keys.size() % 2 != 0) return false;
+  for(std::size_t k = 0; k < keys.size(); k += 2)
+    if(keys[k] != keys[k + 1] || (k + 2 < keys.size() && keys[k + 2] == keys[k])) return false;
+  return true;
+}
+
+// Whether the faces of the star of `apex` over the boundary facets `boundary` of a cavity pair up,
+// as the rebuild of the cavity wires them: each face of a new cell that contains the apex (the
+// apex and an edge of a boundary facet not incident to the apex), and each boundary facet
+// incident to the apex (which stays on the boundary, its outside cell in the place of a new cell),
+// must be in exactly two entries. `apex` is the null handle for a new vertex. The boundary of a
+// ball always pairs up; the check is made in every build before the mesh is touched, so that a
+// defect of the ball test refuses a region instead of wiring the data structure wrongly. `keys`
+// is a buffer.
+template <class Facet, class Vertex_handle>
+bool star_faces_pair_up(const std::vector<Facet>& boundary, Vertex_handle apex, std::vector<Face_key>& keys)
+{
+  keys.clear();
+  const void* a = apex == Vertex_handle() ? nullptr : static_cast<const void*>(&*apex);
+  for(const Facet& f : boundary) {
+    const int i = f.second;
+    if(a != nullptr && f.first->has_vertex(apex) && f.first->index(apex) != i) {
+      Face_key key;
+      int n = 0;
+      for(int k = 0; k < 4; ++k)
+        if(k != i) key[n++] = static_cast<const void*>(&*f.first->vertex(k));
+      std::sort(key.begin(), key.end());
+      keys.push_back(key);
+      continue;
+    }
+    // The new cell: the facet's cell with vertex `i` replaced by the apex; its faces opposite the
+    // facet's vertices contain the apex.
+    for(int k = 0; k < 4; ++k) {
+      if(k == i) continue;
+      Face_key key;
+      key[0] = a;
+      int n = 1;
+      for(int j = 0; j < 4; ++j)
+        if(j != i && j != k) key[n++] = static_cast<const void*>(&*f.first->vertex(j));
+      std::sort(key.begin(), key.end());
+      keys.push_back(key);
+    }
+  }
+  return faces_pair_up(keys);
 }
 
 /*
@@ -169,7 +266,8 @@ public:
   static constexpr int number_of_neighbors = 4;
 
   Cavity_engine_3(Adaptor& adaptor, const QualityMeasure& measure, const Cavity_options& options)
-    : m_ad(adaptor), m_tr(adaptor.triangulation()), m_q(measure), m_opt(options), m_grower(*this)
+    : m_ad(adaptor), m_tr(adaptor.triangulation()), m_q(measure), m_opt(options),
+      m_thresholds(options.threshold), m_grower(*this)
   {}
   // The growers point to their engine.
   Cavity_engine_3(const Cavity_engine_3&) = delete;
@@ -218,11 +316,16 @@ public:
         odd = !odd;
       }
     if(odd) std::swap(p[2], p[3]);
-    return evaluate_bounded(m_q, p[0], p[1], p[2], p[3], bar, 0);
+    return checked_quality(evaluate_bounded(m_q, p[0], p[1], p[2], p[3], bar, 0), p[0], p[1], p[2], p[3]);
   }
 
-  // The threshold of the options (the driver raises it between rounds of passes).
-  void set_threshold(double t) { m_opt.threshold = t; }
+  // The threshold of the options (the driver raises it between rounds of passes); the regions
+  // are then decided at every threshold of the run up to it (see `Run_thresholds`).
+  void set_threshold(double t)
+  {
+    m_opt.threshold = t;
+    m_thresholds.set(t);
+  }
 
   std::size_t number_of_elements_deleted() const { return m_cells_deleted; }
   std::size_t number_of_elements_created() const { return m_cells_created; }
@@ -283,19 +386,33 @@ public:
     // `grow_from_initial_regions()`.
     std::pair<bool, Refusal_reason> grow(Cell_handle seed, Region_info& info)
     {
+      m_read.clear();
       m_relocation = m_e->m_opt.relocate_vertices;
       if(m_relocation)
         for(int k = 0; k < 4; ++k) {
           const std::pair<bool, Refusal_reason> res = grow_vertex_star(seed, seed->vertex(k), info);
+          m_read.insert(m_read.end(), m_cells.begin(), m_cells.end());
           if(res.first) return res;
         }
       m_relocation = false;
-      return grow_from_initial_regions(
-        m_e->m_opt, [&](Initial_region kind) { return grow_and_decide(seed, info, kind); });
+      return grow_from_initial_regions(m_e->m_opt, [&](Initial_region kind) {
+        const std::pair<bool, Refusal_reason> res = grow_and_decide(seed, info, kind);
+        m_read.insert(m_read.end(), m_cells.begin(), m_cells.end());
+        return res;
+      });
     }
 
-    // The cells of the last region grown.
+    // The cells of the last region grown (the one accepted, or the last one refused).
     const std::vector<Cell_handle>& cells() const { return m_cells; }
+
+    // The cells of every region the last `grow()` grew (a seed makes up to seven attempts: the
+    // stars of its four vertices, then up to three initial regions), possibly repeated. Each
+    // attempt read its cells and their neighbours (the cells behind its boundary facets): its
+    // decision holds as long as none of these cells changed.
+    const std::vector<Cell_handle>& cells_read() const { return m_read; }
+
+    // The boundary facets of the last region grown.
+    const std::vector<Facet>& boundary() const { return m_boundary; }
 
   private:
     friend class Cavity_engine_3;
@@ -493,12 +610,13 @@ public:
       return w;
     }
 
-    std::size_t count_ill_new(const Bare_point& p) const
+    // At no threshold of the run more new cells of the star of `p` below it than old cells.
+    bool has_no_more_ill_new(const Bare_point& p)
     {
-      std::size_t n = 0;
-      for(std::size_t b = 0; b < m_boundary.size(); ++b)
-        if(new_quality(b, p) < m_e->m_opt.threshold) ++n;
-      return n;
+      const Run_thresholds& th = m_e->m_thresholds;
+      th.reset(m_ill_new);
+      for(std::size_t b = 0; b < m_boundary.size(); ++b) th.count(new_quality(b, p), m_ill_new);
+      return Run_thresholds::not_more(m_ill_new, m_ill_old);
     }
 
     // Local search for a point of the kernel that maximizes the worst new cell, starting from `p`
@@ -723,12 +841,13 @@ public:
 
     std::pair<bool, Refusal_reason> decide(const Bare_point& c, Region_info& info)
     {
+      const Run_thresholds& th = m_e->m_thresholds;
       double worst_old = (std::numeric_limits<double>::max)();
-      std::size_t ill_old = 0;
+      th.reset(m_ill_old);
       for(Cell_handle cell : m_cells) {
         const double q = m_e->quality(cell);
         worst_old = (std::min)(worst_old, q);
-        if(q < m_e->m_opt.threshold) ++ill_old;
+        th.count(q, m_ill_old);
       }
       info.worst_old_quality = worst_old;
 
@@ -738,7 +857,7 @@ public:
       if(m_e->m_opt.vertex_placement == Vertex_placement::OPTIMIZED) p = optimize_point(c, worst_new);
       m_apex = Vertex_handle();
       m_point = p;
-      bool ok = worst_new > worst_old && count_ill_new(p) <= ill_old;
+      bool ok = worst_new > worst_old && has_no_more_ill_new(p);
 
       if(m_e->m_opt.remesh_from_boundary_vertex) {
         // A star from an existing boundary vertex that sees every facet not incident to it.
@@ -753,7 +872,7 @@ public:
         for(Vertex_handle v : m_candidates) {
           const Bare_point pv = m_e->point(v);
           double w = (std::numeric_limits<double>::max)();
-          std::size_t ill = 0;
+          th.reset(m_ill_new);
           bool valid = true;
           for(std::size_t b = 0; b < m_boundary.size(); ++b) {
             const Facet& f = m_boundary[b];
@@ -761,11 +880,11 @@ public:
             const double q = new_quality(b, pv, best_w);
             if(q <= best_w) { valid = false; break; }
             if(m_e->orientation_with(f.first, f.second, pv) != CGAL::POSITIVE) { valid = false; break; }
-            if(q < m_e->m_opt.threshold) ++ill;
+            th.count(q, m_ill_new);
             w = (std::min)(w, q);
             if(w <= best_w) { valid = false; break; }
           }
-          if(valid && w > best_w && ill <= ill_old) { best_w = w; best_v = v; }
+          if(valid && w > best_w && Run_thresholds::not_more(m_ill_new, m_ill_old)) { best_w = w; best_v = v; }
         }
         if(best_v != Vertex_handle()) {
           m_apex = best_v;
@@ -775,13 +894,16 @@ public:
       }
       info.worst_new_quality = worst_new;
       if(!ok) return std::make_pair(false, Refusal_reason::NOT_BETTER);
+      if(!star_faces_pair_up(m_boundary, m_apex, m_face_keys))
+        return std::make_pair(false, Refusal_reason::FACES_NOT_PAIRED);
       return std::make_pair(true, Refusal_reason::NOT_BETTER);
     }
 
 
     const Cavity_engine_3* m_e;
     Cell_mark_set m_marks;
-    std::vector<Cell_handle> m_cells, m_walk;
+    std::vector<Cell_handle> m_cells, m_walk, m_read;
+    std::vector<Face_key> m_face_keys;
     std::vector<Facet> m_boundary, m_failing;
     std::vector<std::pair<Cell_handle, int>> m_behind;
     std::vector<Vertex_handle> m_bverts, m_candidates;
@@ -790,6 +912,7 @@ public:
     std::vector<std::pair<int, int>> m_link;
     std::vector<std::array<Bare_point, 4>> m_fpts;
     std::vector<std::pair<double, std::size_t>> m_order;
+    std::vector<std::size_t> m_ill_old, m_ill_new; // counts below each threshold of the run
     mutable std::size_t m_worst_facet = 0; // where worst_new_quality() starts (a hint)
     Vertex_handle m_apex;
     Bare_point m_point;
@@ -864,7 +987,8 @@ private:
       for(int k = 0; k < 4; ++k)
         if(k != i) register_new_face(nc, k);
     }
-    // Match the faces that contain the apex.
+    // Match the faces that contain the apex (they pair up: `star_faces_pair_up()` accepted the
+    // region).
     std::sort(m_faces.begin(), m_faces.end(),
               [](const Face_entry& a, const Face_entry& b) { return a.key < b.key; });
     CGAL_assertion(m_faces.size() % 2 == 0);
@@ -940,6 +1064,7 @@ private:
   Tr& m_tr;
   QualityMeasure m_q;
   Cavity_options m_opt;
+  Run_thresholds m_thresholds;
   Region_grower m_grower; // the sequential steps' grower
 
   // Buffers of `commit()`, reused from one region to the next.

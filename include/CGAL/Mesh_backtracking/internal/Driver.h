@@ -82,6 +82,29 @@ struct Handle_hash
   std::size_t operator()(const H& h) const { return std::hash<const void*>()(static_cast<const void*>(&*h)); }
 };
 
+// Whether the decision on a region grown concurrently with the other regions of its batch may no
+// longer hold when its turn comes, after the earlier regions of the batch were applied (`deleted`:
+// the cells they deleted, `created`: the cells they created). An accepted region stands as long
+// as its cells are all there. A refused region stands only if no attempt of its seed could now
+// decide otherwise: no cell that any of its attempts grew (`grower.cells_read()`) was deleted, and
+// none of them has a new neighbour.
+template <int number_of_neighbors, class Grower, class Set>
+bool is_stale_region(const Grower& grower, bool accepted, const Set& deleted, const Set& created)
+{
+  if(accepted) {
+    for(const auto& c : grower.cells())
+      if(deleted.count(c) > 0) return true;
+    return false;
+  }
+  if(deleted.empty()) return false;
+  for(const auto& c : grower.cells_read())
+    if(deleted.count(c) > 0) return true;
+  for(const auto& c : grower.cells_read())
+    for(int j = 0; j < number_of_neighbors; ++j)
+      if(created.count(c->neighbor(j)) > 0) return true;
+  return false;
+}
+
 /*
   The driver of the back-tracking procedure, shared by every kind of mesh. It knows nothing of
   the mesh: the `Engine` (one per mesh kind) scans the elements, grows and re-meshes a region
@@ -106,7 +129,8 @@ struct Handle_hash
   without their qualities, which the scans then compute concurrently:
     template <class F> void for_each_changeable_element(F f);   // f(h)
     Region_grower make_grower() const;
-    // grower.grow(seed, info) -> std::pair<bool, Refusal_reason>, grower.cells()
+    // grower.grow(seed, info) -> std::pair<bool, Refusal_reason>, grower.cells() (the region
+    // decided), grower.cells_read() (the cells of every region its attempts grew)
     template <class OnRemoved, class OnCreated>
     void apply(Region_grower& g, Region_info& info, OnRemoved on_removed, OnCreated on_created);
 
@@ -114,7 +138,7 @@ struct Handle_hash
   first), grows and decides their regions concurrently on the same mesh, then goes through them
   sequentially in queue order: an accepted region is applied unless an earlier region of the batch
   deleted one of its cells; a refused region stands unless an earlier region of the batch changed
-  a neighbour of one of its cells. The others are put back in the queue, to be grown again on the
+  a cell of one of its attempts or a neighbour of one (`is_stale_region()`). The others are put back in the queue, to be grown again on the
   current mesh. The outcome depends only on the mesh and the options, not on the number of
   threads or their timing.
 */
@@ -389,16 +413,7 @@ private:
         ++stats.number_of_elements_already_removed;
         continue;
       }
-      bool stale = false;
-      for(const Element_handle& c : m_growers[i].cells())
-        if(m_deleted.count(c) > 0) { stale = true; break; }
-      if(!stale && !m_results[i].first && !m_created.empty())
-        for(const Element_handle& c : m_growers[i].cells()) {
-          for(int j = 0; j < Engine::number_of_neighbors && !stale; ++j)
-            stale = m_created.count(c->neighbor(j)) > 0;
-          if(stale) break;
-        }
-      if(stale) {
+      if(is_stale_region<Engine::number_of_neighbors>(m_growers[i], m_results[i].first, m_deleted, m_created)) {
         ++stats.number_of_regions_postponed;
         heap.push(Entry(std::make_pair(m_batch[i].second, seq++), seed));
         m_pending.insert(seed);

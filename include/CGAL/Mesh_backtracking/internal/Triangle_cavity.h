@@ -97,7 +97,7 @@ public:
   typedef typename Adaptor::Element_handle Element_handle;
 
   Triangle_cavity_engine(Adaptor& adaptor, const QualityMeasure& measure, const Cavity_options& options)
-    : m_ad(adaptor), m_q(measure), m_opt(options)
+    : m_ad(adaptor), m_q(measure), m_opt(options), m_thresholds(options.threshold)
   {}
 
   // ------------------------------------------------------------------ driver interface
@@ -109,8 +109,13 @@ public:
 
   double quality(Element_handle h) const { return face_quality(m_ad.face(h)); }
 
-  // The threshold of the options (the driver raises it between rounds of passes).
-  void set_threshold(double t) { m_opt.threshold = t; }
+  // The threshold of the options (the driver raises it between rounds of passes); the regions
+  // are then decided at every threshold of the run up to it (see `Run_thresholds`).
+  void set_threshold(double t)
+  {
+    m_opt.threshold = t;
+    m_thresholds.set(t);
+  }
 
   std::size_t number_of_elements_deleted() const { return m_faces_deleted; }
   std::size_t number_of_elements_created() const { return m_faces_created; }
@@ -144,9 +149,9 @@ public:
   // triangulations of the same polygon would otherwise replace each other forever).
   double quality(const Point& a, const Point& b, const Point& c) const
   {
-    if(less_point(b, a) && !less_point(c, b)) return m_q(b, c, a);
-    if(less_point(c, a) && less_point(c, b)) return m_q(c, a, b);
-    return m_q(a, b, c);
+    if(less_point(b, a) && !less_point(c, b)) return checked_quality(m_q(b, c, a), b, c, a);
+    if(less_point(c, a) && less_point(c, b)) return checked_quality(m_q(c, a, b), c, a, b);
+    return checked_quality(m_q(a, b, c), a, b, c);
   }
 
   // Exposed for tests: the cavity of the last refused or accepted region.
@@ -382,7 +387,10 @@ private:
     return m_ad.is_star_close(p, m_cpts, m_star);
   }
 
-  bool evaluate_star(const Point& p, const Point_2& p2, int apex, double bar, double& worst, std::size_t& ill)
+  // The star of `p` (or of the cycle vertex `apex`), if valid and every triangle better than
+  // `bar`: its worst triangle and its counts below each threshold of the run.
+  bool evaluate_star(const Point& p, const Point_2& p2, int apex, double bar, double& worst,
+                     std::vector<std::size_t>& ill)
   {
     const std::size_t B = m_cycle.size();
     star_triangles(apex);
@@ -390,12 +398,12 @@ private:
     for(int j : m_star)
       if(!sees(static_cast<std::size_t>(j), p2)) return false;
     worst = (std::numeric_limits<double>::max)();
-    ill = 0;
+    m_thresholds.reset(ill);
     for(int j : m_star) {
       const double q = quality(p, m_cpts[j], m_cpts[(j + 1) % B]);
       if(q <= bar) return false;
       worst = (std::min)(worst, q);
-      if(q < m_opt.threshold) ++ill;
+      m_thresholds.count(q, ill);
     }
     double turn = 0.;
     for(int j : m_star) turn += angle_at(p2, m_cpts2[j], m_cpts2[(j + 1) % B]);
@@ -412,7 +420,7 @@ private:
   // Local search in the plane for a valid point that maximizes the worst new triangle, from the
   // valid point `p`: a compass search over 8 directions with a shrinking step, as in 3D. Every
   // candidate is realized and checked like the first one.
-  void optimize_point(Point& p, Point_2& p2, double& best, std::size_t& best_ill)
+  void optimize_point(Point& p, Point_2& p2, double& best, std::vector<std::size_t>& best_ill)
   {
     // A quarter of the distance to the nearest boundary vertex (std::hypot: no under- or
     // overflow at any scale).
@@ -435,10 +443,9 @@ private:
         Point_2 cp2;
         if(!m_ad.realize(c, cp, cp2)) continue;
         double w;
-        std::size_t ill;
-        if(evaluate_star(cp, cp2, -1, best, w, ill)) {
+        if(evaluate_star(cp, cp2, -1, best, w, m_ill_try)) {
           best = w;
-          best_ill = ill;
+          best_ill.swap(m_ill_try);
           p = cp;
           p2 = cp2;
           last = d;
@@ -540,31 +547,30 @@ private:
   std::pair<bool, Refusal_reason> decide(const Point& p0, const Point_2& p20, Region_info& info)
   {
     double worst_old = (std::numeric_limits<double>::max)();
-    std::size_t ill_old = 0;
+    m_thresholds.reset(m_ill_old);
     for(Face f : m_faces) {
       const double q = face_quality(f);
       worst_old = (std::min)(worst_old, q);
-      if(q < m_opt.threshold) ++ill_old;
+      m_thresholds.count(q, m_ill_old);
     }
     info.worst_old_quality = worst_old;
 
     Point p = p0;
     Point_2 p2 = p20;
     double worst_new = 0.;
-    std::size_t ill_new = 0;
-    bool valid = evaluate_star(p, p2, -1, -(std::numeric_limits<double>::max)(), worst_new, ill_new);
+    bool valid = evaluate_star(p, p2, -1, -(std::numeric_limits<double>::max)(), worst_new, m_ill_new);
     if(valid && m_opt.vertex_placement == Vertex_placement::OPTIMIZED) {
       Point q = p;
       Point_2 q2 = p2;
       double wq = worst_new;
-      std::size_t iq = ill_new;
-      optimize_point(q, q2, wq, iq);
+      m_ill_opt = m_ill_new;
+      optimize_point(q, q2, wq, m_ill_opt);
       // The costly checks only on the point that would be kept: the optimized one, else the first.
       if(wq > worst_new && is_close(q, -1)) {
         p = q;
         p2 = q2;
         worst_new = wq;
-        ill_new = iq;
+        m_ill_new.swap(m_ill_opt);
       } else {
         valid = is_close(p, -1);
       }
@@ -573,7 +579,7 @@ private:
     }
     m_apex = -1;
     m_point = p;
-    bool ok = valid && worst_new > worst_old && ill_new <= ill_old;
+    bool ok = valid && worst_new > worst_old && Run_thresholds::not_more(m_ill_new, m_ill_old);
 
     if(m_opt.remesh_from_boundary_vertex) {
       // A fan from an existing boundary vertex that sees every edge not incident to it.
@@ -581,9 +587,8 @@ private:
       double best_w = ok ? worst_new : worst_old;
       for(std::size_t a = 0; a < m_cycle.size(); ++a) {
         double w;
-        std::size_t ill;
-        if(!evaluate_star(m_cpts[a], m_cpts2[a], static_cast<int>(a), best_w, w, ill)) continue;
-        if(ill <= ill_old && is_close(m_cpts[a], static_cast<int>(a))) { best_w = w; best_a = static_cast<int>(a); }
+        if(!evaluate_star(m_cpts[a], m_cpts2[a], static_cast<int>(a), best_w, w, m_ill_try)) continue;
+        if(Run_thresholds::not_more(m_ill_try, m_ill_old) && is_close(m_cpts[a], static_cast<int>(a))) { best_w = w; best_a = static_cast<int>(a); }
       }
       if(best_a >= 0) {
         m_apex = best_a;
@@ -610,6 +615,7 @@ private:
   Adaptor& m_ad;
   QualityMeasure m_q;
   Cavity_options m_opt;
+  Run_thresholds m_thresholds;
 
   // Buffers reused from one region to the next (no allocation in the steady state).
   std::vector<Face> m_faces, m_new_faces, m_ring, m_ring_walk;
@@ -621,6 +627,7 @@ private:
   std::vector<std::pair<Face, int>> m_behind;
   std::vector<int> m_star;
   std::vector<std::pair<double, std::size_t>> m_order;
+  std::vector<std::size_t> m_ill_old, m_ill_new, m_ill_opt, m_ill_try; // counts below each threshold of the run
   int m_apex = -1;
   Point m_point;
 
