@@ -17,7 +17,11 @@
 //                                            seed 1); a failure prints the seed of its case
 //   test_robustness_3 interrupt [N] [SEED]   runs stopped by the visitor at a random region and by
 //                                            time limits leave a valid mesh
+//   test_robustness_3 decisions              the acceptance of regions: raised rounds never add cells
+//                                            below an earlier round's threshold, a measure that
+//                                            returns NaN is refused with an exception
 #include "robustness_3.h"
+#include <CGAL/Real_timer.h>
 #include "test_check.h"
 
 #include <array>
@@ -26,11 +30,15 @@
 #include <iostream>
 #include <random>
 #include <string>
+#include <type_traits>
+#include <unordered_set>
+#include <utility>
 #include <vector>
 
 namespace MB = CGAL::Mesh_backtracking;
 typedef std::array<double, 3> Pt;
 typedef std::mt19937_64 Rng;
+typedef mb_test::Robust_kernel::Point_3 Robust_kernel_point;
 
 // ---------------------------------------------------------------------------------------------
 // Point sets
@@ -338,6 +346,364 @@ int test_random(std::size_t count, std::uint64_t first_seed, bool interrupt)
   return EXIT_SUCCESS;
 }
 
+// ---------------------------------------------------------------------------------------------
+// Decisions
+// ---------------------------------------------------------------------------------------------
+
+// Points in the optimizer's canonical order (sorted lexicographically, then an even permutation
+// to keep the orientation), so that a measure gives the optimizer's value whatever the order of
+// the vertices of a cell.
+std::array<Robust_kernel_point, 4> canonical(std::array<Robust_kernel_point, 4> p)
+{
+  bool odd = false;
+  for(int i = 1; i < 4; ++i)
+    for(int j = i; j > 0 && CGAL::compare_xyz(p[j], p[j - 1]) == CGAL::SMALLER; --j) {
+      std::swap(p[j], p[j - 1]);
+      odd = !odd;
+    }
+  if(odd) std::swap(p[2], p[3]);
+  return p;
+}
+
+// The default measure on the canonical order: the test recounts the cells below a threshold
+// with exactly the values the optimizer compared.
+struct Canonical_measure
+{
+  static double default_threshold() { return 0.3; }
+  double operator()(const Robust_kernel_point& p, const Robust_kernel_point& q, const Robust_kernel_point& r,
+                    const Robust_kernel_point& s) const
+  {
+    const auto c = canonical({p, q, r, s});
+    return MB::Dihedral_and_radius_ratio_3()(c[0], c[1], c[2], c[3]);
+  }
+};
+
+// The cells in the domain below `t`.
+std::size_t cells_below(const mb_test::Robust_tr::Triangulation& tr, double t)
+{
+  std::size_t n = 0;
+  for(auto c = tr.finite_cells_begin(); c != tr.finite_cells_end(); ++c)
+    if(c->subdomain_index() != 0 &&
+       Canonical_measure()(c->vertex(0)->point(), c->vertex(1)->point(), c->vertex(2)->point(),
+                           c->vertex(3)->point()) < t)
+      ++n;
+  return n;
+}
+
+// After each region, recounts the cells below the base threshold: never more than before it.
+struct Base_count_visitor : MB::Default_visitor
+{
+  const mb_test::Robust_tr::Triangulation* tr;
+  double base;
+  std::size_t count, accepted = 0, raised = 0, violations = 0;
+  bool region_accepted(const MB::Region_info& info)
+  {
+    ++accepted;
+    if(info.seed_quality >= base) ++raised; // a region of a raised round (the others may be too)
+    const std::size_t n = cells_below(*tr, base);
+    if(n > count) {
+      ++violations;
+      std::cout << "  a region grown from a cell of quality " << info.seed_quality << " (worst old "
+                << info.worst_old_quality << ", worst new " << info.worst_new_quality << ") took the cells below "
+                << base << " from " << count << " to " << n << std::endl;
+    }
+    count = n;
+    return true;
+  }
+};
+
+// Raised rounds (final_quality_threshold) decide each region at every threshold of the run: a
+// round at 0.35 that lifts a region's worst cell may not add a cell below 0.3. The meshes are
+// Delaunay meshes of jittered lattices and integer slivers (many regions in the raised rounds),
+// sequential and parallel.
+int test_raised_rounds()
+{
+  std::size_t regions = 0, raised = 0, violations = 0;
+  for(int parallel = 0; parallel < 2; ++parallel) {
+#ifndef CGAL_LINKED_WITH_TBB
+    if(parallel) break;
+#endif
+    for(std::uint64_t seed = 1; seed <= 2; ++seed) {
+      Rng rng(seed);
+      const std::vector<Pt> pts = seed % 2 ? jittered_lattice(rng, 5, 0.3) : integer_slivers(rng, 5, 10, 3);
+      const MB::IO::Medit_mesh mesh = mb_test::delaunay_mesh(pts, middle_planes(pts, 1, rng),
+                                                             mb_test::Listed_constraints(), rng, "raised");
+      mb_test::Robust_tr mt(mesh);
+      for(double base : {0.3}) {
+        Base_count_visitor vis;
+        vis.tr = &mt.triangulation();
+        vis.base = base;
+        vis.count = cells_below(mt.triangulation(), base);
+        const std::size_t before = vis.count;
+        CGAL::Real_timer timer;
+        timer.start();
+        const auto np = MB::parameters::quality_measure(Canonical_measure())
+                          .quality_threshold(base)
+                          .final_quality_threshold(0.4)
+                          .maximum_number_of_expansions(10)
+                          .visitor(std::ref(vis));
+#ifdef CGAL_LINKED_WITH_TBB
+        if(parallel) CGAL::backtrack_optimize_mesh_3<CGAL::Parallel_tag>(mt.triangulation(), np);
+        else
+#endif
+          CGAL::backtrack_optimize_mesh_3(mt.triangulation(), np);
+        mb_test::check_tds(mt.triangulation());
+        std::cout << "  seed " << seed << (parallel ? " parallel" : "") << ": " << mt.triangulation().number_of_finite_cells()
+                  << " cells, " << vis.accepted << " regions, " << timer.time() << " s" << std::endl;
+        MB_CHECK(cells_below(mt.triangulation(), base) <= before);
+        regions += vis.accepted;
+        raised += vis.raised;
+        violations += vis.violations;
+      }
+    }
+  }
+  std::cout << "raised rounds: " << regions << " regions re-meshed (" << raised << " in raised rounds), "
+            << violations << " added a cell below the base threshold" << std::endl;
+  MB_CHECK_MSG(violations == 0, violations << " regions of raised rounds added cells below the base threshold");
+  MB_CHECK(raised > 10); // not vacuous
+  return EXIT_SUCCESS;
+}
+
+// A measure that returns NaN for the cells whose default quality is below `nan_below` (the
+// ill-shaped ones, which NaN would hide from the threshold) or for every cell.
+struct Nan_measure
+{
+  double nan_below;
+  static double default_threshold() { return 0.3; }
+  double operator()(const Robust_kernel_point& p, const Robust_kernel_point& q, const Robust_kernel_point& r,
+                    const Robust_kernel_point& s) const
+  {
+    const double v = MB::Dihedral_and_radius_ratio_3()(p, q, r, s);
+    return v < nan_below ? std::numeric_limits<double>::quiet_NaN() : v;
+  }
+};
+
+// A measure that returns NaN makes the optimizer throw `Non_finite_quality_error` and leaves a
+// valid mesh.
+int test_nan_measure()
+{
+  std::size_t thrown = 0;
+  for(double nan_below : {0.1, 2.}) {
+    for(int parallel = 0; parallel < 2; ++parallel) {
+#ifndef CGAL_LINKED_WITH_TBB
+      if(parallel) break;
+#endif
+      Rng rng(5);
+      const std::vector<Pt> pts = integer_slivers(rng, 5, 10, 3);
+      mb_test::Robust_tr mt(mb_test::delaunay_mesh(pts, {}, mb_test::Listed_constraints(), rng, "nan"));
+      const std::size_t cells = mt.triangulation().number_of_finite_cells();
+      const auto np = MB::parameters::quality_measure(Nan_measure{nan_below});
+      bool caught = false;
+      try {
+#ifdef CGAL_LINKED_WITH_TBB
+        if(parallel) CGAL::backtrack_optimize_mesh_3<CGAL::Parallel_tag>(mt.triangulation(), np);
+        else
+#endif
+          CGAL::backtrack_optimize_mesh_3(mt.triangulation(), np);
+      } catch(const MB::Non_finite_quality_error& e) {
+        caught = true;
+        std::cout << "NaN below " << nan_below << (parallel ? ", parallel: " : ": ") << e.what() << std::endl;
+        MB_CHECK(std::string(e.what()).find("nan") != std::string::npos);
+      }
+      MB_CHECK_MSG(caught, "a measure returning NaN below " << nan_below << " was accepted");
+      mb_test::check_tds(mt.triangulation());
+      MB_CHECK(cells > 0);
+      thrown += caught;
+    }
+  }
+  std::cout << thrown << " runs with a NaN measure refused" << std::endl;
+  return EXIT_SUCCESS;
+}
+
+namespace MBI = CGAL::Mesh_backtracking::internal;
+typedef mb_test::Robust_tr::Triangulation Robust_triangulation;
+typedef Robust_triangulation::Cell_handle Robust_cell;
+typedef Robust_triangulation::Vertex_handle Robust_vertex;
+typedef Robust_triangulation::Facet Robust_facet;
+
+bool is_interior(const Robust_triangulation& tr, Robust_vertex v)
+{
+  std::vector<Robust_cell> star;
+  tr.incident_cells(v, std::back_inserter(star));
+  for(Robust_cell c : star)
+    if(tr.is_infinite(c)) return false;
+  return true;
+}
+
+// The parallel mode keeps the refusal of a region only if no attempt of its seed read a cell that
+// an earlier region of the batch changed (`is_stale_region()`). A seed makes up to seven attempts
+// (the stars of its four vertices, then the initial regions): a cell of the star of its first
+// vertex that its last attempt neither contains nor touches must make the refusal stale when
+// it is deleted, and a cell that no attempt read must not.
+int test_parallel_staleness()
+{
+  typedef CGAL::Constant_property_map<Robust_cell, bool> Selector;
+  typedef CGAL::Constant_property_map<std::pair<Robust_vertex, Robust_vertex>, bool> Edges;
+  typedef CGAL::Constant_property_map<Robust_vertex, bool> Vertices;
+  typedef CGAL::Constant_property_map<Robust_facet, bool> Facets;
+  typedef MBI::Triangulation_3_adaptor<Robust_triangulation, Selector, Edges, Vertices> Adaptor;
+  typedef MBI::Cavity_engine_3<Adaptor, MB::Dihedral_and_radius_ratio_3> Engine;
+  typedef std::unordered_set<Robust_cell, MBI::Handle_hash> Set;
+
+  Rng rng(3);
+  mb_test::Robust_tr mt(
+    mb_test::delaunay_mesh(integer_slivers(rng, 6, 10, 3), {}, mb_test::Listed_constraints(), rng, "staleness"));
+  Robust_triangulation& tr = mt.triangulation();
+  // Optimized first: the cells left ill-shaped are those whose every attempt is refused.
+  CGAL::backtrack_optimize_mesh_3(tr, MB::parameters::quality_threshold(0.5).maximum_number_of_expansions(2));
+  Adaptor adaptor(tr, Selector(true), static_cast<const Facets*>(nullptr), Edges(false), Vertices(false), false, false);
+  // The defaults of the entry point but a threshold of 0.5 and a step cap of 2: many refusals.
+  MBI::Cavity_options o;
+  o.threshold = 0.5;
+  o.maximum_number_of_expansions = 2;
+  o.initial_region = MB::Initial_region::FACET_NEIGHBORS;
+  o.vertex_placement = MB::Vertex_placement::OPTIMIZED;
+  o.remesh_from_boundary_vertex = o.expand_when_not_better = o.retry_other_initial_regions = true;
+  o.relocate_vertices = true;
+  Engine engine(adaptor, MB::Dihedral_and_radius_ratio_3(), o);
+  Engine::Region_grower grower = engine.make_grower();
+
+  std::vector<Robust_cell> cells;
+  for(auto c = tr.finite_cells_begin(); c != tr.finite_cells_end(); ++c) cells.push_back(c);
+  std::size_t ill = 0, refused = 0, stale = 0, kept = 0;
+  const Set none;
+  for(Robust_cell seed : cells) {
+    if(!(engine.quality(seed) < o.threshold)) continue;
+    bool interior = true;
+    for(int k = 0; k < 4; ++k) interior = interior && is_interior(tr, seed->vertex(k));
+    if(!interior) continue; // every star is then read whole
+    ++ill;
+    MB::Region_info info;
+    if(grower.grow(seed, info).first) continue;
+    ++refused;
+    // The cells of the last attempt and their neighbours.
+    Set last, touched;
+    for(Robust_cell c : grower.cells()) {
+      last.insert(c);
+      touched.insert(c);
+      for(int j = 0; j < 4; ++j) touched.insert(c->neighbor(j));
+    }
+    // A cell of the first attempt (the star of the seed's first vertex) out of reach of the last.
+    std::vector<Robust_cell> star;
+    tr.incident_cells(seed->vertex(0), std::back_inserter(star));
+    for(Robust_cell x : star) {
+      if(touched.count(x) > 0) continue;
+      const Set deleted = {x};
+      MB_CHECK_MSG((MBI::is_stale_region<4>(grower, false, deleted, none)),
+                   "the refusal of a region stands after a cell of its first attempt was deleted");
+      ++stale;
+      break;
+    }
+    // A cell that no attempt read nor touched.
+    Set read;
+    for(Robust_cell c : grower.cells_read()) {
+      read.insert(c);
+      for(int j = 0; j < 4; ++j) read.insert(c->neighbor(j));
+    }
+    for(Robust_cell y : cells)
+      if(read.count(y) == 0) {
+        const Set deleted = {y};
+        MB_CHECK(!(MBI::is_stale_region<4>(grower, false, deleted, none)));
+        ++kept;
+        break;
+      }
+    if(stale >= 5 && kept >= 5) break;
+  }
+  std::cout << "parallel staleness: " << ill << " interior ill-shaped cells, " << refused << " refused regions grown, " << stale
+            << " made stale by a cell of their first attempt, " << kept << " kept after a change elsewhere"
+            << std::endl;
+  MB_CHECK(stale > 0 && kept > 0); // not vacuous
+  return EXIT_SUCCESS;
+}
+
+// The faces of a rebuilt cavity pair up (`star_faces_pair_up()`, checked in every build before a
+// region is applied): on the boundaries of vertex stars of a real mesh, from a new vertex, from
+// the star's own vertex and from a vertex of the boundary, they do; without a facet, with a
+// facet twice, or on two boundaries that share an edge, they do not, and the region is refused.
+int test_face_pairing()
+{
+  Rng rng(4);
+  mb_test::Robust_tr mt(
+    mb_test::delaunay_mesh(jittered_lattice(rng, 5, 0.3), {}, mb_test::Listed_constraints(), rng, "pairing"));
+  const Robust_triangulation& tr = mt.triangulation();
+  std::vector<MBI::Face_key> keys;
+  std::size_t stars = 0, shared_edges = 0;
+  auto boundary_of_star = [&](Robust_vertex v) {
+    std::vector<Robust_cell> star;
+    tr.incident_cells(v, std::back_inserter(star));
+    std::vector<Robust_facet> b;
+    for(Robust_cell c : star) b.push_back(Robust_facet(c, c->index(v)));
+    return b;
+  };
+  std::vector<Robust_vertex> interior;
+  for(auto v = tr.finite_vertices_begin(); v != tr.finite_vertices_end(); ++v)
+    if(is_interior(tr, v)) interior.push_back(v);
+  for(Robust_vertex v : interior) {
+    const std::vector<Robust_facet> b = boundary_of_star(v);
+    MB_CHECK(MBI::star_faces_pair_up(b, Robust_vertex(), keys));
+    MB_CHECK(MBI::star_faces_pair_up(b, v, keys));
+    const Robust_vertex w = b.front().first->vertex((b.front().second + 1) % 4); // on the boundary
+    MB_CHECK(MBI::star_faces_pair_up(b, w, keys));
+    std::vector<Robust_facet> broken(b.begin() + 1, b.end());
+    MB_CHECK(!MBI::star_faces_pair_up(broken, Robust_vertex(), keys));
+    MB_CHECK(!MBI::star_faces_pair_up(broken, w, keys));
+    broken = b;
+    broken.push_back(b.front());
+    MB_CHECK(!MBI::star_faces_pair_up(broken, Robust_vertex(), keys));
+    // Two stars whose boundaries share an edge but no facet (a boundary pinched along an edge).
+    for(Robust_vertex u : interior) {
+      Robust_cell ec;
+      int ei, ej;
+      if(u == v || tr.is_edge(u, v, ec, ei, ej)) continue;
+      const std::vector<Robust_facet> bu = boundary_of_star(u);
+      bool shares_edge = false, shares_facet = false;
+      for(const Robust_facet& f : b)
+        for(const Robust_facet& g : bu) {
+          int common = 0;
+          for(int i = 0; i < 4; ++i)
+            if(i != f.second && g.first->has_vertex(f.first->vertex(i)) &&
+               g.first->index(f.first->vertex(i)) != g.second)
+              ++common;
+          shares_edge = shares_edge || common == 2;
+          shares_facet = shares_facet || common == 3;
+        }
+      if(!shares_edge || shares_facet) continue;
+      broken = b;
+      broken.insert(broken.end(), bu.begin(), bu.end());
+      MB_CHECK(!MBI::star_faces_pair_up(broken, Robust_vertex(), keys));
+      ++shared_edges;
+      break;
+    }
+    ++stars;
+  }
+  std::cout << "face pairing: " << stars << " vertex stars checked, " << shared_edges
+            << " pairs of stars sharing an edge refused" << std::endl;
+  MB_CHECK(stars > 10 && shared_edges > 0);
+  return EXIT_SUCCESS;
+}
+
+// `random_seed` is not one of the package's names (nothing in the optimizers is random: ties are
+// broken by the order of the scan and by the coordinates of points): the package's packs inherit
+// CGAL's member, which ends the chain of the package's names like any other CGAL name the
+// package does not read.
+template <class T>
+struct Is_package_pack : std::false_type {};
+template <class T, class Tag, class Base>
+struct Is_package_pack<MB::Named_function_parameters<T, Tag, Base>> : std::true_type {};
+static_assert(Is_package_pack<decltype(MB::parameters::quality_threshold(0.3).verbose(true))>::value,
+              "the package's names chain");
+static_assert(!Is_package_pack<decltype(MB::parameters::quality_threshold(0.3).random_seed(1))>::value,
+              "random_seed is read by nothing: it is not one of the package's named parameters");
+
+int test_decisions()
+{
+  if(test_raised_rounds() != EXIT_SUCCESS) return EXIT_FAILURE;
+  if(test_nan_measure() != EXIT_SUCCESS) return EXIT_FAILURE;
+  if(test_parallel_staleness() != EXIT_SUCCESS) return EXIT_FAILURE;
+  if(test_face_pairing() != EXIT_SUCCESS) return EXIT_FAILURE;
+  return EXIT_SUCCESS;
+}
+
 int main(int argc, char** argv)
 {
   const std::string mode = argc > 1 ? argv[1] : "";
@@ -346,6 +712,7 @@ int main(int argc, char** argv)
   if(mode == "degenerate") return test_degenerate();
   if(mode == "random") return test_random(count, seed, false);
   if(mode == "interrupt") return test_random(count, seed, true);
-  std::cerr << "usage: test_robustness_3 degenerate | random [N] [SEED] | interrupt [N] [SEED]" << std::endl;
+  if(mode == "decisions") return test_decisions();
+  std::cerr << "usage: test_robustness_3 degenerate | random [N] [SEED] | interrupt [N] [SEED] | decisions" << std::endl;
   return EXIT_FAILURE;
 }

@@ -70,7 +70,7 @@ add_test(NAME backtrack_mesh_demo
 set_tests_properties(backtrack_mesh_demo PROPERTIES
   SKIP_REGULAR_EXPRESSION "SKIPPED: " TIMEOUT 600 LABELS "Mesh_backtracking;tool")
 
-# --- Robustness: near-degenerate geometry, random property tests, interruption (one program) ---
+# --- Robustness: near-degenerate geometry, random property tests, interruption, decisions (one program) ---
 mesh_backtracking_add_test(test_robustness_3
   SOURCES "${_mb_t3_list_dir}/test_robustness_3.cpp"
   ARGS degenerate
@@ -82,7 +82,10 @@ if(TARGET CGAL::TBB_support)
 endif()
 add_test(NAME test_robustness_3_random COMMAND test_robustness_3 random 300 1)
 add_test(NAME test_robustness_3_interrupt COMMAND test_robustness_3 interrupt 100 1000)
-set_tests_properties(test_robustness_3_random test_robustness_3_interrupt PROPERTIES
+# The acceptance of regions (raised rounds, a NaN measure), the parallel mode's staleness check and
+# the face pairing of a rebuild.
+add_test(NAME test_robustness_3_decisions COMMAND test_robustness_3 decisions)
+set_tests_properties(test_robustness_3_random test_robustness_3_interrupt test_robustness_3_decisions PROPERTIES
   TIMEOUT 900 LABELS "Mesh_backtracking;triangulation_3;robustness")
 
 # --- The program interrupted by SIGINT and SIGTERM: no partial output, no temporary file ---
