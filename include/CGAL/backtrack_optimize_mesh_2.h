@@ -139,7 +139,9 @@ A triangulation of dimension lower than 2 is left as it is.
   \cgalParamNBegin{final_quality_threshold}
     \cgalParamDescription{when above `quality_threshold`, the passes at `quality_threshold` are
                           followed by rounds of passes at thresholds raised by 0.05 up to this value,
-                          as long as each raised round re-meshes some face; the faces counted as
+                          as long as each raised round re-meshes some face; a region must have, at
+                          each threshold of the run so far, no more new faces below it than old
+                          ones; the faces counted as
                           ill-shaped in the statistics and the return code are still those below
                           `quality_threshold`}
     \cgalParamType{`double`}
@@ -227,6 +229,10 @@ A triangulation of dimension lower than 2 is left as it is.
         `CGAL::MAX_ITERATION_NUMBER_REACHED` if ill-shaped faces are left after `number_of_iterations`
         (greater than 1) passes; `CGAL::CANT_IMPROVE_ANYMORE` if ill-shaped faces are left and a
         pass could not change any more of them.
+
+\throws CGAL::Mesh_backtracking::Non_finite_quality_error if the quality measure returns a value
+        that is not finite (a NaN or an infinity) for some face or candidate face; the mesh is then
+        valid and holds the regions accepted before.
 
 \sa `CGAL::backtrack_optimize_mesh_3()`, `CGAL::backtrack_optimize_surface_mesh()`,
     `CGAL::refine_Delaunay_mesh_2()`, `CGAL::lloyd_optimize_mesh_2()`

@@ -253,7 +253,10 @@ not be called afterwards: run those optimizers before back-tracking.
                           followed by rounds of passes at thresholds raised by 0.05 up to this value,
                           as long as each raised round re-meshes some cell. Every region still needs
                           new cells better than the worst cell it replaces, so the worst cell never
-                          gets worse; the raised rounds lift the worst cells that the first round
+                          gets worse, and, at each threshold of the run so far (the base one, each
+                          earlier round's and the current one), no more new cells below it than old
+                          ones, so the number of cells below `quality_threshold` never grows; the
+                          raised rounds lift the worst cells that the first round
                           left just above `quality_threshold`. The cells counted as ill-shaped in the
                           statistics and the return code are still those below `quality_threshold`}
     \cgalParamType{`double`}
@@ -372,6 +375,10 @@ not be called afterwards: run those optimizers before back-tracking.
         `CGAL::MAX_ITERATION_NUMBER_REACHED` if ill-shaped cells are left after `number_of_iterations`
         (greater than 1) passes; `CGAL::CANT_IMPROVE_ANYMORE` if ill-shaped cells are left and a
         pass could not change any more of them.
+
+\throws CGAL::Mesh_backtracking::Non_finite_quality_error if the quality measure returns a value
+        that is not finite (a NaN or an infinity) for some cell or candidate cell; the mesh is then
+        valid and holds the regions accepted before.
 
 \sa `CGAL::perturb_mesh_3()`, `CGAL::exude_mesh_3()`, `CGAL::odt_optimize_mesh_3()`
 */

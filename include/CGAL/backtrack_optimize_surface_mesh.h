@@ -158,7 +158,9 @@ Property maps other than the ones below are not updated for new elements.
   \cgalParamNBegin{final_quality_threshold}
     \cgalParamDescription{when above `quality_threshold`, the passes at `quality_threshold` are
                           followed by rounds of passes at thresholds raised by 0.05 up to this value,
-                          as long as each raised round re-meshes some triangle; the triangles counted as
+                          as long as each raised round re-meshes some triangle; a region must have,
+                          at each threshold of the run so far, no more new triangles below it than
+                          old ones; the triangles counted as
                           ill-shaped in the statistics and the return code are still those below
                           `quality_threshold`}
     \cgalParamType{`double`}
@@ -283,6 +285,10 @@ Property maps other than the ones below are not updated for new elements.
         `CGAL::MAX_ITERATION_NUMBER_REACHED` if ill-shaped triangles are left after
         `number_of_iterations` (greater than 1) passes; `CGAL::CANT_IMPROVE_ANYMORE` if ill-shaped
         triangles are left and a pass could not change any more of them.
+
+\throws CGAL::Mesh_backtracking::Non_finite_quality_error if the quality measure returns a value
+        that is not finite (a NaN or an infinity) for some triangle or candidate triangle; the mesh
+        is then valid and holds the regions accepted before.
 
 \sa `CGAL::backtrack_optimize_mesh_2()`, `CGAL::backtrack_optimize_mesh_3()`,
     `CGAL::Polygon_mesh_processing::isotropic_remeshing()`,

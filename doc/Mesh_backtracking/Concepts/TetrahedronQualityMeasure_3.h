@@ -10,7 +10,7 @@ The optimizer uses the measure for everything it decides: a cell is ill-shaped w
 below the threshold (named parameter `quality_threshold`); ill-shaped cells are examined from the
 worst; a re-meshed region is accepted only if every new cell has a quality strictly greater than
 the worst quality of the cells it replaces, and if no more of the new cells than of the old ones are
-below the threshold; the new vertex of a cavity is placed to maximize the worst quality of its star
+below the threshold (below each threshold of the run, with `final_quality_threshold`); the new vertex of a cavity is placed to maximize the worst quality of its star
 (`CGAL::Mesh_backtracking::Vertex_placement::OPTIMIZED`). The validity of the mesh never depends on
 the measure: orientations are decided with the exact predicates of the triangulation's traits.
 
@@ -20,7 +20,8 @@ Requirements beyond the operations below:
 - it returns a finite value (never a NaN or an infinity) for any four points, including flat and
   negatively oriented tetrahedra, on which the optimizer evaluates candidate positions of a new
   vertex. Returning a value no larger than 0 for them, as the measures of the package do, keeps
-  them from ever looking better than a valid cell;
+  them from ever looking better than a valid cell. The optimizer checks every value it computes
+  and throws `CGAL::Mesh_backtracking::Non_finite_quality_error` on one that is not finite;
 - it depends on the tetrahedron only, not on the order of its vertices: the same four points in
   any even permutation should give the same value, as for the measures of the package. (The
   optimizer itself always passes the points of a tetrahedron in one canonical order, sorted

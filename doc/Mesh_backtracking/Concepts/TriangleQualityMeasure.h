@@ -18,8 +18,9 @@ are.
 
 Requirements beyond the operations below: the measure is `CopyConstructible`; it returns a finite
 value for any three points, including degenerate triangles and, in 2D, clockwise ones (for which a
-value no larger than 0 is recommended); the same three points in a cyclic permutation give the
-same value.
+value no larger than 0 is recommended; the optimizers throw
+`CGAL::Mesh_backtracking::Non_finite_quality_error` on a value that is not finite); the same three
+points in a cyclic permutation give the same value.
 
 \cgalHasModel `CGAL::Mesh_backtracking::Triangle_radius_ratio` (the default)
 \cgalHasModel `CGAL::Mesh_backtracking::Triangle_minimum_angle`
