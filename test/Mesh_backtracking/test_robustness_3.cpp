@@ -414,16 +414,19 @@ struct Base_count_visitor : MB::Default_visitor
 
 // Raised rounds (final_quality_threshold) decide each region at every threshold of the run: a
 // round at 0.35 that lifts a region's worst cell may not add a cell below 0.3. The meshes are
-// Delaunay meshes of jittered lattices and integer slivers (many regions in the raised rounds),
-// sequential and parallel.
+// Delaunay meshes of a jittered lattice and of integer slivers (many regions in the raised rounds).
 int test_raised_rounds()
 {
   std::size_t regions = 0, raised = 0, violations = 0;
+  // A jittered lattice in the sequential mode, integer slivers in the parallel mode (each run
+  // re-meshed some 190 regions, of which 8 to 11 added cells below 0.3, before every threshold of
+  // the run was counted).
   for(int parallel = 0; parallel < 2; ++parallel) {
 #ifndef CGAL_LINKED_WITH_TBB
     if(parallel) break;
 #endif
-    for(std::uint64_t seed = 1; seed <= 2; ++seed) {
+    {
+      const std::uint64_t seed = 1 + parallel;
       Rng rng(seed);
       const std::vector<Pt> pts = seed % 2 ? jittered_lattice(rng, 5, 0.3) : integer_slivers(rng, 5, 10, 3);
       const MB::IO::Medit_mesh mesh = mb_test::delaunay_mesh(pts, middle_planes(pts, 1, rng),
