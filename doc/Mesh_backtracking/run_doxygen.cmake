@@ -56,3 +56,30 @@ if(NOT EXISTS "${OUTPUT_DIR}/html/index.html")
   message(FATAL_ERROR "doxygen wrote no ${OUTPUT_DIR}/html/index.html")
 endif()
 message(STATUS "Mesh_backtracking documentation, without warnings: ${OUTPUT_DIR}/html/index.html")
+
+# `paper_settings()` and `triangle_paper_settings()` give the paper's settings, not its procedure
+# exactly: no page may claim they do, and their reference and the manual name the parts of the
+# procedure that are the package's own (the strict visibility of every boundary facet, no restart
+# after an alternative element, the count of ill-shaped elements in the acceptance, worst first).
+set(_mb_paper_claims "")
+foreach(f include/CGAL/Mesh_backtracking/parameters.h include/CGAL/Mesh_backtracking/triangle_parameters.h
+          include/CGAL/backtrack_optimize_mesh_3.h include/CGAL/backtrack_optimize_mesh_2.h
+          include/CGAL/backtrack_optimize_surface_mesh.h doc/Mesh_backtracking/Mesh_backtracking.txt)
+  file(READ "${SOURCE_ROOT}/${f}" text)
+  string(REGEX REPLACE "[ \t\r\n/*]+" " " text "${text}")
+  string(TOLOWER "${text}" text)
+  if(text MATCHES "paper's procedure exactly|paper's procedure for triangles, exactly|settings of the paper, exactly|gives the paper's procedure")
+    string(APPEND _mb_paper_claims "\n  ${f}: claims the paper's procedure (\"${CMAKE_MATCH_0}\")")
+  endif()
+  if(f MATCHES "parameters.h$|Mesh_backtracking.txt$")
+    foreach(difference "strictly visible" "restart" "more ill-shaped" "worst first")
+      string(FIND "${text}" "${difference}" at)
+      if(at EQUAL -1)
+        string(APPEND _mb_paper_claims "\n  ${f}: the differences from the paper do not name \"${difference}\"")
+      endif()
+    endforeach()
+  endif()
+endforeach()
+if(NOT _mb_paper_claims STREQUAL "")
+  message(FATAL_ERROR "the paper's settings are documented as the paper's procedure:${_mb_paper_claims}")
+endif()

@@ -84,8 +84,9 @@ moves.
 The ill-shaped faces found by an initial scan are examined worst first; faces removed by an earlier
 region are skipped. The defaults are the package's recommended settings (the same as
 `CGAL::backtrack_optimize_mesh_3()`'s); `CGAL::Mesh_backtracking::parameters::triangle_paper_settings()`
-gives the paper's procedure (each ill-shaped face of the original mesh examined once, the region
-of the face and its edge neighbours, the centroid).
+gives the paper's settings (each ill-shaped face of the original mesh examined once, the region
+of the face and its edge neighbours, the centroid), though not its procedure exactly (see
+`triangle_paper_settings()`).
 
 `Triangulation` may be
 - a `CGAL::Constrained_Delaunay_triangulation_2` (or `Constrained_triangulation_2`) as

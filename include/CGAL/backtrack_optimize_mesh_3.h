@@ -192,8 +192,11 @@ region is left exactly as it was (nothing is modified before that decision).
 
 The ill-shaped cells found by an initial scan are examined worst first; cells removed by an
 earlier region are skipped. `CGAL::Mesh_backtracking::parameters::paper_settings()` gives the
-paper's procedure exactly (each ill-shaped cell of the original mesh examined once, its measure,
-threshold, initial region and centroid); the defaults are the package's recommended settings.
+paper's settings (each ill-shaped cell of the original mesh examined once, its measure,
+threshold, step cap, initial region and centroid), though not its procedure exactly: the strict
+facet visibility, the growth by one cell per step without a restart, the refusal of a region with
+more ill-shaped cells or a boundary that is not a sphere, and the order worst first are the
+package's own (see `paper_settings()`); the defaults are the package's recommended settings.
 
 `Mesh` may be
 - a `CGAL::Mesh_complex_3_in_triangulation_3` as produced by `CGAL::make_mesh_3`: the cells in

@@ -94,10 +94,10 @@ strictly better than the worst triangle it replaces (and the new triangles have 
 ill-shaped triangles than the old ones); otherwise the region is left exactly as it was (nothing
 is modified before that decision). The defaults are the package's recommended settings (the same
 as `CGAL::backtrack_optimize_mesh_3()`'s); `CGAL::Mesh_backtracking::parameters::triangle_paper_settings()`
-gives the paper's procedure. The name reads next to `backtrack_optimize_mesh_3()` and
-`backtrack_optimize_mesh_2()`: the argument is a surface mesh rather than a triangulation, as in
-`CGAL::Polygon_mesh_processing`, whose functions it can follow (e.g. after
-`isotropic_remeshing()` or on a mesh read from a file).
+gives the paper's settings, though not its procedure exactly (see `triangle_paper_settings()`).
+The name reads next to `backtrack_optimize_mesh_3()` and `backtrack_optimize_mesh_2()`: the
+argument is a surface mesh rather than a triangulation, as in `CGAL::Polygon_mesh_processing`,
+whose functions it can follow (e.g. after `isotropic_remeshing()` or on a mesh read from a file).
 
 On a surface, visibility is decided in a local plane: the plane through the average of the
 cavity's vertices orthogonal to its area-weighted average normal. The points are projected onto

@@ -171,13 +171,37 @@ CGAL_MESH_BACKTRACKING_NP_FREE(CGAL::internal_np::vertex_point_t, vertex_point_m
 #undef CGAL_MESH_BACKTRACKING_NP_FREE
 
 /*!
-The settings of the paper, exactly: the normalized gamma measure with the threshold `8.5*30` on raw
-gamma, a step cap of 10, the initial region made of the element and the elements sharing a facet
-or an edge with it, the new vertex at the centroid, one pass over the ill-shaped elements of the
-original mesh, each examined once, and no re-meshing from a boundary vertex, growth of a region
-that is star-shaped but not better, second try from another initial region, relocation of a
-vertex, or raised threshold. Parameters chained after it override it, e.g.
+The paper's settings, as close as the package's procedure allows: the normalized gamma measure
+with the threshold `8.5*30` on raw gamma, a step cap of 10, the initial region made of the element
+and the elements sharing a facet or an edge with it, the new vertex at the centroid, one pass over
+the ill-shaped elements of the original mesh, each examined once, and no re-meshing from a boundary
+vertex, growth of a region that is star-shaped but not better, second try from another initial
+region, relocation of a vertex, or raised threshold. Parameters chained after it override it, e.g.
 `paper_settings().statistics(&s)`.
+
+These settings do not make the procedure the paper's exactly. These parts of it are the
+package's own, with no named parameter to turn them into the paper's:
+- <b>Visibility.</b> The paper calls a region visible when lines from its centre to all of its
+  vertices cross no element; here every boundary facet must be strictly visible from the centre
+  (each new cell positively oriented, decided with the exact orientation predicate on the rounded
+  coordinates of the new vertex). This is stricter: a region whose vertices are all seen may still
+  be grown or refused, and no accepted region gives a flat or inverted cell.
+- <b>Growth.</b> The paper removes the element with the most intersections "and its vicinity, if
+  necessary"; here each step adds one cell, the cell behind the most failing facets, and the step
+  cap counts these cells (a step of the paper may remove several elements).
+- <b>Blocked growth.</b> When the cells behind the failing facets are constraints, the paper deletes
+  internal alternative elements and restarts the process; here one alternative cell (behind another
+  facet of a cavity cell that owns a failing facet) is added and the growth goes on from the current
+  region, without a restart; the region is refused when no cell can be added.
+- <b>Acceptance.</b> Besides the paper's rule (every new cell better than the worst cell replaced),
+  a region is refused when its new cells have more ill-shaped cells than the old ones, and when its
+  boundary is not a sphere (a closed, connected 2-manifold of Euler characteristic 2, the only
+  cavity that a star fills); both checks are always on.
+- <b>Order.</b> The ill-shaped cells are examined worst first (ties in the order of the scan); the
+  paper gives no order.
+- <b>Centroid and bounds.</b> The centre is the volume centroid of the region (the paper does not say
+  which centroid). The paper's lower bound 5.0 on gamma is left out: no tetrahedron has a gamma
+  below that of the regular one, 6&radic;2 &asymp; 8.49.
 */
 inline auto paper_settings()
 {

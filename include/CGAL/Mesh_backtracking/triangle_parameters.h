@@ -41,14 +41,30 @@ namespace parameters {
 /*!
 \ingroup PkgMeshBacktrackingRef
 
-The paper's procedure for triangles, exactly (section 2.2): the initial region made of the ill-shaped
-triangle and the triangles sharing an edge with it, the new vertex at the centroid, one pass over the
-ill-shaped triangles of the original mesh, each examined once, no re-meshing from a boundary vertex,
-no growth of a region that is star-shaped but not better and no second try from another initial
-region. The paper gives no triangle measure;
+The paper's settings for triangles (section 2.2), as close as the package's procedure allows: the
+initial region made of the ill-shaped triangle and the triangles sharing an edge with it, a step cap
+of 10, the new vertex at the centroid, one pass over the ill-shaped triangles of the original mesh,
+each examined once, no re-meshing from a boundary vertex, no growth of a region that is star-shaped
+but not better and no second try from another initial region. The paper gives no triangle measure;
 the measure stays `Triangle_radius_ratio` with `default_triangle_quality_threshold()`. Parameters
 chained after it override it, e.g. `triangle_paper_settings().statistics(&s)`.
 (`paper_settings()` sets a tetrahedron measure and is for `CGAL::backtrack_optimize_mesh_3()`.)
+
+These settings do not make the procedure the paper's exactly; as for tetrahedra (see
+`paper_settings()`), these parts are the package's own, with no named parameter to change them:
+- <b>Visibility.</b> Every boundary edge of the region must be strictly visible from the centre
+  (each new triangle counter-clockwise, decided with the exact orientation predicate on the rounded
+  coordinates of the new vertex, in the plane in 2D and in a local plane on a surface), where the
+  paper asks that lines from the centre to the region's vertices cross no element.
+- <b>Growth.</b> Each step adds one triangle, the one behind the most failing edges (the paper removes
+  the element with the most intersections and its vicinity, if necessary).
+- <b>Blocked growth.</b> An alternative triangle of the region's neighbourhood is added and the growth
+  goes on, where the paper deletes alternative elements and restarts the process.
+- <b>Acceptance.</b> Besides every new triangle better than the worst one replaced, the new triangles
+  may not have more ill-shaped triangles than the old ones, and the region must be a topological
+  disk (a pinched or holed region is first filled by growing it); both checks are always on.
+- <b>Order and centroid.</b> The ill-shaped triangles are examined worst first (the paper gives no
+  order), and the centre is the area centroid of the region.
 */
 inline auto triangle_paper_settings()
 {
