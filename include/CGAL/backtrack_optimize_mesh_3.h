@@ -207,7 +207,13 @@ package's own (see `paper_settings()`); the defaults are the package's recommend
   is kept.
 - a `CGAL::Triangulation_3` whose cell type has `subdomain_index()` and `set_subdomain_index()`
   (e.g. `CGAL::Tetrahedral_remeshing::Remeshing_cell_base_3`): cells of index 0 are outside the
-  domain; facets between different subdomains and on the convex hull are always constrained.
+  domain; facets between different subdomains and on the convex hull are always constrained. When
+  the cells also have surface patch indices (`surface_patch_index(i)`, `set_surface_patch_index(i, p)`,
+  as the remeshing cell base and Mesh_3's cells), every new cell takes over the index of the cell it
+  replaces on each facet of the region's boundary; when the vertices have a dimension and an index
+  (`set_dimension()`, `set_index()`, as the remeshing vertex base and Mesh_3's vertices), a new vertex
+  gets dimension 3 and the subdomain index of its region. `CGAL::tetrahedral_isotropic_remeshing()`
+  can then run on the result, and finds the same surfaces with the same patches.
 
 \warning After the run the triangulation is a valid `Triangulation_3` (combinatorially, every
 finite cell positively oriented) but in general no longer a Delaunay or regular triangulation.

@@ -8,6 +8,11 @@
 // unchanged (relative 1e-12), worst quality not lower, no more ill-shaped cells, statistics that
 // add up. The MEDIT writer is checked by a round trip.
 //
+// (c) CGAL::tetrahedral_isotropic_remeshing() on a back-tracked Triangulation_3 converted from
+//     Mesh_3 output (remeshing vertex and cell bases): the new cells keep the surface patch index of
+//     each boundary facet they take over and the new vertices get dimension 3 and their subdomain
+//     as index; the remeshing then leaves a valid mesh with the same boundary facets and patches.
+//
 // With `--tool FILE` (FILE holds the path of the backtrack_mesh program) the TetGen meshes also go
 // through the program: read, optimize, write, read back, compare the boundary triangles, the
 // edges, the corners and the volumes; two runs with the same options give the same bytes. Exits
@@ -31,6 +36,8 @@
 #include <CGAL/backtrack_optimize_mesh_3.h>
 #include <CGAL/Mesh_backtracking/IO/medit.h>
 
+#include <chrono>
+#include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -373,6 +380,95 @@ void test_tetgen_file(const std::string& path)
 }
 
 // ---------------------------------------------------------------------------------------------
+// (c) Tetrahedral remeshing after back-tracking a Triangulation_3
+// ---------------------------------------------------------------------------------------------
+
+template <class Tr>
+struct Boundary_content
+{
+  typedef typename Tr::Cell::Surface_patch_index Patch;
+  // The constrained facets (between different subdomains) with the patch index of each side.
+  std::map<std::array<P3, 3>, std::pair<Patch, Patch>> facets;
+  std::map<int, CGAL::Exact_rational> volumes;
+
+  explicit Boundary_content(const Tr& tr)
+  {
+    for(auto c = tr.finite_cells_begin(); c != tr.finite_cells_end(); ++c) {
+      if(c->subdomain_index() != 0) volumes[c->subdomain_index()] += mb_test::exact_cell_volume(tr, c);
+      for(int i = 0; i < 4; ++i) {
+        const auto n = c->neighbor(i);
+        if(n->subdomain_index() == c->subdomain_index() || c->subdomain_index() == 0) continue;
+        facets[mb_test::facet_key(tr, c, i)] = std::make_pair(c->surface_patch_index(i), n->surface_patch_index(n->index(c)));
+      }
+    }
+  }
+};
+
+void test_tetrahedral_remeshing_after_backtracking()
+{
+  C3t3 c3t3 = mesh_two_balls(0.12);
+  auto tr = CGAL::convert_to_triangulation_3(std::move(c3t3)); // before back-tracking: no trap
+  typedef decltype(tr) Tr;
+  // Patch indices that the remeshing's fallback for a facet without one (the ordered pair of its
+  // subdomain indices) cannot give back: a facet that lost its patch is then seen.
+  for(auto c = tr.all_cells_begin(); c != tr.all_cells_end(); ++c)
+    for(int i = 0; i < 4; ++i) {
+      const auto p = c->surface_patch_index(i);
+      if(p != Tr::Cell::Surface_patch_index()) c->set_surface_patch_index(i, std::make_pair(p.first + 10, p.second + 20));
+    }
+  const Boundary_content<Tr> before(tr);
+  for(const auto& f : before.facets) MB_CHECK(f.second.first == f.second.second && f.second.first.first >= 10);
+  MB_CHECK(before.volumes.size() == 2);
+  std::set<P3> old_vertices;
+  for(auto v = tr.finite_vertices_begin(); v != tr.finite_vertices_end(); ++v) old_vertices.insert(mb_test::coords(tr, v));
+
+  MB::Backtracking_statistics st;
+  CGAL::backtrack_optimize_mesh_3(tr, params::statistics(&st));
+  MB_CHECK(st.number_of_regions_remeshed > 0);
+  const Boundary_content<Tr> after(tr);
+  std::size_t differ = 0;
+  for(const auto& f : after.facets)
+    if(before.facets.count(f.first) == 0 || before.facets.at(f.first) != f.second) ++differ;
+  MB_CHECK_MSG(after.facets.size() == before.facets.size() && differ == 0,
+               differ << " of " << after.facets.size() << " boundary facets lost their surface patch index on one side");
+  MB_CHECK(after.volumes == before.volumes);
+  std::size_t new_vertices = 0, wrong = 0;
+  for(auto v = tr.finite_vertices_begin(); v != tr.finite_vertices_end(); ++v) {
+    if(old_vertices.count(mb_test::coords(tr, v)) > 0) continue;
+    ++new_vertices;
+    const int s = v->cell()->subdomain_index();
+    if(v->in_dimension() != 3 || !(v->index() == Tr::Vertex::Index(s))) ++wrong;
+  }
+  MB_CHECK(new_vertices > 0);
+  MB_CHECK_MSG(wrong == 0, wrong << " of " << new_vertices << " new vertices without dimension 3 and their subdomain as index");
+
+  // The remeshing, the boundary protected, at the mean edge length (it flips, collapses, splits and
+  // smooths without refining much): valid, the same boundary facets and patches, the same volumes.
+  double length = 0;
+  std::size_t edges = 0;
+  for(auto e = tr.finite_edges_begin(); e != tr.finite_edges_end(); ++e, ++edges)
+    length += std::sqrt(CGAL::to_double(tr.segment(*e).squared_length()));
+  const std::size_t cells_before = tr.number_of_finite_cells();
+  const auto start = std::chrono::steady_clock::now();
+  CGAL::tetrahedral_isotropic_remeshing(tr, length / static_cast<double>(edges),
+                                        CGAL::parameters::number_of_iterations(1).remesh_boundaries(false));
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  check_tds(tr);
+  const Boundary_content<Tr> remeshed(tr);
+  differ = 0;
+  for(const auto& f : remeshed.facets)
+    if(before.facets.count(f.first) == 0 || before.facets.at(f.first) != f.second) ++differ;
+  MB_CHECK_MSG(remeshed.facets.size() == before.facets.size() && differ == 0,
+               "after tetrahedral remeshing, " << remeshed.facets.size() << " boundary facets ("
+                 << before.facets.size() << " before), " << differ << " changed or with another patch");
+  MB_CHECK(remeshed.volumes == before.volumes);
+  std::cout << "tetrahedral remeshing after back-tracking: " << before.facets.size()
+            << " boundary facets and their patches kept, " << new_vertices << " new vertices of dimension 3, "
+            << cells_before << " -> " << tr.number_of_finite_cells() << " cells by the remeshing in " << seconds << " s"
+            << std::endl;
+}
+
+// ---------------------------------------------------------------------------------------------
 // The program
 // ---------------------------------------------------------------------------------------------
 
@@ -498,6 +594,7 @@ int main(int argc, char** argv)
   test_small_files();
   test_converted_mesh_3();
   test_cgal_medit_output();
+  test_tetrahedral_remeshing_after_backtracking();
   for(const std::string& m : meshes) test_tetgen_file(m);
   std::cout << "done" << std::endl;
   return EXIT_SUCCESS;
