@@ -11,6 +11,7 @@
 #define CGAL_BACKTRACK_OPTIMIZE_MESH_3_H
 
 #include <CGAL/Mesh_backtracking/Statistics.h>
+#include <CGAL/Mesh_backtracking/copy_c3t3.h>
 #include <CGAL/Mesh_backtracking/internal/Adaptors_3.h>
 #include <CGAL/Mesh_backtracking/internal/Cavity_3.h>
 #include <CGAL/Mesh_backtracking/internal/Driver.h>
@@ -224,6 +225,35 @@ rely on the empty-sphere property (`insert()`, `remove()`, `move()`, `nearest_po
 `perturb_mesh_3()`, `exude_mesh_3()`, `lloyd_optimize_mesh_3()` and `odt_optimize_mesh_3()`) must
 not be called afterwards: run those optimizers before back-tracking.
 
+\warning <b>Do not copy or move an optimized C3T3 with CGAL's constructors in a build with CGAL's
+assertions on</b> (no `NDEBUG`, as in a Debug build). The copy and move constructors of CGAL 5.5's
+`Regular_triangulation_3` end with the postcondition `is_valid()`, which tests regularity; the
+optimized triangulation is not regular, so the check fails and the program aborts (the failed
+check throws `CGAL::Failure_exception`, which the move constructor, being `noexcept`, turns into
+`std::terminate()`). `NDEBUG` compiles the check out. Each of these copies or moves the complex,
+and aborts:
+- the copy constructor and the move constructor (`C3t3 b(a);`, `C3t3 b(std::move(a));`);
+- the assignments, copy or move: `Mesh_complex_3_in_triangulation_3::operator=` takes its argument
+  by value (`b = a;`, `b = std::move(a);`);
+- a `return` that copy elision does not apply to, e.g. a function that returns one of two named
+  complexes (the complex is moved);
+- the growth of a `std::vector` of complexes (`push_back()`, `emplace_back()`, `resize()`,
+  `reserve()`; the move constructor is not `noexcept`, so the elements are copied) and any
+  container or algorithm that copies or moves its elements;
+- `std::swap(a, b)` (it moves);
+- `CGAL::convert_to_triangulation_3(c3t3)` and `CGAL::convert_to_triangulation_3(std::move(c3t3))`,
+  which take the complex by value.
+
+The safe ways, in every build: `CGAL::Mesh_backtracking::copy_c3t3(a, b)` copies the data structure
+and the complex without the check (cells, subdomain indices, facets and their surface patch
+indices, vertices with their dimensions and indices, edges and corners of the complex with their
+indices); the member `a.swap(b)` exchanges two complexes without a copy; and
+`CGAL::Triangulation_3<Tr::Geom_traits, Tr::Triangulation_data_structure> tr; tr.swap(c3t3.triangulation()); c3t3.clear();`
+turns the complex into a `Triangulation_3` with Mesh_3's (remeshing) bases, as
+`CGAL::convert_to_triangulation_3()` does inside, which `CGAL::tetrahedral_isotropic_remeshing()`
+and this function accept, and which copies and moves freely. Copying before back-tracking is fine
+too.
+
 @tparam ConcurrencyTag `CGAL::Sequential_tag` (the default), `CGAL::Parallel_tag` (needs TBB: link
         `CGAL::TBB_support`) or `CGAL::Parallel_if_available_tag`. In parallel, the regions of up to 32
         ill-shaped cells are grown concurrently, then applied one at a time in the order of the queue;
@@ -382,7 +412,8 @@ not be called afterwards: run those optimizers before back-tracking.
         (greater than 1) passes; `CGAL::CANT_IMPROVE_ANYMORE` if ill-shaped cells are left and a
         pass could not change any more of them.
 
-\sa `CGAL::perturb_mesh_3()`, `CGAL::exude_mesh_3()`, `CGAL::odt_optimize_mesh_3()`
+\sa `CGAL::perturb_mesh_3()`, `CGAL::exude_mesh_3()`, `CGAL::odt_optimize_mesh_3()`,
+    `CGAL::Mesh_backtracking::copy_c3t3()`
 */
 template <class ConcurrencyTag = CGAL::Sequential_tag, class Mesh,
           class NamedParameters = Mesh_backtracking::parameters::Default_named_parameters>

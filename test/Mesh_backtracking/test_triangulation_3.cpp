@@ -8,7 +8,13 @@
 // unchanged (relative 1e-12), worst quality not lower, no more ill-shaped cells, statistics that
 // add up. The MEDIT writer is checked by a round trip.
 //
-// (c) CGAL::tetrahedral_isotropic_remeshing() on a back-tracked Triangulation_3 converted from
+// (c) An optimized C3T3: every way that copies or moves it with CGAL's copy or move constructors
+//     (copy and move construction, copy and move assignment, a return without copy elision,
+//     std::vector growth, std::swap, CGAL::convert_to_triangulation_3()) aborts in this build,
+//     CGAL's assertions being on (each run in a child process); the safe ways give the same
+//     complex: CGAL::Mesh_backtracking::copy_c3t3(), and the swap of the triangulation into a
+//     Triangulation_3.
+// (d) CGAL::tetrahedral_isotropic_remeshing() on a back-tracked Triangulation_3 converted from
 //     Mesh_3 output (remeshing vertex and cell bases): the new cells keep the surface patch index of
 //     each boundary facet they take over and the new vertices get dimension 3 and their subdomain
 //     as index; the remeshing then leaves a valid mesh with the same boundary facets and patches.
@@ -35,6 +41,15 @@
 
 #include <CGAL/backtrack_optimize_mesh_3.h>
 #include <CGAL/Mesh_backtracking/IO/medit.h>
+#include <CGAL/Mesh_backtracking/copy_c3t3.h>
+
+#if defined(__unix__) || defined(__APPLE__)
+#  include <csignal>
+#  include <sys/resource.h>
+#  include <sys/wait.h>
+#  include <unistd.h>
+#  define MB_TEST_HAS_FORK 1
+#endif
 
 #include <chrono>
 #include <cmath>
@@ -380,7 +395,196 @@ void test_tetgen_file(const std::string& path)
 }
 
 // ---------------------------------------------------------------------------------------------
-// (c) Tetrahedral remeshing after back-tracking a Triangulation_3
+// (c) Copying an optimized C3T3
+// ---------------------------------------------------------------------------------------------
+
+// Everything a complex holds, by coordinates: the cells with their subdomain indices, the facets
+// in the complex with the surface patch index of each side, the edges in the complex with their
+// curve indices, the corners with their indices, the dimension and index of every vertex; and
+// the same as CGAL's MEDIT output, in the order of iteration.
+struct C3t3_content
+{
+  std::map<std::array<P3, 4>, int> cells;
+  std::map<std::array<P3, 3>, std::multiset<std::pair<int, int>>> facets;
+  std::map<std::array<P3, 2>, int> edges;
+  std::map<P3, int> corners;
+  std::map<P3, std::pair<int, Mesh_tr::Vertex::Index>> vertices;
+  std::string medit;
+  std::size_t counts[4] = {0, 0, 0, 0};
+
+  explicit C3t3_content(const C3t3& c3t3)
+  {
+    const Mesh_tr& tr = c3t3.triangulation();
+    for(auto c = c3t3.cells_in_complex_begin(); c != c3t3.cells_in_complex_end(); ++c) {
+      std::array<P3, 4> k;
+      for(int i = 0; i < 4; ++i) k[i] = mb_test::coords(tr, c->vertex(i));
+      std::sort(k.begin(), k.end());
+      cells[k] = c3t3.subdomain_index(c);
+    }
+    for(auto c = tr.all_cells_begin(); c != tr.all_cells_end(); ++c)
+      for(int i = 0; i < 4; ++i)
+        if(!tr.is_infinite(c, i) && c3t3.is_in_complex(c, i)) facets[mb_test::facet_key(tr, c, i)].insert(c->surface_patch_index(i));
+    for(auto e = c3t3.edges_in_complex_begin(); e != c3t3.edges_in_complex_end(); ++e) {
+      std::array<P3, 2> k = {mb_test::coords(tr, e->first->vertex(e->second)), mb_test::coords(tr, e->first->vertex(e->third))};
+      std::sort(k.begin(), k.end());
+      edges[k] = c3t3.curve_index(*e);
+    }
+    for(auto v = tr.finite_vertices_begin(); v != tr.finite_vertices_end(); ++v) {
+      vertices[mb_test::coords(tr, v)] = std::make_pair(v->in_dimension(), v->index());
+      if(c3t3.is_in_complex(Mesh_tr::Vertex_handle(v))) corners[mb_test::coords(tr, v)] = c3t3.corner_index(Mesh_tr::Vertex_handle(v));
+    }
+    std::ostringstream os;
+    os.precision(17);
+    c3t3.output_to_medit(os);
+    medit = os.str();
+    counts[0] = c3t3.number_of_cells_in_complex();
+    counts[1] = c3t3.number_of_facets_in_complex();
+    counts[2] = c3t3.number_of_edges_in_complex();
+    counts[3] = c3t3.number_of_vertices_in_complex();
+  }
+
+  bool operator==(const C3t3_content& o) const
+  {
+    return cells == o.cells && facets == o.facets && edges == o.edges && corners == o.corners &&
+           vertices == o.vertices && medit == o.medit && std::equal(counts, counts + 4, o.counts);
+  }
+};
+
+#ifdef MB_TEST_HAS_FORK
+// Runs `f` in a child process: true if the child aborts (SIGABRT: a failed CGAL check, thrown as
+// an exception that nothing catches, or thrown from a noexcept move constructor).
+template <class F>
+bool aborts_in_child(F f)
+{
+  std::cout.flush();
+  std::cerr.flush();
+  const pid_t pid = fork();
+  MB_CHECK(pid >= 0);
+  if(pid == 0) {
+    const rlimit no_core = {0, 0};
+    setrlimit(RLIMIT_CORE, &no_core);
+    std::freopen("/dev/null", "w", stderr); // std::terminate's message, expected
+    f();
+    std::_Exit(0);
+  }
+  int status = 0;
+  MB_CHECK(waitpid(pid, &status, 0) == pid);
+  return WIFSIGNALED(status) && WTERMSIG(status) == SIGABRT;
+}
+
+// A return that copy elision cannot apply to (two named candidates): the complex is moved.
+C3t3 return_one_of_two(C3t3& from, bool first)
+{
+  C3t3 a, b;
+  (first ? a : b).swap(from);
+  if(first) return a;
+  return b;
+}
+#endif
+
+void test_copy_of_optimized_c3t3()
+{
+  C3t3 c3t3 = mesh_two_balls(0.12);
+  // Features, so that their copy is checked too: the edges of a few boundary facets become edges of
+  // the complex (curves 1 to 3) and their vertices corners (indices 5 to 9); the optimizer keeps
+  // them as it keeps Mesh_3's features.
+  {
+    const Mesh_tr& tr = c3t3.triangulation();
+    std::size_t k = 0;
+    for(auto f = c3t3.facets_in_complex_begin(); f != c3t3.facets_in_complex_end() && k < 12; ++f, ++k)
+      for(int j = 0; j < 3; ++j) {
+        const Mesh_tr::Vertex_handle a = f->first->vertex(Mesh_tr::vertex_triple_index(f->second, j));
+        const Mesh_tr::Vertex_handle b = f->first->vertex(Mesh_tr::vertex_triple_index(f->second, (j + 1) % 3));
+        if(!c3t3.is_in_complex(a, b)) c3t3.add_to_complex(a, b, static_cast<int>(1 + k % 3));
+        if(!c3t3.is_in_complex(a)) c3t3.add_to_complex(a, static_cast<int>(5 + k % 5));
+      }
+    (void)tr;
+  }
+  MB_CHECK(c3t3.number_of_edges_in_complex() > 12 && c3t3.number_of_vertices_in_complex() > 6);
+  MB::Backtracking_statistics st;
+  CGAL::backtrack_optimize_mesh_3(c3t3, params::statistics(&st));
+  MB_CHECK(st.number_of_regions_remeshed > 0);
+  // The optimized triangulation is no longer regular: Regular_triangulation_3::is_valid() fails
+  // (with an assertion inside it, in this build).
+  bool regular = true;
+  try {
+    regular = c3t3.triangulation().is_valid();
+  } catch(const CGAL::Failure_exception&) {
+    regular = false;
+  }
+  MB_CHECK_MSG(!regular, "the optimized triangulation is still regular: the traps below cannot be shown");
+  const C3t3_content before(c3t3);
+
+#ifdef MB_TEST_HAS_FORK
+  // Each trap aborts.
+  struct Trap { const char* name; std::function<void()> f; };
+  const std::vector<Trap> traps = {
+    {"copy constructor", [&] { C3t3 copy(c3t3); }},
+    {"move constructor", [&] { C3t3 moved(std::move(c3t3)); }},
+    {"copy assignment", [&] { C3t3 other; other = c3t3; }},
+    {"move assignment", [&] { C3t3 other; other = std::move(c3t3); }},
+    {"return without copy elision", [&] { C3t3 r = return_one_of_two(c3t3, true); }},
+    {"std::vector growth", [&] {
+       std::vector<C3t3> v(1);
+       v[0].swap(c3t3);
+       v.emplace_back();
+     }},
+    {"std::swap", [&] { C3t3 other; std::swap(other, c3t3); }},
+    {"CGAL::convert_to_triangulation_3(std::move(c3t3))", [&] { auto t = CGAL::convert_to_triangulation_3(std::move(c3t3)); }},
+    {"CGAL::convert_to_triangulation_3(c3t3)", [&] { auto t = CGAL::convert_to_triangulation_3(c3t3); }}};
+  for(const Trap& t : traps) {
+    MB_CHECK_MSG(aborts_in_child(t.f), t.name << " of an optimized complex did not abort: CGAL's regularity check is off?");
+    std::cout << "optimized C3T3: the " << t.name << " aborts, as documented" << std::endl;
+  }
+#else
+  std::cout << "optimized C3T3: the traps are not tested (no fork())" << std::endl;
+#endif
+
+  // The safe copy: the same complex, valid, that can be optimized again.
+  {
+    C3t3 copy;
+    MB::copy_c3t3(c3t3, copy);
+    MB_CHECK_MSG(C3t3_content(copy) == before, "copy_c3t3() gave a different complex");
+    MB_CHECK(C3t3_content(c3t3) == before);
+    check_tds(copy.triangulation());
+    // Into a complex that held something else, and into itself.
+    C3t3 other = mesh_two_balls(0.2);
+    MB::copy_c3t3(c3t3, other);
+    MB_CHECK(C3t3_content(other) == before);
+    MB::copy_c3t3(other, other);
+    MB_CHECK(C3t3_content(other) == before);
+    mb_test::C3T3_snapshot<C3t3, MB::Dihedral_and_radius_ratio_3> snap(copy, MB::Dihedral_and_radius_ratio_3(), 0.3);
+    MB::Backtracking_statistics st2;
+    CGAL::backtrack_optimize_mesh_3(copy, params::final_quality_threshold(0.35).statistics(&st2));
+    mb_test::check_after(copy, snap, MB::Dihedral_and_radius_ratio_3(), 0.3, st2);
+    MB_CHECK(C3t3_content(c3t3) == before); // the copy shares nothing with the source
+    std::cout << "optimized C3T3: copy_c3t3() gives the same complex (" << before.counts[0] << " cells, "
+              << before.counts[1] << " facets, " << before.counts[2] << " edges, " << before.counts[3]
+              << " corners)" << std::endl;
+  }
+  // The safe conversion: the triangulation swapped into a Triangulation_3 (no copy, no check).
+  {
+    C3t3 copy;
+    MB::copy_c3t3(c3t3, copy);
+    std::map<std::array<P3, 4>, int> cells;
+    CGAL::Triangulation_3<Mesh_tr::Geom_traits, Mesh_tr::Triangulation_data_structure> tr;
+    tr.swap(copy.triangulation());
+    copy.clear();
+    check_tds(tr);
+    for(auto c = tr.finite_cells_begin(); c != tr.finite_cells_end(); ++c) {
+      if(c->subdomain_index() == 0) continue;
+      std::array<P3, 4> k;
+      for(int i = 0; i < 4; ++i) k[i] = mb_test::coords(tr, c->vertex(i));
+      std::sort(k.begin(), k.end());
+      cells[k] = c->subdomain_index();
+    }
+    MB_CHECK(cells == before.cells);
+    MB_CHECK_EQUAL(copy.number_of_cells_in_complex(), std::size_t(0));
+  }
+}
+
+// ---------------------------------------------------------------------------------------------
+// (d) Tetrahedral remeshing after back-tracking a Triangulation_3
 // ---------------------------------------------------------------------------------------------
 
 template <class Tr>
@@ -594,6 +798,7 @@ int main(int argc, char** argv)
   test_small_files();
   test_converted_mesh_3();
   test_cgal_medit_output();
+  test_copy_of_optimized_c3t3();
   test_tetrahedral_remeshing_after_backtracking();
   for(const std::string& m : meshes) test_tetgen_file(m);
   std::cout << "done" << std::endl;
