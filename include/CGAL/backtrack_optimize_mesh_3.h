@@ -11,6 +11,7 @@
 #define CGAL_BACKTRACK_OPTIMIZE_MESH_3_H
 
 #include <CGAL/Mesh_backtracking/Statistics.h>
+#include <CGAL/Mesh_backtracking/copy_c3t3.h>
 #include <CGAL/Mesh_backtracking/internal/Adaptors_3.h>
 #include <CGAL/Mesh_backtracking/internal/Cavity_3.h>
 #include <CGAL/Mesh_backtracking/internal/Driver.h>
@@ -192,8 +193,11 @@ region is left exactly as it was (nothing is modified before that decision).
 
 The ill-shaped cells found by an initial scan are examined worst first; cells removed by an
 earlier region are skipped. `CGAL::Mesh_backtracking::parameters::paper_settings()` gives the
-paper's procedure exactly (each ill-shaped cell of the original mesh examined once, its measure,
-threshold, initial region and centroid); the defaults are the package's recommended settings.
+paper's settings (each ill-shaped cell of the original mesh examined once, its measure,
+threshold, step cap, initial region and centroid), though not its procedure exactly: the strict
+facet visibility, the growth by one cell per step without a restart, the refusal of a region with
+more ill-shaped cells or a boundary that is not a sphere, and the order worst first are the
+package's own (see `paper_settings()`); the defaults are the package's recommended settings.
 
 `Mesh` may be
 - a `CGAL::Mesh_complex_3_in_triangulation_3` as produced by `CGAL::make_mesh_3`: the cells in
@@ -204,7 +208,13 @@ threshold, initial region and centroid); the defaults are the package's recommen
   is kept.
 - a `CGAL::Triangulation_3` whose cell type has `subdomain_index()` and `set_subdomain_index()`
   (e.g. `CGAL::Tetrahedral_remeshing::Remeshing_cell_base_3`): cells of index 0 are outside the
-  domain; facets between different subdomains and on the convex hull are always constrained.
+  domain; facets between different subdomains and on the convex hull are always constrained. When
+  the cells also have surface patch indices (`surface_patch_index(i)`, `set_surface_patch_index(i, p)`,
+  as the remeshing cell base and Mesh_3's cells), every new cell takes over the index of the cell it
+  replaces on each facet of the region's boundary; when the vertices have a dimension and an index
+  (`set_dimension()`, `set_index()`, as the remeshing vertex base and Mesh_3's vertices), a new vertex
+  gets dimension 3 and the subdomain index of its region. `CGAL::tetrahedral_isotropic_remeshing()`
+  can then run on the result, and finds the same surfaces with the same patches.
 
 \warning After the run the triangulation is a valid `Triangulation_3` (combinatorially, every
 finite cell positively oriented) but in general no longer a Delaunay or regular triangulation.
@@ -214,6 +224,35 @@ rely on the empty-sphere property (`insert()`, `remove()`, `move()`, `nearest_po
 `Regular_triangulation_3::is_valid()`, which tests regularity, and therefore `refine_mesh_3()`,
 `perturb_mesh_3()`, `exude_mesh_3()`, `lloyd_optimize_mesh_3()` and `odt_optimize_mesh_3()`) must
 not be called afterwards: run those optimizers before back-tracking.
+
+\warning <b>Do not copy or move an optimized C3T3 with CGAL's constructors in a build with CGAL's
+assertions on</b> (no `NDEBUG`, as in a Debug build). The copy and move constructors of CGAL 5.5's
+`Regular_triangulation_3` end with the postcondition `is_valid()`, which tests regularity; the
+optimized triangulation is not regular, so the check fails and the program aborts (the failed
+check throws `CGAL::Failure_exception`, which the move constructor, being `noexcept`, turns into
+`std::terminate()`). `NDEBUG` compiles the check out. Each of these copies or moves the complex,
+and aborts:
+- the copy constructor and the move constructor (`C3t3 b(a);`, `C3t3 b(std::move(a));`);
+- the assignments, copy or move: `Mesh_complex_3_in_triangulation_3::operator=` takes its argument
+  by value (`b = a;`, `b = std::move(a);`);
+- a `return` that copy elision does not apply to, e.g. a function that returns one of two named
+  complexes (the complex is moved);
+- the growth of a `std::vector` of complexes (`push_back()`, `emplace_back()`, `resize()`,
+  `reserve()`; the move constructor is not `noexcept`, so the elements are copied) and any
+  container or algorithm that copies or moves its elements;
+- `std::swap(a, b)` (it moves);
+- `CGAL::convert_to_triangulation_3(c3t3)` and `CGAL::convert_to_triangulation_3(std::move(c3t3))`,
+  which take the complex by value.
+
+The safe ways, in every build: `CGAL::Mesh_backtracking::copy_c3t3(a, b)` copies the data structure
+and the complex without the check (cells, subdomain indices, facets and their surface patch
+indices, vertices with their dimensions and indices, edges and corners of the complex with their
+indices); the member `a.swap(b)` exchanges two complexes without a copy; and
+`CGAL::Triangulation_3<Tr::Geom_traits, Tr::Triangulation_data_structure> tr; tr.swap(c3t3.triangulation()); c3t3.clear();`
+turns the complex into a `Triangulation_3` with Mesh_3's (remeshing) bases, as
+`CGAL::convert_to_triangulation_3()` does inside, which `CGAL::tetrahedral_isotropic_remeshing()`
+and this function accept, and which copies and moves freely. Copying before back-tracking is fine
+too.
 
 @tparam ConcurrencyTag `CGAL::Sequential_tag` (the default), `CGAL::Parallel_tag` (needs TBB: link
         `CGAL::TBB_support`) or `CGAL::Parallel_if_available_tag`. In parallel, the regions of up to 32
@@ -380,7 +419,8 @@ not be called afterwards: run those optimizers before back-tracking.
         that is not finite (a NaN or an infinity) for some cell or candidate cell; the mesh is then
         valid and holds the regions accepted before.
 
-\sa `CGAL::perturb_mesh_3()`, `CGAL::exude_mesh_3()`, `CGAL::odt_optimize_mesh_3()`
+\sa `CGAL::perturb_mesh_3()`, `CGAL::exude_mesh_3()`, `CGAL::odt_optimize_mesh_3()`,
+    `CGAL::Mesh_backtracking::copy_c3t3()`
 */
 template <class ConcurrencyTag = CGAL::Sequential_tag, class Mesh,
           class NamedParameters = Mesh_backtracking::parameters::Default_named_parameters>
