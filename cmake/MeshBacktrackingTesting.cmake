@@ -13,7 +13,7 @@
 #                              [LIBRARIES <target>...]    # linked besides CGAL::Mesh_backtracking
 #                              [DEFINITIONS <macro>...]   # extra compile definitions
 #                              [WORKING_DIRECTORY <dir>]  # default: the current build folder
-#                              [NEEDS_DATA]               # skip the test when no data is found
+#                              [NEEDS_DATA]               # skipped when no data is found (see below)
 #                              [WILL_FAIL])               # the test passes when the program fails
 #
 # Every test is compiled with `-O2`, the debug information of `MESH_BACKTRACKING_TEST_DEBUG_FLAG`
@@ -31,6 +31,50 @@ set(MESH_BACKTRACKING_TEST_TIMEOUT 300 CACHE STRING
 set(MESH_BACKTRACKING_TEST_DEBUG_FLAG "-g1" CACHE STRING
     "Debug information of the Mesh_backtracking tests (GCC and Clang): -g1 (line tables), -g, or -g0")
 
+# When a dependency of some tests is missing (CGAL's data files, CGAL_ImageIO, TBB), the tests do
+# not disappear: `mesh_backtracking_skip_tests()` registers each under its name as a placeholder
+# that prints "SKIPPED: <reason>", which ctest reports as not run ("Skipped") and lists by name in
+# its summary. Where the Debian package that the set-up command of README.md installs is present
+# (its file MESH_BACKTRACKING_DEBIAN_FILE_<DEPENDENCY> exists), the dependency should have been
+# found: the configuration fails instead, unless MESH_BACKTRACKING_ALLOW_SKIPPED_TESTS is ON.
+option(MESH_BACKTRACKING_ALLOW_SKIPPED_TESTS
+  "Register the tests whose dependency (CGAL's data, CGAL_ImageIO, TBB) is missing as skipped even \
+where its Debian package is installed, instead of failing the configuration" OFF)
+# The file of each Debian package, by dependency (settable, e.g. to an empty string).
+if(NOT DEFINED MESH_BACKTRACKING_DEBIAN_FILE_DATA)
+  set(MESH_BACKTRACKING_DEBIAN_FILE_DATA "/usr/share/doc/libcgal-dev/data.tar.gz") # libcgal-demo
+endif()
+if(NOT DEFINED MESH_BACKTRACKING_DEBIAN_FILE_IMAGEIO)
+  set(MESH_BACKTRACKING_DEBIAN_FILE_IMAGEIO "/usr/include/CGAL/ImageIO.h") # libcgal-dev
+endif()
+if(NOT DEFINED MESH_BACKTRACKING_DEBIAN_FILE_TBB)
+  set(MESH_BACKTRACKING_DEBIAN_FILE_TBB "/usr/include/tbb/tbb.h") # libtbb-dev
+endif()
+set(_mb_debian_package_DATA libcgal-demo)
+set(_mb_debian_package_IMAGEIO libcgal-dev)
+set(_mb_debian_package_TBB libtbb-dev)
+
+#   mesh_backtracking_skip_tests(<test>... DEPENDENCY <DATA|IMAGEIO|TBB> REASON <text> [LABELS <label>...])
+function(mesh_backtracking_skip_tests)
+  cmake_parse_arguments(PARSE_ARGV 0 MBS "" "DEPENDENCY;REASON" "LABELS")
+  set(tests ${MBS_UNPARSED_ARGUMENTS})
+  set(file "${MESH_BACKTRACKING_DEBIAN_FILE_${MBS_DEPENDENCY}}")
+  set(package "${_mb_debian_package_${MBS_DEPENDENCY}}")
+  string(REPLACE ";" ", " names "${tests}")
+  if(file AND EXISTS "${file}" AND NOT MESH_BACKTRACKING_ALLOW_SKIPPED_TESTS)
+    message(FATAL_ERROR "Mesh_backtracking: ${MBS_REASON}, although the Debian package ${package} is "
+                        "installed (${file} exists): the tests ${names} cannot run. Repair the "
+                        "installation, or configure with -DMESH_BACKTRACKING_ALLOW_SKIPPED_TESTS=ON to "
+                        "register them as skipped.")
+  endif()
+  foreach(test IN LISTS tests)
+    add_test(NAME ${test} COMMAND "${CMAKE_COMMAND}" -E echo "SKIPPED: ${MBS_REASON}")
+    set_tests_properties(${test} PROPERTIES
+      SKIP_REGULAR_EXPRESSION "SKIPPED: " TIMEOUT 30 LABELS "Mesh_backtracking;skipped;${MBS_LABELS}")
+  endforeach()
+  message(WARNING "Mesh_backtracking: ${MBS_REASON}: the tests ${names} are registered as skipped")
+endfunction()
+
 function(mesh_backtracking_add_test name)
   cmake_parse_arguments(PARSE_ARGV 1 MBT
     "NEEDS_DATA;WILL_FAIL"
@@ -41,8 +85,12 @@ function(mesh_backtracking_add_test name)
   if(NOT sources)
     set(sources "${name}.cpp")
   endif()
+  if(NOT MBT_TEST_NAME)
+    set(MBT_TEST_NAME ${name})
+  endif()
   if(MBT_NEEDS_DATA AND NOT MESH_BACKTRACKING_DATA_DIR)
-    message(STATUS "Mesh_backtracking: test ${name} skipped (no data files)")
+    mesh_backtracking_skip_tests(${MBT_TEST_NAME} DEPENDENCY DATA LABELS ${MBT_LABELS}
+      REASON "no data files (CGAL's data archive ${MESH_BACKTRACKING_DATA_ARCHIVE} not found or not extracted, MESH_BACKTRACKING_DATA_DIR not set)")
     return()
   endif()
   if(NOT MBT_TIMEOUT)
@@ -69,9 +117,6 @@ function(mesh_backtracking_add_test name)
 
   set(labels Mesh_backtracking ${MBT_LABELS})
   set(environment "MESH_BACKTRACKING_DATA_DIR=${MESH_BACKTRACKING_DATA_DIR}" ${MBT_ENVIRONMENT})
-  if(NOT MBT_TEST_NAME)
-    set(MBT_TEST_NAME ${name})
-  endif()
   add_test(NAME ${MBT_TEST_NAME} COMMAND ${name} ${MBT_ARGS} WORKING_DIRECTORY "${MBT_WORKING_DIRECTORY}")
   set_tests_properties(${MBT_TEST_NAME} PROPERTIES
     TIMEOUT ${MBT_TIMEOUT}

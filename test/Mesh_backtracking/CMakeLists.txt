@@ -19,6 +19,10 @@ if(CMAKE_SOURCE_DIR STREQUAL CMAKE_CURRENT_SOURCE_DIR)
   target_include_directories(Mesh_backtracking INTERFACE "${_mb_root}/include")
   target_link_libraries(Mesh_backtracking INTERFACE CGAL::CGAL)
   include("${_mb_root}/cmake/MeshBacktrackingData.cmake")
+  find_package(TBB QUIET)
+  if(TBB_FOUND)
+    include(CGAL_TBB_support)
+  endif()
   set(MESH_BACKTRACKING_STANDALONE_TESTS ON)
   enable_testing()
 else()
@@ -67,6 +71,21 @@ if(NOT MESH_BACKTRACKING_STANDALONE_TESTS)
   set_tests_properties(test_install_consumer PROPERTIES
     TIMEOUT 600 LABELS "Mesh_backtracking;install"
     RESOURCE_LOCK install_prefix)
+endif()
+
+# --- Tests whose dependency is missing: a failed configuration where the Debian package is
+#     installed, tests reported as skipped elsewhere (configures this folder four times) ---
+if(NOT MESH_BACKTRACKING_STANDALONE_TESTS)
+  add_test(NAME test_missing_test_dependencies
+    COMMAND "${CMAKE_COMMAND}"
+      "-DSOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}"
+      "-DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/dependency_test"
+      "-DDATA_DIR=${MESH_BACKTRACKING_DATA_DIR}"
+      "-DGENERATOR=${CMAKE_GENERATOR}"
+      "-DCXX_COMPILER=${CMAKE_CXX_COMPILER}"
+      "-DCGAL_DIR=${CGAL_DIR}"
+      -P "${CMAKE_CURRENT_SOURCE_DIR}/run_dependency_test.cmake")
+  set_tests_properties(test_missing_test_dependencies PROPERTIES TIMEOUT 600 LABELS "Mesh_backtracking;cmake")
 endif()
 
 # --- optimizer tests ---

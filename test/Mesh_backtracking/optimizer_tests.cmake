@@ -19,7 +19,13 @@ if(TARGET CGAL::CGAL_ImageIO)
   mesh_backtracking_add_test(test_c3t3_implicit LABELS optimizer NEEDS_DATA TIMEOUT 600
                              LIBRARIES CGAL::CGAL_ImageIO ${_mb_tbb_library})
 else()
-  message(STATUS "Mesh_backtracking: test_c3t3_implicit skipped (CGAL_ImageIO not found)")
+  mesh_backtracking_skip_tests(test_c3t3_implicit DEPENDENCY IMAGEIO LABELS optimizer
+    REASON "CGAL's ImageIO component not found")
+endif()
+# Without TBB, test_c3t3_implicit leaves the parallel mode out: named in the summary as skipped.
+if(NOT TARGET CGAL::TBB_support)
+  mesh_backtracking_skip_tests(test_c3t3_implicit_parallel_mode DEPENDENCY TBB LABELS optimizer
+    REASON "TBB not found: the parallel mode (CGAL::Parallel_tag) is not tested")
 endif()
 
 # Polyhedral domains: elephant, fandisk with features, horizons inside horizons-domain.

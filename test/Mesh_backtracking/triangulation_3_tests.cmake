@@ -53,8 +53,17 @@ if(_mb_tetgen_meshes)
     LABELS "Mesh_backtracking;triangulation_3;tool")
 endif()
 
+if(NOT MESH_BACKTRACKING_DATA_DIR)
+  mesh_backtracking_skip_tests(test_triangulation_3_tool DEPENDENCY DATA LABELS triangulation_3 tool
+    REASON "no data files: the TetGen meshes of CGAL's surfaces are not tested")
+endif()
+
 # --- The program on bad input and bad command lines, one test per case ---
 include("${_mb_t3_list_dir}/cli/bad_input_cases.cmake")
+if(NOT TARGET CGAL::TBB_support)
+  mesh_backtracking_skip_tests(backtrack_mesh_cli_threads DEPENDENCY TBB LABELS tool cli
+    REASON "TBB not found: backtrack_mesh --threads is not tested")
+endif()
 foreach(case IN LISTS MB_CLI_BAD_INPUT_CASES MB_CLI_GOOD_CASES)
   add_test(NAME backtrack_mesh_cli_${case}
     COMMAND "${CMAKE_COMMAND}" "-DTOOL_PATH_FILE=${_mb_tool_path_file}" "-DWORK_DIR=${_mb_t3_work}/cli"
