@@ -27,10 +27,12 @@
 #include <CGAL/make_mesh_3.h>
 #include <CGAL/tetrahedral_remeshing.h>
 #include <CGAL/Random.h>
+#include <CGAL/Real_timer.h>
 
 #include <CGAL/backtrack_optimize_mesh_3.h>
 #include <CGAL/Mesh_backtracking/IO/medit.h>
 
+#include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -41,6 +43,19 @@
 #include <sstream>
 #include <string>
 #include <vector>
+
+#ifdef CGAL_MESH_BACKTRACKING_POSIX
+#include <sys/resource.h>
+#include <unistd.h>
+#endif
+// AddressSanitizer reserves terabytes of address space: no limit on it then.
+#if defined(__SANITIZE_ADDRESS__)
+#define MB_TEST_ADDRESS_SANITIZER 1
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+#define MB_TEST_ADDRESS_SANITIZER 1
+#endif
+#endif
 
 typedef CGAL::Exact_predicates_inexact_constructions_kernel K;
 typedef K::FT FT;
@@ -465,6 +480,207 @@ void test_tool_on(const std::string& tool, const std::string& path, const std::s
   MB_CHECK(read_bytes(work + "/" + name + ".json").find("\"statistics\"") != std::string::npos);
 }
 
+// ---------------------------------------------------------------------------------------------
+// Global checks of the MEDIT input: the mesh must be embedded
+// ---------------------------------------------------------------------------------------------
+
+// `m` with a copy of its tetrahedra appended, the copy's points mapped by `f` (references + 100).
+template <class F>
+MIO::Medit_mesh with_copy(const MIO::Medit_mesh& m, const F& f)
+{
+  MIO::Medit_mesh r = m;
+  const std::size_t nv = m.vertices.size();
+  for(std::size_t i = 0; i < nv; ++i) {
+    r.vertices.push_back(f(m.vertices[i]));
+    r.vertex_references.push_back(m.vertex_references[i]);
+  }
+  for(std::size_t t = 0; t < m.tetrahedra.size(); ++t) {
+    auto a = m.tetrahedra[t];
+    for(std::size_t& v : a) v += nv;
+    r.tetrahedra.push_back(a);
+    r.tetrahedron_references.push_back(m.tetrahedron_references[t] + 100);
+  }
+  r.triangles.clear();
+  r.triangle_references.clear();
+  r.edges.clear();
+  r.edge_references.clear();
+  r.corners.clear();
+  r.vertex_lines.clear();
+  r.tetrahedron_lines.clear();
+  r.triangle_lines.clear();
+  r.edge_lines.clear();
+  r.corner_lines.clear();
+  return r;
+}
+
+// The error of building `m`, or "" if it is accepted.
+std::string build_error(const MIO::Medit_mesh& m, MIO::Medit_error::Kind* kind = nullptr)
+{
+  try {
+    Medit_tr mt(m);
+  } catch(const MIO::Medit_error& e) {
+    if(kind) *kind = e.kind();
+    return e.what();
+  }
+  return "";
+}
+
+// An n x n x n grid of cubes, each cut into the 6 tetrahedra around its diagonal, the points moved
+// by up to 0.05 (of a spacing of 1) by a fixed sequence: 6 n^3 well-shaped cells.
+MIO::Medit_mesh grid_mesh(int n)
+{
+  MIO::Medit_mesh m;
+  m.name = "grid";
+  const int s = n + 1;
+  for(int k = 0; k <= n; ++k)
+    for(int j = 0; j <= n; ++j)
+      for(int i = 0; i <= n; ++i) {
+        const int h = (i * 73856093) ^ (j * 19349663) ^ (k * 83492791);
+        auto jitter = [](int x) { return 0.05 * (static_cast<double>(((x % 1000) + 1000) % 1000) / 500. - 1.); };
+        m.vertices.push_back({i + jitter(h), j + jitter(h / 7), k + jitter(h / 49)});
+        m.vertex_references.push_back(0);
+      }
+  auto id = [s](int i, int j, int k) { return static_cast<std::size_t>(i + s * (j + s * k)); };
+  for(int k = 0; k < n; ++k)
+    for(int j = 0; j < n; ++j)
+      for(int i = 0; i < n; ++i) {
+        const std::size_t c[8] = {id(i, j, k),         id(i + 1, j, k),         id(i + 1, j + 1, k),
+                                  id(i, j + 1, k),     id(i, j, k + 1),         id(i + 1, j, k + 1),
+                                  id(i + 1, j + 1, k + 1), id(i, j + 1, k + 1)};
+        // The six tetrahedra of the cube around the diagonal 0-6 (as the cube of the small files).
+        const int t[6][4] = {{0, 1, 2, 6}, {0, 2, 3, 6}, {0, 3, 7, 6}, {0, 7, 4, 6}, {0, 4, 5, 6}, {0, 5, 1, 6}};
+        for(const auto& q : t) {
+          m.tetrahedra.push_back({c[q[0]], c[q[1]], c[q[2]], c[q[3]]});
+          m.tetrahedron_references.push_back(1);
+        }
+      }
+  return m;
+}
+
+// Accepted by every local check, refused by the global ones: two copies of a Mesh_3 mesh that
+// overlap and share no vertex, a small copy inside it, tetrahedra that wind twice around an edge.
+// Also: no Dimension, a count that claims more entries than memory holds; the cost on 48,000 cells.
+void test_embedding_checks()
+{
+  C3t3 c3t3 = mesh_two_balls(0.15);
+  std::ostringstream os;
+  c3t3.output_to_medit(os);
+  const MIO::Medit_mesh m = MIO::read_medit_text(os.str(), "two_balls");
+  MB_CHECK_EQUAL(build_error(m), std::string());
+  auto refused = [](const MIO::Medit_mesh& mesh, const std::string& what, const char* name) {
+    MIO::Medit_error::Kind kind = MIO::Medit_error::EMPTY;
+    const std::string e = build_error(mesh, &kind);
+    std::cout << name << " (" << mesh.tetrahedra.size() << " tetrahedra): " << (e.empty() ? "accepted" : e) << std::endl;
+    MB_CHECK_MSG(e.find(what) != std::string::npos, name << ": '" << what << "' expected, got '" << e << "'");
+    MB_CHECK(kind == MIO::Medit_error::NOT_EMBEDDED);
+  };
+  // The copy moved by a third of the radius: the two spheres cross.
+  refused(with_copy(m, [](const P3& p) { return P3{p[0] + 0.3137, p[1] + 0.2113, p[2] + 0.1171}; }),
+          "the boundary intersects itself: boundary triangles", "two overlapping copies");
+  // The copy scaled by 0.2 around a point of the big ball: inside it, boundaries apart.
+  refused(with_copy(m, [](const P3& p) { return P3{-0.4 + 0.2 * p[0], 0.1 + 0.2 * p[1], 0.05 + 0.2 * p[2]}; }),
+          "the tetrahedra overlap: vertex ", "a copy inside");
+  // n tetrahedra around the edge from (0, 0, -1) to (0, 0, 1), each turning by 4 pi / n.
+  {
+    MIO::Medit_mesh w;
+    w.name = "winding";
+    const int n = 7;
+    w.vertices = {{0., 0., -1.}, {0., 0., 1.}};
+    for(int k = 0; k < n; ++k) {
+      const double a = 4. * CGAL_PI * k / n;
+      w.vertices.push_back({std::cos(a), std::sin(a), 0.});
+    }
+    w.vertex_references.assign(w.vertices.size(), 0);
+    for(int k = 0; k < n; ++k) {
+      w.tetrahedra.push_back({1, 0, std::size_t(2 + k), std::size_t(2 + (k + 1) % n)});
+      w.tetrahedron_references.push_back(1);
+    }
+    MIO::Medit_build_options o;
+    o.reorient = true; // whatever the orientation of the first cell
+    bool refused_twice = false;
+    try {
+      Medit_tr mt(w, o);
+    } catch(const MIO::Medit_error& e) {
+      std::cout << "winding twice: " << e.what() << std::endl;
+      refused_twice = e.kind() == MIO::Medit_error::NOT_EMBEDDED &&
+                      std::string(e.what()).find("the boundary intersects itself") != std::string::npos;
+    }
+    MB_CHECK_MSG(refused_twice, "tetrahedra winding twice around an edge accepted");
+    // Once around (the same construction, 2 pi / n): accepted.
+    for(int k = 0; k < n; ++k) {
+      const double a = 2. * CGAL_PI * k / n;
+      w.vertices[std::size_t(2 + k)] = {std::cos(a), std::sin(a), 0.};
+    }
+    Medit_tr once(w, o);
+    check_tds(once.triangulation());
+  }
+  // No Dimension: refused.
+  {
+    std::string text = os.str();
+    const std::size_t at = text.find("Dimension 3\n");
+    MB_CHECK(at != std::string::npos);
+    text.erase(at, std::string("Dimension 3\n").size());
+    bool refused_dimension = false;
+    try {
+      MIO::read_medit_text(text, "no_dimension");
+    } catch(const MIO::Medit_error& e) {
+      refused_dimension = e.kind() == MIO::Medit_error::SYNTAX && e.line() == 1 &&
+                          std::string(e.what()).find("no Dimension section") != std::string::npos;
+      std::cout << "no Dimension: " << e.what() << std::endl;
+    }
+    MB_CHECK_MSG(refused_dimension, "a file without Dimension accepted");
+  }
+#if defined(CGAL_MESH_BACKTRACKING_POSIX) && !defined(MB_TEST_ADDRESS_SANITIZER)
+  // A count that the file's length allows (a long comment) but memory does not: the reader's
+  // error, not std::bad_alloc, with the address space limited to 512 MB more than in use.
+  {
+    const std::size_t n = std::size_t(48) << 20;
+    std::string text = "MeshVersionFormatted 1\nDimension 3\nVertices\n" + std::to_string(n) + "\n#";
+    text.append(n, 'x');
+    text += "\n0 0 0 0\n";
+    struct rlimit old_limit;
+    MB_CHECK(getrlimit(RLIMIT_AS, &old_limit) == 0);
+    std::size_t pages = 0;
+    {
+      std::ifstream statm("/proc/self/statm");
+      statm >> pages;
+    }
+    if(pages > 0) {
+      struct rlimit limit = old_limit;
+      limit.rlim_cur = static_cast<rlim_t>(pages) * static_cast<rlim_t>(sysconf(_SC_PAGESIZE)) + (rlim_t(512) << 20);
+      if(old_limit.rlim_cur == RLIM_INFINITY || limit.rlim_cur < old_limit.rlim_cur) {
+        MB_CHECK(setrlimit(RLIMIT_AS, &limit) == 0);
+        std::string error;
+        try {
+          MIO::read_medit_text(text, "huge_count");
+        } catch(const MIO::Medit_error& e) {
+          error = e.what();
+        } catch(const std::bad_alloc&) {
+          error = "std::bad_alloc";
+        }
+        MB_CHECK(setrlimit(RLIMIT_AS, &old_limit) == 0);
+        std::cout << "a count of " << n << " vertices in a file of " << text.size() << " bytes: " << error << std::endl;
+        MB_CHECK_MSG(error.find("truncated Vertices section: 1 of") != std::string::npos, error);
+      }
+    }
+  }
+#endif
+  // The cost of the checks on 48,000 cells, and two copies of it refused.
+  {
+    const MIO::Medit_mesh g = grid_mesh(20);
+    CGAL::Real_timer timer;
+    timer.start();
+    Medit_tr mt(g);
+    timer.stop();
+    MB_CHECK_EQUAL(mt.triangulation().number_of_finite_cells(), std::size_t(48000));
+    std::cout << "grid of " << g.tetrahedra.size() << " tetrahedra built and checked in " << timer.time() << " s" << std::endl;
+    refused(with_copy(g, [](const P3& p) { return P3{p[0] + 10.25, p[1] + 0.5, p[2] + 0.5}; }),
+            "the boundary intersects itself", "two overlapping grids");
+    refused(with_copy(g, [](const P3& p) { return P3{5.1 + 0.25 * p[0], 5.2 + 0.25 * p[1], 5.3 + 0.25 * p[2]}; }),
+            "the tetrahedra overlap", "a grid inside a grid");
+  }
+}
+
 int main(int argc, char** argv)
 {
   std::cout << "seed " << CGAL::get_default_random().get_seed() << std::endl;
@@ -496,6 +712,7 @@ int main(int argc, char** argv)
   }
 
   test_small_files();
+  test_embedding_checks();
   test_converted_mesh_3();
   test_cgal_medit_output();
   for(const std::string& m : meshes) test_tetgen_file(m);

@@ -171,6 +171,24 @@ elseif(CASE STREQUAL "triangle_not_a_facet")
 elseif(CASE STREQUAL "edge_not_an_edge")
   file(WRITE "${in}" "${H}${V}${T}Edges\n2\n1 7 1\n2 4 1\nEnd\n")
   set(expect "in\\.mesh:24: edge 2 \\(2 4\\) is not an edge of any tetrahedron$")
+elseif(CASE STREQUAL "overlapping_copies")
+  # Two copies of the cube that share no vertex, the second moved by (0.5, 0.5, 0.5): every local
+  # check passes, their boundaries cross.
+  file(WRITE "${in}" "${H}Vertices\n16\n0 0 0 1\n1 0 0 1\n1 1 0 1\n0 1 0 1\n0 0 1 1\n1 0 1 1\n1 1 1 1\n0 1 1 1\n0.5 0.5 0.5 2\n1.5 0.5 0.5 2\n1.5 1.5 0.5 2\n0.5 1.5 0.5 2\n0.5 0.5 1.5 2\n1.5 0.5 1.5 2\n1.5 1.5 1.5 2\n0.5 1.5 1.5 2\nTetrahedra\n12\n1 2 3 7 3\n1 3 4 7 3\n1 4 8 7 3\n1 8 5 7 3\n1 5 6 7 3\n1 6 2 7 3\n9 10 11 15 4\n9 11 12 15 4\n9 12 16 15 4\n9 16 13 15 4\n9 13 14 15 4\n9 14 10 15 4\nEnd\n")
+  set(expect "in\\.mesh:[0-9]+: the boundary intersects itself: boundary triangles \\([0-9 ]+\\) \\(of tetrahedron [0-9]+\\) and \\([0-9 ]+\\) \\(of tetrahedron [0-9]+\\) meet elsewhere than at a common vertex or edge \\(overlapping or self-intersecting mesh\\)$")
+elseif(CASE STREQUAL "nested_copies")
+  # A small copy of the cube inside it, sharing no vertex: the boundaries are disjoint, the small
+  # cube is covered twice.
+  file(WRITE "${in}" "${H}Vertices\n16\n0 0 0 1\n1 0 0 1\n1 1 0 1\n0 1 0 1\n0 0 1 1\n1 0 1 1\n1 1 1 1\n0 1 1 1\n0.3 0.35 0.4 2\n0.55 0.35 0.4 2\n0.55 0.6 0.4 2\n0.3 0.6 0.4 2\n0.3 0.35 0.65 2\n0.55 0.35 0.65 2\n0.55 0.6 0.65 2\n0.3 0.6 0.65 2\nTetrahedra\n12\n1 2 3 7 3\n1 3 4 7 3\n1 4 8 7 3\n1 8 5 7 3\n1 5 6 7 3\n1 6 2 7 3\n9 10 11 15 4\n9 11 12 15 4\n9 12 16 15 4\n9 16 13 15 4\n9 13 14 15 4\n9 14 10 15 4\nEnd\n")
+  set(expect "in\\.mesh:(1[3-9]|20): the tetrahedra overlap: vertex (9|1[0-6]) lies in tetrahedron [1-6], which it is not a vertex of \\(the mesh covers some region more than once\\)$")
+elseif(CASE STREQUAL "winding_twice")
+  # Seven tetrahedra around the edge (1 2) that turn twice around it (4 pi / 7 each): every facet
+  # has its two tetrahedra on both sides, the boundary is a manifold, and it crosses itself.
+  file(WRITE "${in}" "${H}Vertices\n9\n0 0 -1 0\n0 0 1 0\n1 0 0 0\n-0.2225 0.9749 0 0\n-0.901 -0.4339 0 0\n0.6235 -0.7818 0 0\n0.6235 0.7818 0 0\n-0.901 0.4339 0 0\n-0.2225 -0.9749 0 0\nTetrahedra\n7\n1 2 3 4 1\n1 2 4 5 1\n1 2 5 6 1\n1 2 6 7 1\n1 2 7 8 1\n1 2 8 9 1\n1 2 9 3 1\nEnd\n")
+  set(expect "in\\.mesh:(1[6-9]|2[0-2]): the boundary intersects itself: boundary triangles \\(1 [0-9] [0-9]\\) ")
+elseif(CASE STREQUAL "no_dimension")
+  file(WRITE "${in}" "MeshVersionFormatted 1\n${V}${T}End\n")
+  set(expect "in\\.mesh:1: no Dimension section \\(a 3D mesh says Dimension 3\\)$")
 # --- command line ---
 elseif(CASE STREQUAL "negative_threshold")
   file(WRITE "${in}" "${H}${V}${T}End\n")

@@ -16,6 +16,8 @@ set(MB_CLI_BAD_INPUT_CASES
   # topology
   facet_of_three non_manifold_edge non_manifold_vertex overlapping triangle_not_a_facet
   edge_not_an_edge
+  # embedding (global checks)
+  overlapping_copies nested_copies winding_twice no_dimension
   # command line
   negative_threshold unknown_measure missing_argument bad_number unknown_option no_input
   two_inputs demo_and_input zero_passes bad_threads unknown_placement unknown_output_format bad_histogram_format

@@ -17,6 +17,7 @@
 #include <CGAL/Triangulation_3.h>
 #include <CGAL/Triangulation_data_structure_3.h>
 #include <CGAL/Triangulation_vertex_base_with_info_3.h>
+#include <CGAL/box_intersection_d.h>
 #include <CGAL/enum.h>
 
 #include <boost/property_map/property_map.hpp>
@@ -83,7 +84,8 @@ public:
     INVALID_GEOMETRY,   ///< non-finite coordinates, duplicate vertices, flat tetrahedra
     INVERTED,           ///< negatively oriented tetrahedra (fixed by `Medit_build_options::reorient`)
     NON_MANIFOLD,       ///< a facet shared by more than two tetrahedra, a non-manifold boundary
-    EMPTY               ///< no tetrahedron
+    EMPTY,              ///< no tetrahedron
+    NOT_EMBEDDED        ///< a boundary that intersects itself, a vertex in a tetrahedron not its own
   };
 
   Medit_error(Kind kind, const std::string& file, std::size_t line, const std::string& problem)
@@ -248,6 +250,51 @@ inline void append_integer(std::string& out, long long v)
   out.append(buf, r.ptr);
 }
 
+// Do the triangles `a` and `b` of the points `p` (vertex indices) intersect other than at their
+// common vertices and their common edge? Exact with a kernel of exact predicates. The cases of
+// the shared vertices are those of Polygon_mesh_processing's self-intersection test: no common
+// vertex: the triangles; one: the edge of each opposite to it against the other triangle; two:
+// the triangles overlap when they are coplanar and on the same side of the common edge.
+template <class K>
+bool triangles_intersect(const std::vector<typename K::Point_3>& p, const std::array<std::size_t, 3>& a,
+                         const std::array<std::size_t, 3>& b)
+{
+  typedef typename K::Triangle_3 Triangle;
+  typedef typename K::Segment_3 Segment;
+  std::array<bool, 3> in_b = {false, false, false}, in_a = {false, false, false};
+  int shared = 0;
+  for(int i = 0; i < 3; ++i)
+    for(int j = 0; j < 3; ++j)
+      if(a[i] == b[j]) {
+        in_b[i] = in_a[j] = true;
+        ++shared;
+      }
+  const Triangle ta(p[a[0]], p[a[1]], p[a[2]]), tb(p[b[0]], p[b[1]], p[b[2]]);
+  if(shared == 0) return CGAL::do_intersect(ta, tb);
+  if(shared == 1) {
+    std::array<std::size_t, 2> ea, eb;
+    int ka = 0, kb = 0;
+    for(int i = 0; i < 3; ++i) {
+      if(!in_b[i]) ea[ka++] = a[i];
+      if(!in_a[i]) eb[kb++] = b[i];
+    }
+    return CGAL::do_intersect(Segment(p[ea[0]], p[ea[1]]), tb) || CGAL::do_intersect(Segment(p[eb[0]], p[eb[1]]), ta);
+  }
+  if(shared == 2) {
+    std::size_t u = 0, v = 0, r = 0, s = 0;
+    int k = 0;
+    for(int i = 0; i < 3; ++i) {
+      if(in_b[i]) (k++ == 0 ? u : v) = a[i];
+      else r = a[i];
+      if(!in_a[i]) s = b[i];
+    }
+    const K k3;
+    if(k3.orientation_3_object()(p[u], p[v], p[r], p[s]) != CGAL::COPLANAR) return false;
+    return k3.coplanar_orientation_3_object()(p[u], p[v], p[r], p[s]) == CGAL::POSITIVE;
+  }
+  return true; // the same triangle twice
+}
+
 } // namespace internal
 
 /*!
@@ -257,7 +304,7 @@ reads a MEDIT `.mesh` file (ASCII) of a tetrahedral mesh from the text `text`, a
 CGAL (`output_to_medit()`), TetGen (`-g`) or Gmsh: keywords in any case, possibly indented, a
 value on the same line as its keyword or on the next ones, `#` comments. The sections kept are
 listed in `Medit_mesh`; sections of other elements (quadrilaterals, hexahedra, ...) are refused
-unless empty. The file must end with `End`.
+unless empty. The file must have a `Dimension` (3) and end with `End`.
 
 Checks that every section is complete, every number is well formed, every coordinate is
 finite and every index is in range, and that no element repeats a vertex; the geometric and
@@ -307,12 +354,16 @@ inline Medit_mesh read_medit_text(const std::string& text, const std::string& na
       fail(Medit_error::SYNTAX, tk.token_line(), section + ": " + std::to_string(v) + " entries cannot fit in the file (truncated file?)");
     return static_cast<std::size_t>(v);
   };
+  // What is reserved for a section before it is read: at most this many entries, so that the memory
+  // taken grows with the entries actually read, not with the count the file claims.
+  auto reserved = [](std::size_t n) { return (std::min)(n, std::size_t(1) << 16); };
   auto truncated = [&](std::size_t got, std::size_t expected) {
     fail(Medit_error::SYNTAX, tk.line(),
          "truncated " + section + " section: " + std::to_string(got) + " of " + std::to_string(expected) +
            " entries read before the end of the file");
   };
 
+  const std::size_t version_line = tk.token_line();
   const long long version = read_integer("the version (integer)");
   if(version < 1 || version > 4)
     fail(Medit_error::SYNTAX, tk.token_line(), "unsupported MeshVersionFormatted " + std::to_string(version) + " (1 to 4 expected)");
@@ -341,9 +392,9 @@ inline Medit_mesh read_medit_text(const std::string& text, const std::string& na
     }
     if(key == "vertices") {
       const std::size_t n = read_count();
-      mesh.vertices.reserve(n);
-      mesh.vertex_references.reserve(n);
-      mesh.vertex_lines.reserve(n);
+      mesh.vertices.reserve(reserved(n));
+      mesh.vertex_references.reserve(reserved(n));
+      mesh.vertex_lines.reserve(reserved(n));
       for(std::size_t i = 0; i < n; ++i) {
         std::array<double, 3> p;
         std::size_t line = 0;
@@ -367,11 +418,11 @@ inline Medit_mesh read_medit_text(const std::string& text, const std::string& na
     }
     // Elements given by vertex indices and a reference.
     auto read_elements = [&](auto& elements, std::vector<int>& refs, std::vector<std::size_t>& lines) {
-      const std::size_t n = read_count();
-      elements.reserve(n);
-      refs.reserve(n);
-      lines.reserve(n);
       typedef typename std::decay_t<decltype(elements)>::value_type Element;
+      const std::size_t n = read_count();
+      elements.reserve(reserved(n));
+      refs.reserve(reserved(n));
+      lines.reserve(reserved(n));
       for(std::size_t i = 0; i < n; ++i) {
         Element e;
         std::size_t line = 0;
@@ -398,8 +449,8 @@ inline Medit_mesh read_medit_text(const std::string& text, const std::string& na
     };
     auto read_indices = [&](std::vector<std::size_t>& indices, std::vector<std::size_t>& lines) {
       const std::size_t n = read_count();
-      indices.reserve(n);
-      lines.reserve(n);
+      indices.reserve(reserved(n));
+      lines.reserve(reserved(n));
       for(std::size_t i = 0; i < n; ++i) {
         std::string_view t;
         if(!tk.next(t)) truncated(i, n);
@@ -435,9 +486,10 @@ inline Medit_mesh read_medit_text(const std::string& text, const std::string& na
     }
     fail(Medit_error::SYNTAX, key_line, "unknown keyword " + quote(tok));
   }
-  (void)seen_dimension;
   if(!seen_end)
     fail(Medit_error::SYNTAX, tk.line(), "no End keyword: the file is truncated");
+  if(!seen_dimension)
+    fail(Medit_error::SYNTAX, version_line, "no Dimension section (a 3D mesh says Dimension 3)");
 
   // Ranges.
   const std::size_t nv = mesh.vertices.size();
@@ -912,7 +964,12 @@ negatively oriented one (exact predicates; `Medit_build_options::reorient` reori
 tetrahedron repeated, no facet shared by more than two tetrahedra, no two tetrahedra on the
 same side of their common facet, a manifold boundary (every boundary edge in exactly two
 boundary triangles, every vertex with a connected star), every listed triangle a facet and every
-listed edge an edge of the mesh, at least one tetrahedron. Vertices used by no tetrahedron are
+listed edge an edge of the mesh, at least one tetrahedron. These local checks do not see two
+copies of a mesh that overlap without sharing a vertex, one inside the other, or tetrahedra that
+turn twice around an edge, and the optimizer assumes an embedded mesh: the boundary triangles
+must not intersect each other except at their common vertices and edges, and no vertex may lie in
+a (closed) tetrahedron it is not a vertex of (`Medit_error::NOT_EMBEDDED`; exact predicates, CGAL's
+box intersection, O(n log n) time on a mesh of bounded element overlaps). Vertices used by no tetrahedron are
 dropped (`number_of_unused_vertices()`), with the corners and required vertices there.
 
 `to_medit()` gives back the current mesh with the references of the file.
@@ -1303,6 +1360,7 @@ private:
     };
     std::vector<Boundary_edge> boundary_edges;
     std::vector<Cell_handle> infinite_cells;
+    std::vector<std::pair<Triple, std::size_t>> boundary; // (vertices, tetrahedron)
     for(std::size_t k = 0; k < facets.size();) {
       std::size_t l = k + 1;
       while(l < facets.size() && facets[l].key == facets[k].key) ++l;
@@ -1323,6 +1381,7 @@ private:
         tds.set_adjacency(cells[f.tet], f.local, cells[g.tet], g.local);
       } else {
         const Facet_entry& f = facets[k];
+        boundary.emplace_back(f.key, f.tet);
         const Cell_handle c = cells[f.tet];
         std::array<Vertex_handle, 4> w = {c->vertex(0), c->vertex(1), c->vertex(2), c->vertex(3)};
         w[f.local] = inf;
@@ -1407,6 +1466,8 @@ private:
       }
     }
 
+    check_embedding(points, boundary);
+
     // Listed triangles: facets of the mesh; those of non-zero reference are constraints.
     for(std::size_t t = 0; t < m.triangles.size(); ++t) {
       Triple key = m.triangles[t];
@@ -1441,6 +1502,78 @@ private:
     m_constrained_vertex.assign(nv, 0);
     for(std::size_t v : m.corners) m_constrained_vertex[v] = 1;
     for(std::size_t v : m.required_vertices) m_constrained_vertex[v] = 1;
+  }
+
+  // The checks of the whole mesh, after the local ones (each facet in at most two tetrahedra, on
+  // both sides of it, a manifold boundary, connected stars), which do not see two copies of a mesh
+  // that overlap, one inside the other, or tetrahedra that wind twice around an edge: the boundary
+  // triangles must not intersect each other except at common vertices and edges, and no vertex
+  // may lie in a tetrahedron (closed) it is not a vertex of. Both are exact, and take
+  // O(n log n) time (CGAL's box intersection) for meshes whose elements have bounded overlaps.
+  void check_embedding(const std::vector<Point>& points, const std::vector<std::pair<Triple, std::size_t>>& boundary) const
+  {
+    typedef CGAL::Box_intersection_d::Box_with_info_d<double, 3, std::size_t> Box;
+    struct Found
+    {
+      std::size_t a, b;
+    };
+    auto triple_name = [](const Triple& k) {
+      return "(" + std::to_string(k[0] + 1) + " " + std::to_string(k[1] + 1) + " " + std::to_string(k[2] + 1) + ")";
+    };
+    // Boundary triangles.
+    {
+      std::vector<Box> boxes;
+      boxes.reserve(boundary.size());
+      for(std::size_t i = 0; i < boundary.size(); ++i) {
+        const Triple& t = boundary[i].first;
+        boxes.emplace_back(points[t[0]].bbox() + points[t[1]].bbox() + points[t[2]].bbox(), i);
+      }
+      try {
+        CGAL::box_self_intersection_d(boxes.begin(), boxes.end(), [&](const Box& x, const Box& y) {
+          if(internal::triangles_intersect<K>(points, boundary[x.info()].first, boundary[y.info()].first))
+            throw Found{(std::min)(x.info(), y.info()), (std::max)(x.info(), y.info())};
+        });
+      } catch(const Found& f) {
+        fail(Medit_error::NOT_EMBEDDED, tet_line(boundary[f.b].second),
+             "the boundary intersects itself: boundary triangles " + triple_name(boundary[f.a].first) + " (of " +
+               tet_name(boundary[f.a].second) + ") and " + triple_name(boundary[f.b].first) + " (of " +
+               tet_name(boundary[f.b].second) + ") meet elsewhere than at a common vertex or edge " +
+               "(overlapping or self-intersecting mesh)");
+      }
+    }
+    // Vertices in the tetrahedra of others.
+    {
+      std::vector<Box> vertex_boxes, tet_boxes;
+      for(std::size_t i = 0; i < points.size(); ++i)
+        if(!m_unused_vertex[i]) vertex_boxes.emplace_back(points[i].bbox(), i);
+      tet_boxes.reserve(m_tets.size());
+      for(std::size_t t = 0; t < m_tets.size(); ++t) {
+        const auto& a = m_tets[t];
+        tet_boxes.emplace_back(points[a[0]].bbox() + points[a[1]].bbox() + points[a[2]].bbox() + points[a[3]].bbox(), t);
+      }
+      const auto orientation = K().orientation_3_object();
+      try {
+        CGAL::box_intersection_d(vertex_boxes.begin(), vertex_boxes.end(), tet_boxes.begin(), tet_boxes.end(),
+                                 [&](const Box& vb, const Box& tb) {
+          const std::size_t v = vb.info();
+          const auto& a = m_tets[tb.info()];
+          if(a[0] == v || a[1] == v || a[2] == v || a[3] == v) return;
+          // The tetrahedron is positively oriented: the point is in it (closed) when none of the
+          // four tetrahedra with a vertex replaced by it is negative.
+          const Point& q = points[v];
+          for(int k = 0; k < 4; ++k) {
+            std::array<const Point*, 4> r = {&points[a[0]], &points[a[1]], &points[a[2]], &points[a[3]]};
+            r[k] = &q;
+            if(orientation(*r[0], *r[1], *r[2], *r[3]) == CGAL::NEGATIVE) return;
+          }
+          throw Found{v, tb.info()};
+        });
+      } catch(const Found& f) {
+        fail(Medit_error::NOT_EMBEDDED, line_of(m_mesh.vertex_lines, f.a),
+             "the tetrahedra overlap: vertex " + std::to_string(f.a + 1) + " lies in " + tet_name(f.b) +
+               ", which it is not a vertex of (the mesh covers some region more than once)");
+      }
+    }
   }
 
   Medit_mesh m_mesh;
