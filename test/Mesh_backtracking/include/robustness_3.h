@@ -24,6 +24,7 @@
 #include <cmath>
 #include <cstdint>
 #include <functional>
+#include <iterator>
 #include <limits>
 #include <random>
 #include <sstream>
@@ -180,25 +181,115 @@ Run_options random_run_options(Rng& rng)
   return o;
 }
 
-// A visitor that checks what it is told and stops the run at the `stop_after`-th region.
+// A visitor that checks each decision against the mesh itself and stops the run at the
+// `stop_after`-th region. It keeps a copy of the cells of the domain (their address and their
+// points); after each decision it compares the mesh with that copy: an accepted region must have
+// replaced some cells (the old cells, with their points before the commit) by new ones, and the
+// worst quality of the new cells, recomputed with the measure from their points, must be above the
+// worst quality of the old cells, recomputed the same way (and, when the threshold is not raised,
+// no more new cells below it than old ones); a refused region must have left the mesh as it was.
+// The numbers the optimizer reports in `Region_info` are only compared with these.
+template <class Tr, class Measure>
 struct Checking_visitor : CGAL::Mesh_backtracking::Default_visitor
 {
+  // A cell of the domain: its address and its points in its own (positive) order.
+  struct Cell_record
+  {
+    const void* address;
+    std::array<std::array<double, 3>, 4> points;
+    bool operator<(const Cell_record& o) const { return address < o.address || (address == o.address && points < o.points); }
+    bool operator==(const Cell_record& o) const { return address == o.address && points == o.points; }
+  };
+
+  const Tr* tr;
+  const Measure* measure;
+  double threshold;
+  bool raised; // raised rounds: the threshold of a decision is not `threshold`
   std::size_t stop_after, attempted = 0, accepted = 0, refused = 0, passes = 0;
-  explicit Checking_visitor(std::size_t k) : stop_after(k) {}
+  std::vector<Cell_record> cells, current, removed, created;
+
+  Checking_visitor(const Tr& t, const Measure& m, double th, bool raise, std::size_t k)
+    : tr(&t), measure(&m), threshold(th), raised(raise), stop_after(k)
+  {
+    snapshot(cells);
+  }
+
+  void snapshot(std::vector<Cell_record>& out) const
+  {
+    out.clear();
+    for(auto c = tr->finite_cells_begin(); c != tr->finite_cells_end(); ++c) {
+      if(c->subdomain_index() == 0) continue;
+      Cell_record r;
+      r.address = &*c;
+      for(int k = 0; k < 4; ++k) r.points[k] = mb_test::coords(*tr, c->vertex(k));
+      out.push_back(r);
+    }
+    std::sort(out.begin(), out.end());
+  }
+
+  // The measure on the points in the canonical order of the optimizer (sorted, then an even
+  // permutation), so that the same tetrahedron always gets the same number.
+  double quality(std::array<std::array<double, 3>, 4> p) const
+  {
+    bool odd = false;
+    for(int i = 1; i < 4; ++i)
+      for(int j = i; j > 0 && p[j] < p[j - 1]; --j) {
+        std::swap(p[j], p[j - 1]);
+        odd = !odd;
+      }
+    if(odd) std::swap(p[2], p[3]);
+    typedef typename Tr::Geom_traits::Point_3 Point;
+    std::array<Point, 4> q;
+    for(int k = 0; k < 4; ++k) q[k] = Point(p[k][0], p[k][1], p[k][2]);
+    return (*measure)(q[0], q[1], q[2], q[3]);
+  }
+
+  // The worst quality of `rs` and the number of them below the threshold.
+  std::pair<double, std::size_t> worst(const std::vector<Cell_record>& rs) const
+  {
+    double w = (std::numeric_limits<double>::max)();
+    std::size_t ill = 0;
+    for(const Cell_record& r : rs) {
+      const double q = quality(r.points);
+      w = (std::min)(w, q);
+      if(q < threshold) ++ill;
+    }
+    return std::make_pair(w, ill);
+  }
+
   bool region_attempted(const CGAL::Mesh_backtracking::Region_info&) { return ++attempted < stop_after; }
   bool region_accepted(const CGAL::Mesh_backtracking::Region_info& info)
   {
     ++accepted;
-    // A kept region: every new cell better than the worst old one.
-    MB_CHECK_MSG(info.worst_new_quality > info.worst_old_quality,
-                 "accepted region: " << info.worst_new_quality << " <= " << info.worst_old_quality);
-    MB_CHECK(info.worst_old_quality <= info.seed_quality);
+    snapshot(current);
+    removed.clear();
+    created.clear();
+    std::set_difference(cells.begin(), cells.end(), current.begin(), current.end(), std::back_inserter(removed));
+    std::set_difference(current.begin(), current.end(), cells.begin(), cells.end(), std::back_inserter(created));
+    std::swap(cells, current);
+    MB_CHECK_MSG(!removed.empty() && !created.empty(),
+                 "accepted region: " << removed.size() << " cells removed, " << created.size() << " created");
+    MB_CHECK_MSG(removed.size() <= info.size,
+                 "accepted region of " << info.size << " cells: " << removed.size() << " cells changed");
+    // A kept region: every new cell better than the worst old one, in the mesh.
+    const std::pair<double, std::size_t> old_cells = worst(removed), new_cells = worst(created);
+    MB_CHECK_MSG(new_cells.first > old_cells.first,
+                 "accepted region: the worst new cell (" << new_cells.first << ", of " << created.size()
+                   << ") is not better than the worst old one (" << old_cells.first << ", of " << removed.size()
+                   << "); the optimizer reported " << info.worst_new_quality << " and " << info.worst_old_quality);
+    if(!raised)
+      MB_CHECK_MSG(new_cells.second <= old_cells.second,
+                   "accepted region: " << new_cells.second << " new cells below " << threshold << ", "
+                                       << old_cells.second << " old ones");
+    MB_CHECK(old_cells.first <= info.seed_quality);
     MB_CHECK(info.size >= 1);
     return true;
   }
   bool region_refused(const CGAL::Mesh_backtracking::Region_info&, CGAL::Mesh_backtracking::Refusal_reason)
   {
     ++refused;
+    snapshot(current);
+    MB_CHECK_MSG(current == cells, "refused region: the mesh changed");
     return true;
   }
   bool pass_done(std::size_t, std::size_t)
@@ -227,7 +318,9 @@ Run_result optimize_and_check_with(Robust_tr& mt, const Measure& m, const Run_op
   const Medit_vertices<Robust_tr> vertices{&mt};
   Snapshot<Robust_tr::Triangulation, Measure> before(mt.triangulation(), m, threshold, listed, edges, vertices);
   MB::Backtracking_statistics st;
-  Checking_visitor vis(o.stop_after);
+  const double final_threshold = o.final_threshold < 0 ? threshold : (std::max)(threshold, o.final_threshold);
+  Checking_visitor<Robust_tr::Triangulation, Measure> vis(mt.triangulation(), m, threshold, final_threshold > threshold,
+                                                          o.stop_after);
   const auto np = params::quality_measure(m)
                     .quality_threshold(threshold)
                     .maximum_number_of_expansions(o.max_expansions)
@@ -258,7 +351,6 @@ Run_result optimize_and_check_with(Robust_tr& mt, const Measure& m, const Run_op
   MB_CHECK_EQUAL(vis.refused, st.number_of_regions_refused());
   // At most `passes` passes at each threshold: the threshold, then up to the final threshold by
   // steps of 0.05.
-  const double final_threshold = o.final_threshold < 0 ? threshold : (std::max)(threshold, o.final_threshold);
   const std::size_t rounds = 1 + static_cast<std::size_t>(std::ceil((final_threshold - threshold) / 0.05 - 1e-9));
   MB_CHECK(st.number_of_passes <= (std::max<std::size_t>)(1, o.passes) * rounds);
   if(vis.attempted >= o.stop_after) {
