@@ -40,13 +40,17 @@ option(MESH_BACKTRACKING_SANITIZE
   "Build everything with AddressSanitizer and UndefinedBehaviorSanitizer, the C++ library's \
 assertions and the package's expensive checks (GCC or Clang)" OFF)
 
-# The sanitizer build (.ci/sanitize): every target, the tests included, is instrumented; any
+# The sanitizer build (.ci/reliability): every target, the tests included, is instrumented; any
 # report ends the program with a non-zero status (no recovery), so a test with a report fails.
 if(MESH_BACKTRACKING_SANITIZE)
   if(MSVC)
     message(FATAL_ERROR "MESH_BACKTRACKING_SANITIZE needs GCC or Clang")
   endif()
-  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  # `-O1` for every target (it comes after the build type's `-O3`; the tests have their own flag,
+  # MESH_BACKTRACKING_TEST_OPTIMIZATION_FLAG, `-O1` here too). test_triangulation_3.cpp with the
+  # sanitizers takes 416 s of CPU to compile with GCC at -O2, 282 s at -O1, 174 s with Clang at -O1
+  # (which .ci/reliability uses).
+  add_compile_options(-O1 -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
   add_link_options(-fsanitize=address,undefined -fno-sanitize-recover=all)
   add_compile_definitions(_GLIBCXX_ASSERTIONS CGAL_MESH_BACKTRACKING_CHECK_EXPENSIVE)
   message(STATUS "Mesh_backtracking: sanitizer build (address, undefined), expensive checks on")

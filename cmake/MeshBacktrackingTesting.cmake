@@ -16,8 +16,9 @@
 #                              [NEEDS_DATA]               # skip the test when no data is found
 #                              [WILL_FAIL])               # the test passes when the program fails
 #
-# Every test is compiled with `-O2`, the debug information of `MESH_BACKTRACKING_TEST_DEBUG_FLAG`
-# and without `NDEBUG`, whatever the build type, so that `assert`, `CGAL_assertion` and
+# Every test is compiled with `MESH_BACKTRACKING_TEST_OPTIMIZATION_FLAG` (`-O2`; `-O1` in the sanitizer
+# build), the debug information of `MESH_BACKTRACKING_TEST_DEBUG_FLAG` and without `NDEBUG`,
+# whatever the build type, so that `assert`, `CGAL_assertion` and
 # `CGAL_precondition` stay active. The test gets the data folder
 # both as the compile definition `MESH_BACKTRACKING_DATA_DIR="..."` and as the environment
 # variable `MESH_BACKTRACKING_DATA_DIR`; it runs in the build folder of its CMakeLists.txt.
@@ -30,6 +31,16 @@ set(MESH_BACKTRACKING_TEST_TIMEOUT 300 CACHE STRING
 # (test_surface_mesh.cpp with the sanitizers: 244 s against 352 s). `-g` for a debugging session.
 set(MESH_BACKTRACKING_TEST_DEBUG_FLAG "-g1" CACHE STRING
     "Debug information of the Mesh_backtracking tests (GCC and Clang): -g1 (line tables), -g, or -g0")
+
+# `-O2` by default, `-O1` in the sanitizer build (MESH_BACKTRACKING_SANITIZE), whose instrumented
+# translation units compile in about two thirds of the time of `-O2` with GCC (see CMakeLists.txt).
+if(MESH_BACKTRACKING_SANITIZE)
+  set(_mb_default_test_optimization "-O1")
+else()
+  set(_mb_default_test_optimization "-O2")
+endif()
+set(MESH_BACKTRACKING_TEST_OPTIMIZATION_FLAG "${_mb_default_test_optimization}" CACHE STRING
+    "Optimization level of the Mesh_backtracking tests (GCC and Clang), e.g. -O2 or -O1")
 
 function(mesh_backtracking_add_test name)
   cmake_parse_arguments(PARSE_ARGV 1 MBT
@@ -58,11 +69,12 @@ function(mesh_backtracking_add_test name)
     target_include_directories(${name} PRIVATE "${MESH_BACKTRACKING_TEST_INCLUDE_DIR}")
   endif()
   # These options come after CMAKE_CXX_FLAGS_<CONFIG> on the command line: `-UNDEBUG` cancels
-  # the `-DNDEBUG` of Release builds and `-O2` replaces `-O3`.
+  # the `-DNDEBUG` of Release builds and the optimization flag replaces `-O3`.
   if(MSVC)
     target_compile_options(${name} PRIVATE /O2 /Zi /UNDEBUG)
   else()
-    target_compile_options(${name} PRIVATE -O2 ${MESH_BACKTRACKING_TEST_DEBUG_FLAG} -UNDEBUG)
+    target_compile_options(${name} PRIVATE ${MESH_BACKTRACKING_TEST_OPTIMIZATION_FLAG}
+                           ${MESH_BACKTRACKING_TEST_DEBUG_FLAG} -UNDEBUG)
   endif()
   target_compile_definitions(${name} PRIVATE
     "MESH_BACKTRACKING_DATA_DIR=\"${MESH_BACKTRACKING_DATA_DIR}\"" ${MBT_DEFINITIONS})

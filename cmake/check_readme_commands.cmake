@@ -73,7 +73,7 @@ if(at EQUAL -1)
 endif()
 
 # The test command builds everything and runs ctest on that build.
-foreach(part "cmake --build build -j2" "ctest --test-dir build --output-on-failure")
+foreach(part "cmake --build build -j2" "ctest --test-dir build -j2 --output-on-failure")
   string(FIND "${test_command}" "${part}" at)
   if(at EQUAL -1)
     message(FATAL_ERROR "README.md: the test command does not contain '${part}'")

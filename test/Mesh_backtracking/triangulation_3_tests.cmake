@@ -80,7 +80,15 @@ if(TARGET CGAL::TBB_support)
   # The random runs draw the parallel mode too.
   target_link_libraries(test_robustness_3 PRIVATE CGAL::TBB_support)
 endif()
-add_test(NAME test_robustness_3_random COMMAND test_robustness_3 random 300 1)
+# The random cases: seeds 1 to 300 in the ordinary build. The sanitizer build, where a case costs
+# about ten times more, draws 100 other ones (seeds 301 to 400), so that the two builds together
+# check 400 distinct cases.
+if(MESH_BACKTRACKING_SANITIZE)
+  set(_mb_random_cases 100 301)
+else()
+  set(_mb_random_cases 300 1)
+endif()
+add_test(NAME test_robustness_3_random COMMAND test_robustness_3 random ${_mb_random_cases})
 add_test(NAME test_robustness_3_interrupt COMMAND test_robustness_3 interrupt 100 1000)
 set_tests_properties(test_robustness_3_random test_robustness_3_interrupt PROPERTIES
   TIMEOUT 900 LABELS "Mesh_backtracking;triangulation_3;robustness")

@@ -2,9 +2,9 @@
 # Copyright (c) 2026 The Mesh_backtracking project.
 # SPDX-License-Identifier: GPL-3.0-or-later
 #
-# Runs each libFuzzer program of the package for a bounded time, on a copy of the committed
-# corpus and regression inputs (the repository is not modified), and prints the number of
-# executions of each. Exits non-zero when a target fails: the failing input is then in
+# Runs each libFuzzer program of the package for a bounded time, the targets side by side, on a
+# copy of the committed corpus and regression inputs (the repository is not modified), and prints
+# the number of executions of each. Exits non-zero when a target fails: the failing input is then in
 # BUILD_DIR/fuzz-run/<target>/artifacts/ and belongs in regressions/<target>/.
 #
 #   run_fuzzers.sh BUILD_DIR [SECONDS_PER_TARGET]     (default 60)
@@ -18,27 +18,43 @@ seconds="${2:-60}"
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
 work="$build/fuzz-run"
 rm -rf "$work"
-status=0
-for target in medit_reader optimizer; do
+
+# run_target TARGET: one bounded libFuzzer run; its status is the target's.
+run_target() {
+  local target="$1" exe dir
   exe="$(find "$build" -type f -name "fuzz_$target" -perm -u+x | head -n 1)"
   if [ -z "$exe" ]; then
     echo "run_fuzzers: fuzz_$target not found in $build" >&2
-    exit 2
+    return 2
   fi
   dir="$work/$target"
   mkdir -p "$dir/corpus" "$dir/artifacts"
   find "$here/corpus/$target" "$here/regressions/$target" -type f ! -name README.md -exec cp {} "$dir/corpus/" \;
-  dict=()
+  local dict=()
   if [ "$target" = medit_reader ]; then dict=(-dict="$here/medit.dict"); fi
-  if "$exe" -max_total_time="$seconds" -print_final_stats=1 -rss_limit_mb=4096 -timeout=60 \
-       -artifact_prefix="$dir/artifacts/" "${dict[@]}" "$dir/corpus" > "$dir/log" 2>&1; then
+  "$exe" -max_total_time="$seconds" -print_final_stats=1 -rss_limit_mb=4096 -timeout=60 \
+    -artifact_prefix="$dir/artifacts/" "${dict[@]}" "$dir/corpus" > "$dir/log" 2>&1
+}
+
+# The targets run side by side (one core each), then their outcomes are reported in turn.
+targets=(medit_reader optimizer)
+pids=()
+for target in "${targets[@]}"; do
+  run_target "$target" &
+  pids+=($!)
+done
+status=0
+for i in "${!targets[@]}"; do
+  target="${targets[$i]}"
+  dir="$work/$target"
+  if wait "${pids[$i]}"; then
     runs="$(sed -n 's/^stat::number_of_executed_units: *//p' "$dir/log")"
     added="$(sed -n 's/^stat::new_units_added: *//p' "$dir/log")"
     echo "fuzz_$target: ${runs:-?} executions in $seconds s, ${added:-?} new inputs, no failure"
   else
     status=1
     echo "fuzz_$target: FAILED; the input is in $dir/artifacts/; the end of the log:" >&2
-    tail -n 60 "$dir/log" >&2
+    [ -f "$dir/log" ] && tail -n 60 "$dir/log" >&2
   fi
 done
 exit "$status"
