@@ -28,7 +28,10 @@
 
 #include <functional>
 #include <iostream>
+#include <map>
+#include <memory>
 #include <sstream>
+#include <string>
 
 #ifdef CGAL_LINKED_WITH_TBB
 #  include <tbb/global_control.h>
@@ -57,30 +60,47 @@ int two_balls_label(const Point& p)
   return 0;
 }
 
+// The input meshes, each made once by Mesh_3 and then copied for every test that needs it (the
+// same mesh as a new run of Mesh_3 would make: each run starts from the same random state). Mesh_3
+// is most of this program's time, several times more under the sanitizers.
+const C3t3& made_once(const std::string& key, const std::function<C3t3()>& make)
+{
+  static std::map<std::string, std::unique_ptr<C3t3>> meshes;
+  std::unique_ptr<C3t3>& m = meshes[key];
+  if(!m) m = std::make_unique<C3t3>(make());
+  return *m;
+}
+
 C3t3 mesh_sphere(double size)
 {
-  CGAL::get_default_random() = CGAL::Random(0);
-  Mesh_domain domain = Mesh_domain::create_implicit_mesh_domain(
-    std::function<FT(const Point&)>(sphere_function), K::Sphere_3(CGAL::ORIGIN, 4.));
-  return mb_test::make_raw_mesh<C3t3>(domain, mb_test::make_criteria<Mesh_criteria>(25, size, size / 4, 3, size));
+  return made_once("sphere " + std::to_string(size), [size] {
+    CGAL::get_default_random() = CGAL::Random(0);
+    Mesh_domain domain = Mesh_domain::create_implicit_mesh_domain(
+      std::function<FT(const Point&)>(sphere_function), K::Sphere_3(CGAL::ORIGIN, 4.));
+    return mb_test::make_raw_mesh<C3t3>(domain, mb_test::make_criteria<Mesh_criteria>(25, size, size / 4, 3, size));
+  });
 }
 
 C3t3 mesh_two_balls(double size)
 {
-  CGAL::get_default_random() = CGAL::Random(0);
-  Mesh_domain domain(std::function<int(const Point&)>(two_balls_label), K::Sphere_3(CGAL::ORIGIN, 4.), 1e-5);
-  return mb_test::make_raw_mesh<C3t3>(domain, mb_test::make_criteria<Mesh_criteria>(25, size, size / 4, 3, size));
+  return made_once("two balls " + std::to_string(size), [size] {
+    CGAL::get_default_random() = CGAL::Random(0);
+    Mesh_domain domain(std::function<int(const Point&)>(two_balls_label), K::Sphere_3(CGAL::ORIGIN, 4.), 1e-5);
+    return mb_test::make_raw_mesh<C3t3>(domain, mb_test::make_criteria<Mesh_criteria>(25, size, size / 4, 3, size));
+  });
 }
 
 // A labeled image with several subdomains (Debian's libcgal-demo liver.inr.gz).
 C3t3 mesh_liver()
 {
-  CGAL::get_default_random() = CGAL::Random(0);
-  CGAL::Image_3 image;
-  const std::string path = mb_test::data_dir() + "/images/liver.inr.gz";
-  MB_CHECK_MSG(image.read(path), "cannot read " << path);
-  Mesh_domain domain = Mesh_domain::create_labeled_image_mesh_domain(image);
-  return mb_test::make_raw_mesh<C3t3>(domain, mb_test::make_criteria<Mesh_criteria>(30, 6, 4, 3, 8));
+  return made_once("liver", [] {
+    CGAL::get_default_random() = CGAL::Random(0);
+    CGAL::Image_3 image;
+    const std::string path = mb_test::data_dir() + "/images/liver.inr.gz";
+    MB_CHECK_MSG(image.read(path), "cannot read " << path);
+    Mesh_domain domain = Mesh_domain::create_labeled_image_mesh_domain(image);
+    return mb_test::make_raw_mesh<C3t3>(domain, mb_test::make_criteria<Mesh_criteria>(30, 6, 4, 3, 8));
+  });
 }
 
 template <class ConcurrencyTag = CGAL::Sequential_tag, class Measure, class NP>

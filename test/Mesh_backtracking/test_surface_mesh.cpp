@@ -7,7 +7,8 @@
 // statistics; a run where every region must be refused (identical output), patches, constrained
 // vertices, and a Polyhedron_3.
 //
-// Without arguments it runs the test; `test_surface_mesh file.off [threshold [sharp_angle]]`
+// Without arguments it runs the test (`test_surface_mesh small`: on fewer and smaller inputs, for
+// the sanitizer build); `test_surface_mesh file.off [threshold [sharp_angle]]`
 // prints the before/after figures of one file with the default options (sharp edges detected at
 // `sharp_angle` degrees and constrained, if given and positive), with the same checks, the
 // Hausdorff distance against the documented bound only.
@@ -192,7 +193,11 @@ int main(int argc, char** argv)
 {
   std::cout << "seed " << CGAL::get_default_random().get_seed() << std::endl;
   const double thr = MB::default_triangle_quality_threshold();
-  if(argc > 1) {
+  // `small`: the same runs on fewer and smaller inputs, for the sanitizer build (man.off, whose
+  // run takes the paths of cow.off on a surface ten times larger, is left out; the planar grids
+  // have 15 x 15 points instead of 25 x 25).
+  const bool small = argc == 2 && std::string(argv[1]) == "small";
+  if(argc > 1 && !small) {
     const double threshold = argc > 2 ? std::atof(argv[2]) : thr;
     const double angle = argc > 3 ? std::atof(argv[3]) : 0.;
     run_file<SM>(argv[1], threshold, angle, false, false);
@@ -201,7 +206,7 @@ int main(int argc, char** argv)
 
   // Surfaces full of bad triangles: the defaults repair at least half of those under 0.1.
   run_file<SM>("cow.off", thr, 0., true);
-  run_file<SM>("man.off", thr, 0., true);
+  if(!small) run_file<SM>("man.off", thr, 0., true);
   run_file<Polyhedron>("cow.off", thr, 0., true);
 
   {
@@ -257,7 +262,7 @@ int main(int argc, char** argv)
   }
   for(bool flipped : {true, false}) {
     // A planar mesh: the area is kept exactly (up to rounding), every vertex stays in the plane.
-    SM tm = planar_grid(25, 0.3, flipped);
+    SM tm = planar_grid(small ? 15 : 25, 0.3, flipped);
     auto ecm = sharp_edges(tm, 0.);
     auto fpm = single_patch(tm);
     mb_test::Surface_check_options opt;

@@ -10,6 +10,13 @@ mesh_backtracking_add_test(test_mesh_2 LABELS optimizer triangles TIMEOUT 600)
 
 # Triangle surface meshes from Debian's libcgal-demo data: cow, man, elephant, fandisk with sharp
 # edges, elephant with holes, and a planar grid; Surface_mesh and Polyhedron_3.
-mesh_backtracking_add_test(test_surface_mesh LABELS optimizer triangles NEEDS_DATA TIMEOUT 900)
+# The sanitizer build, where a run costs several times more, runs it on fewer and smaller inputs.
+if(MESH_BACKTRACKING_SANITIZE)
+  set(_mb_surface_args small)
+else()
+  set(_mb_surface_args)
+endif()
+mesh_backtracking_add_test(test_surface_mesh LABELS optimizer triangles NEEDS_DATA TIMEOUT 900
+                           ARGS ${_mb_surface_args})
 add_test(NAME test_mesh_2_random COMMAND test_mesh_2 random 1000 1)
 set_tests_properties(test_mesh_2_random PROPERTIES TIMEOUT 600 LABELS "Mesh_backtracking;optimizer;triangles;robustness")
