@@ -97,6 +97,22 @@ include("${CMAKE_CURRENT_SOURCE_DIR}/optimizer_tests.cmake" OPTIONAL)
 #     MESH_BACKTRACKING_BUILD_FUZZERS ---
 include("${CMAKE_CURRENT_SOURCE_DIR}/fuzz/fuzz_tests.cmake")
 
+# --- The order of the tests: with `ctest -j N`, the longest start first (COST, their seconds in the
+#     sanitizer build on 2 cores, where they are the longest; the order is the same in the ordinary
+#     build), so that no long test runs alone at the end while the other cores are idle. Without it, a
+#     clean build has no timing data and ctest starts the tests in the order of their definition ---
+set(_mb_test_costs
+  test_surface_mesh 250 test_c3t3_implicit 210 test_robustness_3 190 fuzz_regressions_optimizer 150
+  test_triangulation_3_tool 80 test_triangulation_3 70 test_robustness_3_random 60
+  example_compare_optimizers 30 test_mesh_2_random 28 test_missing_test_dependencies 25
+  test_c3t3_polyhedral 22 backtrack_mesh_interrupted 20 backtrack_mesh_demo 20)
+while(_mb_test_costs)
+  list(POP_FRONT _mb_test_costs _mb_t _mb_cost)
+  if(TEST ${_mb_t})
+    set_tests_properties(${_mb_t} PROPERTIES COST ${_mb_cost})
+  endif()
+endwhile()
+
 # --- Slower builds (sanitizers, debug): every timeout multiplied ---
 set(MESH_BACKTRACKING_TEST_TIMEOUT_FACTOR 1 CACHE STRING
     "Factor applied to the timeout of every Mesh_backtracking test (e.g. 4 for a sanitizer build)")
