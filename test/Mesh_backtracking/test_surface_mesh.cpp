@@ -87,6 +87,10 @@ struct Result
 // (man.off), half a percent of the bounding-box diagonal.
 const double hausdorff_fraction_of_edge = 0.5;
 
+// The sanitizer build's runs (`test_surface_mesh small`) sample the Hausdorff distance at 100,000
+// points instead of 400,000 (several per triangle still).
+bool small_inputs = false;
+
 template <class TM, class Measure, class EdgeMap, class PatchMap, class NP>
 Result run_and_check(TM& tm, const char* name, const Measure& m, double threshold, const EdgeMap& ecm,
                      const PatchMap& fpm, const NP& np, mb_test::Surface_check_options opt = mb_test::Surface_check_options())
@@ -95,6 +99,7 @@ Result run_and_check(TM& tm, const char* name, const Measure& m, double threshol
   mb_test::Surface_snapshot<TM, Measure> before(tm, m, threshold, ecm, fpm, opt.check_self_intersections);
   if(opt.hausdorff_bound == 0.) opt.hausdorff_bound = hausdorff_fraction_of_edge * mean_edge_length(tm);
   if(opt.hausdorff_bound < 0.) opt.hausdorff_bound = 0.; // only the documented bound
+  if(small_inputs) opt.hausdorff_samples = 1e5;
   Result res;
   CGAL::Real_timer timer;
   timer.start();
@@ -194,9 +199,10 @@ int main(int argc, char** argv)
   std::cout << "seed " << CGAL::get_default_random().get_seed() << std::endl;
   const double thr = MB::default_triangle_quality_threshold();
   // `small`: the same runs on fewer and smaller inputs, for the sanitizer build (man.off, whose
-  // run takes the paths of cow.off on a surface ten times larger, is left out; the planar grids
-  // have 15 x 15 points instead of 25 x 25).
+  // run takes the paths of cow.off on a surface six times larger, is left out; the planar grids
+  // have 15 x 15 points instead of 25 x 25; the Hausdorff distance is sampled at fewer points).
   const bool small = argc == 2 && std::string(argv[1]) == "small";
+  small_inputs = small;
   if(argc > 1 && !small) {
     const double threshold = argc > 2 ? std::atof(argv[2]) : thr;
     const double angle = argc > 3 ? std::atof(argv[3]) : 0.;

@@ -166,6 +166,7 @@ struct Surface_check_options
   bool planar = false;         // the area must be kept
   bool check_statistics = true;
   bool check_self_intersections = true;
+  double hausdorff_samples = 4e5; // points sampled on the optimized mesh for the Hausdorff distance
 };
 
 template <class TM, class Measure, class EdgeMap, class PatchMap>
@@ -198,7 +199,7 @@ Surface_snapshot<TM, Measure> check_after_surface(const TM& tm, const TM& input,
     // The documented bound: a tenth of the longest edge of the new triangles (sampled at their
     // centroids and new edge midpoints), checked with a margin: a fifth. Plus the caller's bound.
     const double d = CGAL::Polygon_mesh_processing::approximate_Hausdorff_distance<CGAL::Sequential_tag>(
-      tm, input, CGAL::parameters::number_of_points_per_area_unit(4e5 / (std::max)(after.area, 1e-300)));
+      tm, input, CGAL::parameters::number_of_points_per_area_unit(opt.hausdorff_samples / (std::max)(after.area, 1e-300)));
     if(hausdorff) *hausdorff = d;
     const double longest = longest_new_edge(tm, before);
     MB_CHECK_MSG(d <= 0.2 * longest + 1e-12 * (1. + longest),
