@@ -138,9 +138,9 @@ bool is_stale_region(const Grower& grower, bool accepted, const Set& deleted, co
   first), grows and decides their regions concurrently on the same mesh, then goes through them
   sequentially in queue order: an accepted region is applied unless an earlier region of the batch
   deleted one of its cells; a refused region stands unless an earlier region of the batch changed
-  a cell of one of its attempts or a neighbour of one (`is_stale_region()`). The others are put back in the queue, to be grown again on the
-  current mesh. The outcome depends only on the mesh and the options, not on the number of
-  threads or their timing.
+  a cell of one of its attempts or a neighbour of one (`is_stale_region()`). The others are put
+  back in the queue, to be grown again on the current mesh. The outcome depends only on the mesh
+  and the options, not on the number of threads or their timing.
 */
 template <class Engine, class Visitor, class ConcurrencyTag = CGAL::Sequential_tag>
 class Driver
