@@ -350,21 +350,6 @@ int test_random(std::size_t count, std::uint64_t first_seed, bool interrupt)
 // Decisions
 // ---------------------------------------------------------------------------------------------
 
-// Points in the optimizer's canonical order (sorted lexicographically, then an even permutation
-// to keep the orientation), so that a measure gives the optimizer's value whatever the order of
-// the vertices of a cell.
-std::array<Robust_kernel_point, 4> canonical(std::array<Robust_kernel_point, 4> p)
-{
-  bool odd = false;
-  for(int i = 1; i < 4; ++i)
-    for(int j = i; j > 0 && CGAL::compare_xyz(p[j], p[j - 1]) == CGAL::SMALLER; --j) {
-      std::swap(p[j], p[j - 1]);
-      odd = !odd;
-    }
-  if(odd) std::swap(p[2], p[3]);
-  return p;
-}
-
 // The default measure on the canonical order: the test recounts the cells below a threshold
 // with exactly the values the optimizer compared.
 struct Canonical_measure
@@ -373,7 +358,7 @@ struct Canonical_measure
   double operator()(const Robust_kernel_point& p, const Robust_kernel_point& q, const Robust_kernel_point& r,
                     const Robust_kernel_point& s) const
   {
-    const auto c = canonical({p, q, r, s});
+    const auto c = mb_test::canonical_order(std::array<Robust_kernel_point, 4>{p, q, r, s});
     return MB::Dihedral_and_radius_ratio_3()(c[0], c[1], c[2], c[3]);
   }
 };

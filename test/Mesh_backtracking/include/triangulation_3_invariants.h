@@ -93,29 +93,33 @@ void check_tds(const Tr& tr)
   if(boundary_is_a_sphere(tr)) mb_test::check_triangulation(tr);
 }
 
-// The quality of a cell as the optimizer evaluates it: on its points in the canonical order (sorted
-// lexicographically, then an even permutation), so that a tetrahedron has one value. On a nearly
-// flat cell, the stored vertex order and the canonical one may give values that differ in the
-// 12th digit (measured: 1.3e-12 for a minimum dihedral angle of 1.1e-4 with Clang at -O1).
+// Points in the optimizer's canonical order (sorted lexicographically, then an even permutation to
+// keep the orientation), so that a measure gives the optimizer's value whatever the order of the
+// vertices of a cell.
+template <class Point>
+std::array<Point, 4> canonical_order(std::array<Point, 4> p)
+{
+  bool odd = false;
+  for(int i = 1; i < 4; ++i)
+    for(int j = i; j > 0 && CGAL::compare_xyz(p[j], p[j - 1]) == CGAL::SMALLER; --j) {
+      std::swap(p[j], p[j - 1]);
+      odd = !odd;
+    }
+  if(odd) std::swap(p[2], p[3]);
+  return p;
+}
+
+// The quality of a cell as the optimizer evaluates it: on its points in the canonical order, so
+// that a tetrahedron has one value. On a nearly flat cell, the stored vertex order and the
+// canonical one may give values that differ in the 12th digit (measured: 1.3e-12 for a minimum
+// dihedral angle of 1.1e-4 with Clang at -O1).
 template <class Tr, class CH, class Measure>
 double canonical_cell_quality(const Tr& tr, CH c, const Measure& m)
 {
   auto cp = tr.geom_traits().construct_point_3_object();
   typedef typename Tr::Geom_traits::Point_3 Point;
-  std::array<Point, 4> p = {cp(c->vertex(0)->point()), cp(c->vertex(1)->point()), cp(c->vertex(2)->point()),
-                            cp(c->vertex(3)->point())};
-  auto less = [](const Point& a, const Point& b) {
-    if(a.x() != b.x()) return a.x() < b.x();
-    if(a.y() != b.y()) return a.y() < b.y();
-    return a.z() < b.z();
-  };
-  bool odd = false;
-  for(int i = 1; i < 4; ++i)
-    for(int j = i; j > 0 && less(p[j], p[j - 1]); --j) {
-      std::swap(p[j], p[j - 1]);
-      odd = !odd;
-    }
-  if(odd) std::swap(p[2], p[3]);
+  const std::array<Point, 4> p = canonical_order(std::array<Point, 4>{
+    cp(c->vertex(0)->point()), cp(c->vertex(1)->point()), cp(c->vertex(2)->point()), cp(c->vertex(3)->point())});
   return m(p[0], p[1], p[2], p[3]);
 }
 
