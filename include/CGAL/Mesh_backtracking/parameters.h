@@ -13,6 +13,7 @@
 #include <CGAL/Mesh_backtracking/quality_measures.h>
 #include <CGAL/Named_function_parameters.h>
 
+#include <cstddef>
 #include <type_traits>
 
 namespace CGAL {
@@ -42,6 +43,59 @@ enum class Vertex_placement
   /// compass search from the centroid with a shrinking step, each accepted move checked with
   /// exact orientation predicates on its rounded coordinates
   OPTIMIZED
+};
+
+/*!
+\ingroup PkgMeshBacktrackingRef
+
+The package's settings, in one table: `Default_settings` holds the defaults of the named
+parameters, read by the entry points (`CGAL::backtrack_optimize_mesh_3()`,
+`CGAL::backtrack_optimize_mesh_2()`, `CGAL::backtrack_optimize_surface_mesh()`) and by the
+command-line program `backtrack_mesh`, which passes on only the options its user gave;
+`Paper_settings` holds the paper's, read by `parameters::paper_settings()` and
+`parameters::triangle_paper_settings()`. The quality thresholds that depend on the measure are
+the measure's `default_threshold()`.
+*/
+struct Default_settings
+{
+  /// the step cap for tetrahedra
+  static constexpr std::size_t maximum_number_of_expansions_3 = 40;
+  /// the step cap for triangles (2D and surfaces)
+  static constexpr std::size_t maximum_number_of_expansions_triangles = 20;
+  static constexpr Initial_region initial_region = Initial_region::FACET_NEIGHBORS;
+  static constexpr Vertex_placement vertex_placement = Vertex_placement::OPTIMIZED;
+  /// the passes at each threshold
+  static constexpr std::size_t number_of_iterations = 2;
+  static constexpr bool do_requeue_new_elements = true;
+  static constexpr bool do_remesh_from_boundary_vertex = true;
+  static constexpr bool do_expand_when_not_better = true;
+  static constexpr bool do_retry_other_initial_regions = true;
+  static constexpr bool do_relocate_vertices = true;
+  /// the step between the thresholds of the raised rounds (`final_quality_threshold`)
+  static constexpr double threshold_step = 0.05;
+  /// the threshold of a measure without `default_threshold()`
+  static constexpr double quality_threshold = 0.1;
+  /// the threshold of a triangle measure without `default_threshold()`
+  static constexpr double triangle_quality_threshold = 0.3;
+  /// no time limit
+  static constexpr double maximum_running_time = 0.;
+};
+
+/// \ingroup PkgMeshBacktrackingRef
+/// The paper's settings (see `parameters::paper_settings()`).
+struct Paper_settings
+{
+  static constexpr std::size_t maximum_number_of_expansions = 10;
+  /// for tetrahedra; for triangles, `Initial_region::FACET_NEIGHBORS`
+  static constexpr Initial_region initial_region_3 = Initial_region::FACET_AND_EDGE_NEIGHBORS;
+  static constexpr Initial_region initial_region_triangles = Initial_region::FACET_NEIGHBORS;
+  static constexpr Vertex_placement vertex_placement = Vertex_placement::CENTROID;
+  static constexpr std::size_t number_of_iterations = 1;
+  static constexpr bool do_requeue_new_elements = false;
+  static constexpr bool do_remesh_from_boundary_vertex = false;
+  static constexpr bool do_expand_when_not_better = false;
+  static constexpr bool do_retry_other_initial_regions = false;
+  static constexpr bool do_relocate_vertices = false;
 };
 
 namespace internal_np {
@@ -206,15 +260,15 @@ inline auto paper_settings()
   return default_values()
     .quality_measure(Normalized_gamma_3())
     .quality_threshold(Normalized_gamma_3::default_threshold())
-    .maximum_number_of_expansions(10)
-    .initial_region(Initial_region::FACET_AND_EDGE_NEIGHBORS)
-    .vertex_placement(Vertex_placement::CENTROID)
-    .number_of_iterations(1)
-    .do_requeue_new_elements(false)
-    .do_expand_when_not_better(false)
-    .do_retry_other_initial_regions(false)
-    .do_relocate_vertices(false)
-    .do_remesh_from_boundary_vertex(false);
+    .maximum_number_of_expansions(Paper_settings::maximum_number_of_expansions)
+    .initial_region(Paper_settings::initial_region_3)
+    .vertex_placement(Paper_settings::vertex_placement)
+    .number_of_iterations(Paper_settings::number_of_iterations)
+    .do_requeue_new_elements(Paper_settings::do_requeue_new_elements)
+    .do_expand_when_not_better(Paper_settings::do_expand_when_not_better)
+    .do_retry_other_initial_regions(Paper_settings::do_retry_other_initial_regions)
+    .do_relocate_vertices(Paper_settings::do_relocate_vertices)
+    .do_remesh_from_boundary_vertex(Paper_settings::do_remesh_from_boundary_vertex);
 }
 
 } // namespace parameters
