@@ -27,6 +27,7 @@
 // With TBB, CGAL 5.5's Slivers_exuder.h (exude_mesh_3.h) uses the worksharing data structures
 // without including their header.
 #include <CGAL/Mesh_3/Worksharing_data_structures.h>
+#include <CGAL/IO/File_medit.h>
 #include <CGAL/exude_mesh_3.h>
 #include <CGAL/lloyd_optimize_mesh_3.h>
 #include <CGAL/make_mesh_3.h>
@@ -376,6 +377,13 @@ int run_input(const Domain& domain, const Criteria_values& crit, bool features, 
   compute_boundary_alpha_bound(c3t3, ctx);
   std::cerr << "  the boundary allows a radius ratio of at most " << ctx.boundary_alpha_bound << " ("
             << ctx.boundary_triangles_below_035 << " boundary triangles below 0.35)" << std::endl;
+  if(args.has("write-medit")) {
+    // The input, for runs of the command-line program on it (compare_versions.sh).
+    std::ofstream out(args.get("write-medit"));
+    out.precision(17);
+    CGAL::IO::output_to_medit(out, c3t3);
+    if(!out) throw std::runtime_error("cannot write " + args.get("write-medit"));
+  }
   if(args.has("generate-only")) {
     const MB::Quality_report r = MB::compute_quality_report(c3t3);
     std::cout << ctx.input << " cells " << r.number_of_elements << " min dihedral " << r.min_angle

@@ -62,7 +62,7 @@ message(STATUS "Mesh_backtracking documentation, without warnings: ${OUTPUT_DIR}
 # procedure that are the package's own (the strict visibility of every boundary facet, no restart
 # after an alternative element, the count of ill-shaped elements in the acceptance, worst first).
 set(_mb_paper_claims "")
-foreach(f include/CGAL/Mesh_backtracking/parameters.h include/CGAL/Mesh_backtracking/triangle_parameters.h
+foreach(f include/CGAL/Mesh_backtracking/parameters.h
           include/CGAL/backtrack_optimize_mesh_3.h include/CGAL/backtrack_optimize_mesh_2.h
           include/CGAL/backtrack_optimize_surface_mesh.h doc/Mesh_backtracking/Mesh_backtracking.txt)
   file(READ "${SOURCE_ROOT}/${f}" text)

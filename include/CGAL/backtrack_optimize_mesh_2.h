@@ -10,18 +10,17 @@
 #ifndef CGAL_BACKTRACK_OPTIMIZE_MESH_2_H
 #define CGAL_BACKTRACK_OPTIMIZE_MESH_2_H
 
-#include <CGAL/backtrack_optimize_mesh_3.h> // run_backtracking(), shared by every mesh kind
 #include <CGAL/Mesh_backtracking/Statistics.h>
-#include <CGAL/Mesh_backtracking/internal/Cavity_2.h>
-#include <CGAL/Mesh_backtracking/internal/Driver.h>
-#include <CGAL/Mesh_backtracking/internal/Triangle_cavity.h>
+#include <CGAL/Mesh_backtracking/Visitor.h>
+#include <CGAL/Mesh_backtracking/internal/Triangulation_2_adaptor.h>
+#include <CGAL/Mesh_backtracking/internal/run_backtracking.h>
 #include <CGAL/Mesh_backtracking/parameters.h>
 #include <CGAL/Mesh_backtracking/quality_measures.h>
-#include <CGAL/Mesh_backtracking/triangle_parameters.h>
 #include <CGAL/Mesh_optimization_return_code.h>
 #include <CGAL/Named_function_parameters.h>
 #include <CGAL/assertions.h>
 #include <CGAL/property_map.h>
+#include <CGAL/tags.h>
 
 #include <memory>
 #include <type_traits>
@@ -39,7 +38,7 @@ struct Is_triangulation_2<T, std::void_t<typename T::Triangulation_data_structur
                                          decltype(std::declval<T&>().finite_faces_begin()),
                                          decltype(std::declval<T&>().tds())>> : std::true_type {};
 
-template <class Tr, class NamedParameters>
+template <class ConcurrencyTag, class Tr, class NamedParameters>
 Mesh_optimization_return_code backtrack_triangulation_2(Tr& tr, const NamedParameters& np)
 {
   using CGAL::parameters::choose_parameter;
@@ -60,7 +59,7 @@ Mesh_optimization_return_code backtrack_triangulation_2(Tr& tr, const NamedParam
     if(st != nullptr) *st = Backtracking_statistics();
     return BOUND_REACHED;
   }
-  return run_backtracking(Engine_factory_triangles<Adaptor>{&adaptor}, with_triangle_defaults(np));
+  return run_backtracking<ConcurrencyTag>(adaptor, np);
 }
 
 } // namespace internal
@@ -112,6 +111,10 @@ Operations that rely on the empty-circle property (`insert()`, `insert_constrain
 `refine_Delaunay_mesh_2()` and `lloyd_optimize_mesh_2()`) must not be called afterwards: run them
 before back-tracking.
 
+@tparam ConcurrencyTag `CGAL::Sequential_tag` (the default), `CGAL::Parallel_tag` (needs TBB: link
+        `CGAL::TBB_support`) or `CGAL::Parallel_if_available_tag`: the parallel mode of
+        `CGAL::backtrack_optimize_mesh_3()` (see the user manual, section "The Parallel Mode"), with
+        the same guarantees and a result that does not depend on the number of threads
 @tparam Triangulation a CGAL 2D triangulation, as above, with an exact `Orientation_2` (for
         example on `CGAL::Exact_predicates_inexact_constructions_kernel`)
 @tparam NamedParameters a sequence of \ref bgl_namedparameters "Named Parameters"
@@ -185,6 +188,16 @@ A triangulation of dimension lower than 2 is left as it is.
     \cgalParamType{`bool`}
     \cgalParamDefault{`true`}
   \cgalParamNEnd
+  \cgalParamNBegin{do_relocate_vertices}
+    \cgalParamDescription{before growing a region around an ill-shaped face, try to relocate each of its
+                          vertices: the region is then the star of the vertex, re-meshed from a point
+                          searched from the vertex's own place (or from one of the star's boundary
+                          vertices, which collapses an edge); the first relocation accepted is kept. A
+                          relocation keeps the number of faces (or lowers it). Vertices on a constrained edge, on the convex hull or on the
+                          border of the domain, and vertices of `vertex_is_constrained_map`, are never moved}
+    \cgalParamType{`bool`}
+    \cgalParamDefault{`true`}
+  \cgalParamNEnd
   \cgalParamNBegin{number_of_iterations}
     \cgalParamDescription{the maximum number of passes at each threshold; after the first, every face still
                           ill-shaped is queued again, as long as the previous pass changed something}
@@ -238,12 +251,13 @@ A triangulation of dimension lower than 2 is left as it is.
 \sa `CGAL::backtrack_optimize_mesh_3()`, `CGAL::backtrack_optimize_surface_mesh()`,
     `CGAL::refine_Delaunay_mesh_2()`, `CGAL::lloyd_optimize_mesh_2()`
 */
-template <class Triangulation, class NamedParameters = Mesh_backtracking::parameters::Default_named_parameters>
+template <class ConcurrencyTag = CGAL::Sequential_tag, class Triangulation,
+          class NamedParameters = Mesh_backtracking::parameters::Default_named_parameters>
 std::enable_if_t<Mesh_backtracking::internal::Is_triangulation_2<Triangulation>::value, Mesh_optimization_return_code>
 backtrack_optimize_mesh_2(Triangulation& triangulation,
                           const NamedParameters& np = Mesh_backtracking::parameters::default_values())
 {
-  return Mesh_backtracking::internal::backtrack_triangulation_2(triangulation, np);
+  return Mesh_backtracking::internal::backtrack_triangulation_2<ConcurrencyTag>(triangulation, np);
 }
 
 } // namespace CGAL

@@ -11,10 +11,12 @@
 #define CGAL_BACKTRACK_OPTIMIZE_MESH_3_H
 
 #include <CGAL/Mesh_backtracking/Statistics.h>
+#include <CGAL/Mesh_backtracking/Visitor.h>
 #include <CGAL/Mesh_backtracking/copy_c3t3.h>
-#include <CGAL/Mesh_backtracking/internal/Adaptors_3.h>
-#include <CGAL/Mesh_backtracking/internal/Cavity_3.h>
-#include <CGAL/Mesh_backtracking/internal/Driver.h>
+#include <CGAL/Mesh_backtracking/internal/C3T3_domain.h>
+#include <CGAL/Mesh_backtracking/internal/Tetrahedra_adaptor.h>
+#include <CGAL/Mesh_backtracking/internal/Triangulation_3_domain.h>
+#include <CGAL/Mesh_backtracking/internal/run_backtracking.h>
 #include <CGAL/Mesh_backtracking/parameters.h>
 #include <CGAL/Mesh_backtracking/quality_measures.h>
 #include <CGAL/Mesh_optimization_return_code.h>
@@ -22,7 +24,6 @@
 #include <CGAL/property_map.h>
 #include <CGAL/tags.h>
 
-#include <memory>
 #include <type_traits>
 #include <utility>
 
@@ -44,98 +45,6 @@ struct Is_triangulation_3<T, std::void_t<typename T::Triangulation_data_structur
                                          decltype(std::declval<T&>().tds())>>
   : std::bool_constant<!Is_c3t3<T>::value> {};
 
-// The default threshold of a measure: its `default_threshold()` if it has one, else 0.1.
-template <class Measure>
-auto default_threshold_of_impl(const Measure&, int) -> decltype(Measure::default_threshold())
-{
-  return Measure::default_threshold();
-}
-template <class Measure>
-double default_threshold_of_impl(const Measure&, long) { return 0.1; }
-template <class Measure>
-double default_threshold_of(const Measure& m) { return default_threshold_of_impl(m, 0); }
-
-// The concurrency of a run: `Parallel_if_available_tag` is `Parallel_tag` when TBB is linked.
-template <class ConcurrencyTag>
-struct Run_concurrency
-{
-  typedef ConcurrencyTag type;
-};
-template <>
-struct Run_concurrency<CGAL::Parallel_if_available_tag>
-{
-#ifdef CGAL_LINKED_WITH_TBB
-  typedef CGAL::Parallel_tag type;
-#else
-  typedef CGAL::Sequential_tag type;
-#endif
-};
-
-// Reads the options shared by every mesh kind, then runs the engine with the driver.
-template <class ConcurrencyTag = CGAL::Sequential_tag, class Engine_factory, class NamedParameters>
-Mesh_optimization_return_code run_backtracking(Engine_factory make_engine, const NamedParameters& np)
-{
-  using CGAL::parameters::choose_parameter;
-  using CGAL::parameters::get_parameter;
-  namespace cnp = CGAL::internal_np;
-  namespace mnp = CGAL::Mesh_backtracking::internal_np;
-
-  const typename CGAL::internal_np::Lookup_named_param_def<mnp::quality_measure_t, NamedParameters,
-                                                           typename Engine_factory::Default_measure>::type measure = choose_parameter<typename Engine_factory::Default_measure>(get_parameter(np, mnp::quality_measure));
-
-  Driver_options dopt;
-  dopt.threshold = choose_parameter(get_parameter(np, mnp::quality_threshold), default_threshold_of(measure));
-  dopt.final_threshold = choose_parameter(get_parameter(np, mnp::final_quality_threshold), dopt.threshold);
-  dopt.maximum_number_of_passes = choose_parameter(get_parameter(np, cnp::number_of_iterations), 2);
-  dopt.maximum_running_time = choose_parameter(get_parameter(np, cnp::maximum_running_time), 0.);
-  dopt.requeue_new_elements = choose_parameter(get_parameter(np, mnp::do_requeue_new_elements), true);
-  dopt.verbose = choose_parameter(get_parameter(np, cnp::verbose), false);
-
-  Cavity_options copt;
-  copt.threshold = dopt.threshold;
-  copt.maximum_number_of_expansions = choose_parameter(get_parameter(np, mnp::maximum_number_of_expansions),
-                                                         Engine_factory::default_maximum_number_of_expansions);
-  copt.initial_region = choose_parameter(get_parameter(np, mnp::initial_region), Initial_region::FACET_NEIGHBORS);
-  copt.vertex_placement = choose_parameter(get_parameter(np, mnp::vertex_placement), Vertex_placement::OPTIMIZED);
-  copt.remesh_from_boundary_vertex = choose_parameter(get_parameter(np, mnp::do_remesh_from_boundary_vertex), true);
-  copt.expand_when_not_better = choose_parameter(get_parameter(np, mnp::do_expand_when_not_better), true);
-  copt.retry_other_initial_regions = choose_parameter(get_parameter(np, mnp::do_retry_other_initial_regions), true);
-  copt.relocate_vertices = choose_parameter(get_parameter(np, mnp::do_relocate_vertices), true);
-
-  typedef typename CGAL::internal_np::Lookup_named_param_def<cnp::visitor_t, NamedParameters, Default_visitor>::type Visitor_param;
-  Visitor_param visitor_param = choose_parameter<Default_visitor>(get_parameter(np, cnp::visitor));
-  auto& visitor = unwrap(visitor_param);
-
-  Backtracking_statistics* stats_out =
-    choose_parameter<Backtracking_statistics*>(get_parameter(np, mnp::statistics));
-
-  auto engine = make_engine(measure, copt);
-  typedef typename Run_concurrency<ConcurrencyTag>::type Concurrency;
-#ifndef CGAL_LINKED_WITH_TBB
-  static_assert(!std::is_same<Concurrency, CGAL::Parallel_tag>::value,
-                "CGAL::Parallel_tag needs TBB (link CGAL::TBB_support, which defines CGAL_LINKED_WITH_TBB)");
-#endif
-  Driver<std::remove_reference_t<decltype(*engine)>, std::remove_reference_t<decltype(visitor)>, Concurrency>
-    driver(*engine, visitor, dopt);
-  Backtracking_statistics stats;
-  const Mesh_optimization_return_code code = driver.run(stats);
-  if(stats_out != nullptr) *stats_out = stats;
-  return code;
-}
-
-template <class Adaptor>
-struct Engine_factory_3
-{
-  typedef Dihedral_and_radius_ratio_3 Default_measure;
-  static constexpr std::size_t default_maximum_number_of_expansions = 40;
-  Adaptor* adaptor;
-  template <class Measure>
-  std::unique_ptr<Cavity_engine_3<Adaptor, Measure>> operator()(const Measure& m, const Cavity_options& o) const
-  {
-    return std::make_unique<Cavity_engine_3<Adaptor, Measure>>(*adaptor, m, o);
-  }
-};
-
 template <class ConcurrencyTag, class C3T3, class NamedParameters>
 Mesh_optimization_return_code backtrack_c3t3(C3T3& c3t3, const NamedParameters& np)
 {
@@ -144,9 +53,10 @@ Mesh_optimization_return_code backtrack_c3t3(C3T3& c3t3, const NamedParameters& 
   typedef typename C3T3::Triangulation::Cell_handle Cell_handle;
   typedef CGAL::Constant_property_map<Cell_handle, bool> Default_selector;
   auto selector = choose_parameter(get_parameter(np, CGAL::internal_np::cell_selector), Default_selector(true));
-  typedef C3T3_adaptor<C3T3, decltype(selector)> Adaptor;
-  Adaptor adaptor(c3t3, selector);
-  return run_backtracking<ConcurrencyTag>(Engine_factory_3<Adaptor>{&adaptor}, np);
+  typedef C3T3_domain<C3T3, decltype(selector)> Domain;
+  Domain domain(c3t3, selector);
+  Tetrahedra_adaptor<Domain> adaptor(domain);
+  return run_backtracking<ConcurrencyTag>(adaptor, np);
 }
 
 template <class ConcurrencyTag, class Tr, class NamedParameters>
@@ -172,9 +82,10 @@ Mesh_optimization_return_code backtrack_triangulation_3(Tr& tr, const NamedParam
   const bool has_edges = !is_default_parameter<NamedParameters, cnp::edge_is_constrained_t>::value;
   const bool has_vertices = !is_default_parameter<NamedParameters, cnp::vertex_is_constrained_t>::value;
 
-  typedef Triangulation_3_adaptor<Tr, decltype(selector), decltype(edges), decltype(vertices)> Adaptor;
-  Adaptor adaptor(tr, selector, has_facets ? &facets : nullptr, edges, vertices, has_edges, has_vertices);
-  return run_backtracking<ConcurrencyTag>(Engine_factory_3<Adaptor>{&adaptor}, np);
+  typedef Triangulation_3_domain<Tr, decltype(selector), decltype(edges), decltype(vertices)> Domain;
+  Domain domain(tr, selector, has_facets ? &facets : nullptr, edges, vertices, has_edges, has_vertices);
+  Tetrahedra_adaptor<Domain> adaptor(domain);
+  return run_backtracking<ConcurrencyTag>(adaptor, np);
 }
 
 } // namespace internal

@@ -10,19 +10,19 @@
 #ifndef CGAL_BACKTRACK_OPTIMIZE_SURFACE_MESH_H
 #define CGAL_BACKTRACK_OPTIMIZE_SURFACE_MESH_H
 
-#include <CGAL/backtrack_optimize_mesh_3.h> // run_backtracking(), shared by every mesh kind
 #include <CGAL/Mesh_backtracking/Statistics.h>
-#include <CGAL/Mesh_backtracking/internal/Surface_cavity.h>
-#include <CGAL/Mesh_backtracking/internal/Triangle_cavity.h>
+#include <CGAL/Mesh_backtracking/Visitor.h>
+#include <CGAL/Mesh_backtracking/internal/Face_graph_adaptor.h>
+#include <CGAL/Mesh_backtracking/internal/run_backtracking.h>
 #include <CGAL/Mesh_backtracking/parameters.h>
 #include <CGAL/Mesh_backtracking/quality_measures.h>
-#include <CGAL/Mesh_backtracking/triangle_parameters.h>
 #include <CGAL/Mesh_optimization_return_code.h>
 #include <CGAL/Named_function_parameters.h>
 #include <CGAL/assertions.h>
 #include <CGAL/boost/graph/helpers.h>
 #include <CGAL/boost/graph/named_params_helper.h>
 #include <CGAL/property_map.h>
+#include <CGAL/tags.h>
 
 #include <boost/graph/graph_traits.hpp>
 
@@ -47,7 +47,7 @@ constexpr double surface_maximum_relative_deviation = 0.1;
 
 namespace internal {
 
-template <class TriangleMesh, class NamedParameters>
+template <class ConcurrencyTag, class TriangleMesh, class NamedParameters>
 Mesh_optimization_return_code backtrack_surface_mesh(TriangleMesh& tm, const NamedParameters& np)
 {
   using CGAL::parameters::choose_parameter;
@@ -74,10 +74,10 @@ Mesh_optimization_return_code backtrack_surface_mesh(TriangleMesh& tm, const Nam
                                   CGAL::Constant_property_map<face_descriptor, int>(0));
   const bool has_vertices = !is_default_parameter<NamedParameters, cnp::vertex_is_constrained_t>::value;
 
-  typedef Surface_mesh_adaptor<TriangleMesh, VPM, GT, decltype(edges), decltype(vertices), decltype(patches)> Adaptor;
+  typedef Face_graph_adaptor<TriangleMesh, VPM, GT, decltype(edges), decltype(vertices), decltype(patches)> Adaptor;
   Adaptor adaptor(tm, vpm, gt, edges, vertices, patches, has_vertices, surface_maximum_normal_deviation,
                   surface_maximum_relative_deviation);
-  return run_backtracking(Engine_factory_triangles<Adaptor>{&adaptor}, with_triangle_defaults(np));
+  return run_backtracking<ConcurrencyTag>(adaptor, np);
 }
 
 } // namespace internal
@@ -132,6 +132,10 @@ vertices of a `Surface_mesh` are only marked as removed (call `collect_garbage()
 until then `num_vertices()` and the like count the removed elements too).
 Property maps other than the ones below are not updated for new elements.
 
+@tparam ConcurrencyTag `CGAL::Sequential_tag` (the default), `CGAL::Parallel_tag` (needs TBB: link
+        `CGAL::TBB_support`) or `CGAL::Parallel_if_available_tag`: the parallel mode of
+        `CGAL::backtrack_optimize_mesh_3()` (see the user manual, section "The Parallel Mode"), with
+        the same guarantees and a result that does not depend on the number of threads
 @tparam TriangleMesh a model of `MutableFaceGraph` whose faces are triangles, for example
         `CGAL::Surface_mesh` or `CGAL::Polyhedron_3`
 @tparam NamedParameters a sequence of \ref bgl_namedparameters "Named Parameters"
@@ -202,6 +206,17 @@ Property maps other than the ones below are not updated for new elements.
     \cgalParamDescription{when the region grown from `initial_region` is refused, grow the same ill-shaped
                           triangle again from each of the two other initial regions (nothing is modified
                           before a region is accepted) and keep the first one accepted}
+    \cgalParamType{`bool`}
+    \cgalParamDefault{`true`}
+  \cgalParamNEnd
+  \cgalParamNBegin{do_relocate_vertices}
+    \cgalParamDescription{before growing a region around an ill-shaped triangle, try to relocate each of its
+                          vertices: the region is then the star of the vertex, re-meshed from a point
+                          searched from the vertex's own place (or from one of the star's boundary
+                          vertices, which collapses an edge); the first relocation accepted is kept. A
+                          relocation keeps the number of triangles (or lowers it). Vertices on a border, on a constrained edge or on the border of
+                          a surface patch, and vertices of `vertex_is_constrained_map`, are never moved; a
+                          moved vertex is put on the input surface}
     \cgalParamType{`bool`}
     \cgalParamDefault{`true`}
   \cgalParamNEnd
@@ -294,12 +309,13 @@ Property maps other than the ones below are not updated for new elements.
     `CGAL::Polygon_mesh_processing::isotropic_remeshing()`,
     `CGAL::Polygon_mesh_processing::detect_sharp_edges()`
 */
-template <class TriangleMesh, class NamedParameters = Mesh_backtracking::parameters::Default_named_parameters>
+template <class ConcurrencyTag = CGAL::Sequential_tag, class TriangleMesh,
+          class NamedParameters = Mesh_backtracking::parameters::Default_named_parameters>
 Mesh_optimization_return_code
 backtrack_optimize_surface_mesh(TriangleMesh& tm,
                                 const NamedParameters& np = Mesh_backtracking::parameters::default_values())
 {
-  return Mesh_backtracking::internal::backtrack_surface_mesh(tm, np);
+  return Mesh_backtracking::internal::backtrack_surface_mesh<ConcurrencyTag>(tm, np);
 }
 
 } // namespace CGAL

@@ -36,6 +36,10 @@
 #include <set>
 #include <vector>
 
+#ifdef CGAL_LINKED_WITH_TBB
+#  include <tbb/global_control.h>
+#endif
+
 typedef CGAL::Exact_predicates_inexact_constructions_kernel K;
 typedef K::Point_2 Point;
 typedef CGAL::Triangulation_vertex_base_2<K> Vb;
@@ -100,7 +104,7 @@ std::vector<Point> jittered_grid(int n, double jitter)
   return mb_test::jittered_grid<Point>(n, jitter, CGAL::get_default_random());
 }
 
-template <class Tr, class Measure, class NP>
+template <class ConcurrencyTag = CGAL::Sequential_tag, class Tr, class Measure, class NP>
 MB::Backtracking_statistics run_and_check(Tr& tr, const Measure& m, double threshold, const NP& np, const char* name)
 {
   mb_test::check_triangulation_2(tr, is_valid_2(tr));
@@ -108,7 +112,8 @@ MB::Backtracking_statistics run_and_check(Tr& tr, const Measure& m, double thres
   MB::Backtracking_statistics st;
   CGAL::Real_timer timer;
   timer.start();
-  const CGAL::Mesh_optimization_return_code code = CGAL::backtrack_optimize_mesh_2(tr, params::extend(np).statistics(&st));
+  const CGAL::Mesh_optimization_return_code code =
+    CGAL::backtrack_optimize_mesh_2<ConcurrencyTag>(tr, params::extend(np).statistics(&st));
   timer.stop();
   const auto after = mb_test::check_after_2(tr, is_valid_2(tr), before, m, threshold, st);
   MB_CHECK(code == CGAL::BOUND_REACHED || code == CGAL::CANT_IMPROVE_ANYMORE || code == CGAL::MAX_ITERATION_NUMBER_REACHED);
@@ -401,6 +406,26 @@ int main(int argc, char** argv)
     MB_CHECK(CGAL::backtrack_optimize_mesh_2(t, params::statistics(&st)) == CGAL::BOUND_REACHED);
     MB_CHECK(t.number_of_vertices() == 2);
   }
+#ifdef CGAL_LINKED_WITH_TBB
+  {
+    // The parallel mode: the invariants, and the same triangulation on one thread as on all.
+    T2 all = mb_test::flipped_delaunay<K>(jittered_grid(30, 0.3), 0.35, CGAL::get_default_random());
+    T2 one = all;
+    const MB::Backtracking_statistics st =
+      run_and_check<CGAL::Parallel_tag>(all, MB::Triangle_radius_ratio(), thr, params::default_values(),
+                                        "flipped Delaunay grid (parallel)");
+    MB_CHECK(2 * st.number_of_ill_shaped_elements_after <= st.number_of_ill_shaped_elements);
+    {
+      tbb::global_control c(tbb::global_control::max_allowed_parallelism, 1);
+      run_and_check<CGAL::Parallel_tag>(one, MB::Triangle_radius_ratio(), thr, params::default_values(),
+                                        "flipped Delaunay grid (parallel, one thread)");
+    }
+    MB_CHECK_MSG(mb_test::dump_faces(all) == mb_test::dump_faces(one),
+                 "the parallel mode gave another triangulation on one thread than on all");
+  }
+#else
+  std::cout << "parallel mode not tested: built without TBB" << std::endl;
+#endif
   grid_degeneracies();
   pinned_vertices();
   std::cout << "done" << std::endl;

@@ -529,9 +529,10 @@ int test_parallel_staleness()
   typedef CGAL::Constant_property_map<std::pair<Robust_vertex, Robust_vertex>, bool> Edges;
   typedef CGAL::Constant_property_map<Robust_vertex, bool> Vertices;
   typedef CGAL::Constant_property_map<Robust_facet, bool> Facets;
-  typedef MBI::Triangulation_3_adaptor<Robust_triangulation, Selector, Edges, Vertices> Adaptor;
-  typedef MBI::Cavity_engine_3<Adaptor, MB::Dihedral_and_radius_ratio_3> Engine;
-  typedef std::unordered_set<Robust_cell, MBI::Handle_hash> Set;
+  typedef MBI::Triangulation_3_domain<Robust_triangulation, Selector, Edges, Vertices> Domain;
+  typedef MBI::Tetrahedra_adaptor<Domain> Adaptor;
+  typedef MBI::Cavity_engine<Adaptor, MB::Dihedral_and_radius_ratio_3> Engine;
+  typedef std::unordered_set<Robust_cell, Engine::Element_hash> Set;
 
   Rng rng(3);
   mb_test::Robust_tr mt(
@@ -539,7 +540,8 @@ int test_parallel_staleness()
   Robust_triangulation& tr = mt.triangulation();
   // Optimized first: the cells left ill-shaped are those whose every attempt is refused.
   CGAL::backtrack_optimize_mesh_3(tr, MB::parameters::quality_threshold(0.5).maximum_number_of_expansions(2));
-  Adaptor adaptor(tr, Selector(true), static_cast<const Facets*>(nullptr), Edges(false), Vertices(false), false, false);
+  Domain domain(tr, Selector(true), static_cast<const Facets*>(nullptr), Edges(false), Vertices(false), false, false);
+  Adaptor adaptor(domain);
   // The defaults of the entry point but a threshold of 0.5 and a step cap of 2: many refusals.
   MBI::Cavity_options o;
   o.threshold = 0.5;
@@ -577,7 +579,7 @@ int test_parallel_staleness()
     for(Robust_cell x : star) {
       if(touched.count(x) > 0) continue;
       const Set deleted = {x};
-      MB_CHECK_MSG((MBI::is_stale_region<4>(grower, false, deleted, none)),
+      MB_CHECK_MSG((MBI::is_stale_region(engine, grower, false, deleted, none)),
                    "the refusal of a region stands after a cell of its first attempt was deleted");
       ++stale;
       break;
@@ -591,7 +593,7 @@ int test_parallel_staleness()
     for(Robust_cell y : cells)
       if(read.count(y) == 0) {
         const Set deleted = {y};
-        MB_CHECK(!(MBI::is_stale_region<4>(grower, false, deleted, none)));
+        MB_CHECK(!(MBI::is_stale_region(engine, grower, false, deleted, none)));
         ++kept;
         break;
       }
@@ -613,8 +615,15 @@ int test_face_pairing()
   Rng rng(4);
   mb_test::Robust_tr mt(
     mb_test::delaunay_mesh(jittered_lattice(rng, 5, 0.3), {}, mb_test::Listed_constraints(), rng, "pairing"));
-  const Robust_triangulation& tr = mt.triangulation();
-  std::vector<MBI::Face_key> keys;
+  Robust_triangulation& tr = mt.triangulation();
+  typedef CGAL::Constant_property_map<Robust_cell, bool> Selector;
+  typedef CGAL::Constant_property_map<std::pair<Robust_vertex, Robust_vertex>, bool> Edges;
+  typedef CGAL::Constant_property_map<Robust_vertex, bool> Vertices;
+  typedef CGAL::Constant_property_map<Robust_facet, bool> Facets;
+  typedef MBI::Triangulation_3_domain<Robust_triangulation, Selector, Edges, Vertices> Domain;
+  Domain domain(tr, Selector(true), static_cast<const Facets*>(nullptr), Edges(false), Vertices(false), false, false);
+  const MBI::Tetrahedra_adaptor<Domain> adaptor(domain);
+  std::vector<MBI::Face_key<3>> keys;
   std::size_t stars = 0, shared_edges = 0;
   auto boundary_of_star = [&](Robust_vertex v) {
     std::vector<Robust_cell> star;
@@ -628,16 +637,16 @@ int test_face_pairing()
     if(is_interior(tr, v)) interior.push_back(v);
   for(Robust_vertex v : interior) {
     const std::vector<Robust_facet> b = boundary_of_star(v);
-    MB_CHECK(MBI::star_faces_pair_up(b, Robust_vertex(), keys));
-    MB_CHECK(MBI::star_faces_pair_up(b, v, keys));
+    MB_CHECK(MBI::star_faces_pair_up(adaptor, b, Robust_vertex(), keys));
+    MB_CHECK(MBI::star_faces_pair_up(adaptor, b, v, keys));
     const Robust_vertex w = b.front().first->vertex((b.front().second + 1) % 4); // on the boundary
-    MB_CHECK(MBI::star_faces_pair_up(b, w, keys));
+    MB_CHECK(MBI::star_faces_pair_up(adaptor, b, w, keys));
     std::vector<Robust_facet> broken(b.begin() + 1, b.end());
-    MB_CHECK(!MBI::star_faces_pair_up(broken, Robust_vertex(), keys));
-    MB_CHECK(!MBI::star_faces_pair_up(broken, w, keys));
+    MB_CHECK(!MBI::star_faces_pair_up(adaptor, broken, Robust_vertex(), keys));
+    MB_CHECK(!MBI::star_faces_pair_up(adaptor, broken, w, keys));
     broken = b;
     broken.push_back(b.front());
-    MB_CHECK(!MBI::star_faces_pair_up(broken, Robust_vertex(), keys));
+    MB_CHECK(!MBI::star_faces_pair_up(adaptor, broken, Robust_vertex(), keys));
     // Two stars whose boundaries share an edge but no facet (a boundary pinched along an edge).
     for(Robust_vertex u : interior) {
       Robust_cell ec;
@@ -658,7 +667,7 @@ int test_face_pairing()
       if(!shares_edge || shares_facet) continue;
       broken = b;
       broken.insert(broken.end(), bu.begin(), bu.end());
-      MB_CHECK(!MBI::star_faces_pair_up(broken, Robust_vertex(), keys));
+      MB_CHECK(!MBI::star_faces_pair_up(adaptor, broken, Robust_vertex(), keys));
       ++shared_edges;
       break;
     }

@@ -29,6 +29,10 @@
 
 #include <CGAL/backtrack_optimize_surface_mesh.h>
 
+#ifdef CGAL_LINKED_WITH_TBB
+#  include <tbb/global_control.h>
+#endif
+
 #include <cstdlib>
 #include <functional>
 #include <iostream>
@@ -91,7 +95,7 @@ const double hausdorff_fraction_of_edge = 0.5;
 // points instead of 400,000 (several per triangle still).
 bool small_inputs = false;
 
-template <class TM, class Measure, class EdgeMap, class PatchMap, class NP>
+template <class ConcurrencyTag = CGAL::Sequential_tag, class TM, class Measure, class EdgeMap, class PatchMap, class NP>
 Result run_and_check(TM& tm, const char* name, const Measure& m, double threshold, const EdgeMap& ecm,
                      const PatchMap& fpm, const NP& np, mb_test::Surface_check_options opt = mb_test::Surface_check_options())
 {
@@ -103,7 +107,7 @@ Result run_and_check(TM& tm, const char* name, const Measure& m, double threshol
   Result res;
   CGAL::Real_timer timer;
   timer.start();
-  const CGAL::Mesh_optimization_return_code code = CGAL::backtrack_optimize_surface_mesh(
+  const CGAL::Mesh_optimization_return_code code = CGAL::backtrack_optimize_surface_mesh<ConcurrencyTag>(
     tm, params::extend(np).statistics(&res.st).edge_is_constrained_map(ecm).face_patch_map(fpm));
   timer.stop();
   const auto after = mb_test::check_after_surface(tm, input, before, m, threshold, ecm, fpm, res.st, opt, &res.hausdorff);
@@ -213,7 +217,32 @@ int main(int argc, char** argv)
   // Surfaces full of bad triangles: the defaults repair at least half of those under 0.1.
   run_file<SM>("cow.off", thr, 0., true);
   if(!small) run_file<SM>("man.off", thr, 0., true);
+  if(!small) run_file<SM>("hand.off", thr, 0., true);
   run_file<Polyhedron>("cow.off", thr, 0., true);
+#ifdef CGAL_LINKED_WITH_TBB
+  {
+    // The parallel mode: the invariants, at least half of the triangles under 0.1 repaired, and
+    // the same mesh on one thread as on all of them.
+    SM all, one;
+    MB_CHECK(read_mesh("cow.off", all));
+    MB_CHECK(read_mesh("cow.off", one));
+    auto ecm_all = sharp_edges(all, 0.);
+    auto fpm_all = single_patch(all);
+    const Result r = run_and_check<CGAL::Parallel_tag>(all, "cow.off (parallel)", MB::Triangle_radius_ratio(), thr,
+                                                       ecm_all, fpm_all, params::default_values());
+    MB_CHECK(2 * r.below_01_after <= r.below_01_before);
+    {
+      tbb::global_control c(tbb::global_control::max_allowed_parallelism, 1);
+      auto ecm_one = sharp_edges(one, 0.);
+      auto fpm_one = single_patch(one);
+      run_and_check<CGAL::Parallel_tag>(one, "cow.off (parallel, one thread)", MB::Triangle_radius_ratio(), thr, ecm_one,
+                                        fpm_one, params::default_values());
+    }
+    MB_CHECK_MSG(dump(all) == dump(one), "the parallel mode gave another mesh on one thread than on all");
+  }
+#else
+  std::cout << "parallel mode not tested: built without TBB" << std::endl;
+#endif
 
   {
     // Smooth and clean: nothing under the default threshold; a high threshold exercises it.

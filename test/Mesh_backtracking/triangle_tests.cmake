@@ -6,10 +6,11 @@
 
 # 2D triangulations: Mesh_2 output (polygon with holes, polygon with a polyline constraint) and
 # jittered grids triangulated without Delaunay. Needs no data file.
-mesh_backtracking_add_test(test_mesh_2 LABELS optimizer triangles TIMEOUT 600)
+mesh_backtracking_add_test(test_mesh_2 LABELS optimizer triangles TIMEOUT 600 LIBRARIES ${_mb_tbb_library})
 
 # Triangle surface meshes from Debian's libcgal-demo data: cow, man, elephant, fandisk with sharp
-# edges, elephant with holes, and a planar grid; Surface_mesh and Polyhedron_3.
+# edges, elephant with holes, and a planar grid; Surface_mesh and Polyhedron_3; with TBB, the
+# parallel mode on cow.off (the same mesh on one thread as on all).
 # The sanitizer build, where a run costs several times more, runs it on fewer and smaller inputs.
 if(MESH_BACKTRACKING_SANITIZE)
   set(_mb_surface_args small)
@@ -17,6 +18,6 @@ else()
   set(_mb_surface_args)
 endif()
 mesh_backtracking_add_test(test_surface_mesh LABELS optimizer triangles NEEDS_DATA TIMEOUT 900
-                           ARGS ${_mb_surface_args})
+                           ARGS ${_mb_surface_args} LIBRARIES ${_mb_tbb_library})
 add_test(NAME test_mesh_2_random COMMAND test_mesh_2 random 1000 1)
 set_tests_properties(test_mesh_2_random PROPERTIES TIMEOUT 600 LABELS "Mesh_backtracking;optimizer;triangles;robustness")

@@ -273,6 +273,72 @@ inline auto paper_settings()
 
 } // namespace parameters
 
+/*!
+\ingroup PkgMeshBacktrackingQuality
+
+The default quality threshold of the triangle optimizers (`CGAL::backtrack_optimize_mesh_2()`,
+`CGAL::backtrack_optimize_surface_mesh()`) for a measure without its own `default_threshold()`:
+0.3. On `Triangle_radius_ratio` (the default measure) a triangle is then ill-shaped when it is a
+needle whose smallest angle is below about 9.3 degrees (isosceles) or a cap whose largest angle is
+above about 133 degrees (isosceles). Every triangle that `CGAL::refine_Delaunay_mesh_2()`
+guarantees with its default angle bound (20.7 degrees) is above 0.24, almost all above 0.5.
+
+Like the paper's threshold on tetrahedra (30 times the optimal gamma), it singles out the elements
+that really are ill-shaped; it is also the bound under which a new triangle counts as ill-shaped in
+the acceptance rule (no more ill-shaped triangles than the cavity had), so a higher threshold
+also protects the fair triangles around a bad one, at the cost of more regions tried and more
+vertices removed: on CGAL's surfaces full of bad triangles (cow.off, man.off), 0.5 repairs a few
+more of the triangles under 0.1 than 0.3 does, in about three times the time, and removes about
+three times as many triangles.
+*/
+inline double default_triangle_quality_threshold() { return Default_settings::triangle_quality_threshold; }
+
+namespace parameters {
+
+/*!
+\ingroup PkgMeshBacktrackingRef
+
+The paper's settings for triangles (section 2.2), as close as the package's procedure allows: the
+initial region made of the ill-shaped triangle and the triangles sharing an edge with it, a step cap
+of 10, the new vertex at the centroid, one pass over the ill-shaped triangles of the original mesh,
+each examined once, no relocation of a vertex, no re-meshing from a boundary vertex, no growth of a
+region that is star-shaped but not better and no second try from another initial region. The paper gives no triangle measure;
+the measure stays `Triangle_radius_ratio` with `default_triangle_quality_threshold()`. Parameters
+chained after it override it, e.g. `triangle_paper_settings().statistics(&s)`.
+(`paper_settings()` sets a tetrahedron measure and is for `CGAL::backtrack_optimize_mesh_3()`.)
+
+These settings do not make the procedure the paper's exactly; as for tetrahedra (see
+`paper_settings()`), these parts are the package's own, with no named parameter to change them:
+- <b>Visibility.</b> Every boundary edge of the region must be strictly visible from the centre
+  (each new triangle counter-clockwise, decided with the exact orientation predicate on the rounded
+  coordinates of the new vertex, in the plane in 2D and in a local plane on a surface), where the
+  paper asks that lines from the centre to the region's vertices cross no element.
+- <b>Growth.</b> Each step adds one triangle, the one behind the most failing edges (the paper removes
+  the element with the most intersections and its vicinity, if necessary).
+- <b>Blocked growth.</b> An alternative triangle of the region's neighbourhood is added and the growth
+  goes on, where the paper deletes alternative elements and restarts the process.
+- <b>Acceptance.</b> Besides every new triangle better than the worst one replaced, the new triangles
+  may not have more ill-shaped triangles than the old ones, and the region must be a topological
+  disk (a pinched or holed region is first filled by growing it); both checks are always on.
+- <b>Order and centroid.</b> The ill-shaped triangles are examined worst first (the paper gives no
+  order), and the centre is the area centroid of the region.
+*/
+inline auto triangle_paper_settings()
+{
+  return default_values()
+    .maximum_number_of_expansions(Paper_settings::maximum_number_of_expansions)
+    .initial_region(Paper_settings::initial_region_triangles)
+    .vertex_placement(Paper_settings::vertex_placement)
+    .number_of_iterations(Paper_settings::number_of_iterations)
+    .do_requeue_new_elements(Paper_settings::do_requeue_new_elements)
+    .do_expand_when_not_better(Paper_settings::do_expand_when_not_better)
+    .do_retry_other_initial_regions(Paper_settings::do_retry_other_initial_regions)
+    .do_relocate_vertices(Paper_settings::do_relocate_vertices)
+    .do_remesh_from_boundary_vertex(Paper_settings::do_remesh_from_boundary_vertex);
+}
+
+} // namespace parameters
+
 namespace internal {
 
 // True for any CGAL named-parameter pack (and so for the package's own, which derive from it).

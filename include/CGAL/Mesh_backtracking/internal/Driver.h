@@ -11,6 +11,8 @@
 #define CGAL_MESH_BACKTRACKING_INTERNAL_DRIVER_H
 
 #include <CGAL/Mesh_backtracking/Statistics.h>
+#include <CGAL/Mesh_backtracking/Visitor.h>
+#include <CGAL/Mesh_backtracking/parameters.h>
 #include <CGAL/Mesh_optimization_return_code.h>
 #include <CGAL/Real_timer.h>
 #include <CGAL/tags.h>
@@ -34,17 +36,17 @@ namespace CGAL {
 namespace Mesh_backtracking {
 namespace internal {
 
-/// Options the driver reads (filled once from the named parameters by the entry points).
+/// Options the driver reads (filled once from the named parameters by `run_backtracking()`).
 struct Driver_options
 {
   double threshold = 0.;
   // Raised rounds of passes up to this threshold (none when it is not above `threshold`), by
   // steps of `threshold_step`.
   double final_threshold = 0.;
-  double threshold_step = 0.05;
-  std::size_t maximum_number_of_passes = 1; // in each round
-  double maximum_running_time = 0.; // 0: no limit
-  bool requeue_new_elements = false;
+  double threshold_step = Default_settings::threshold_step;
+  std::size_t maximum_number_of_passes = Default_settings::number_of_iterations; // in each round
+  double maximum_running_time = Default_settings::maximum_running_time; // 0: no limit
+  bool requeue_new_elements = Default_settings::do_requeue_new_elements;
   bool verbose = false;
 };
 
@@ -61,26 +63,10 @@ void for_each_index_concurrently(std::size_t n, const F& f)
 #endif
 }
 
-// The region grower of an engine that has one (the parallel mode's), else an empty type.
-struct No_region_grower {};
-template <class Engine, class = void>
-struct Region_grower_of { typedef No_region_grower type; };
-template <class Engine>
-struct Region_grower_of<Engine, std::void_t<typename Engine::Region_grower>>
-{
-  typedef typename Engine::Region_grower type;
-};
-
 // The number of ill-shaped elements whose regions are grown concurrently in one step of the
 // parallel mode. It is a constant, not a function of the number of threads, so that the result
 // of a run does not depend on the number of threads.
 constexpr std::size_t concurrent_batch_size = 32;
-
-struct Handle_hash
-{
-  template <class H>
-  std::size_t operator()(const H& h) const { return std::hash<const void*>()(static_cast<const void*>(&*h)); }
-};
 
 // Whether the decision on a region grown concurrently with the other regions of its batch may no
 // longer hold when its turn comes, after the earlier regions of the batch were applied (`deleted`:
@@ -88,8 +74,8 @@ struct Handle_hash
 // as its cells are all there. A refused region stands only if no attempt of its seed could now
 // decide otherwise: no cell that any of its attempts grew (`grower.cells_read()`) was deleted, and
 // none of them has a new neighbour.
-template <int number_of_neighbors, class Grower, class Set>
-bool is_stale_region(const Grower& grower, bool accepted, const Set& deleted, const Set& created)
+template <class Engine, class Grower, class Set>
+bool is_stale_region(const Engine& engine, const Grower& grower, bool accepted, const Set& deleted, const Set& created)
 {
   if(accepted) {
     for(const auto& c : grower.cells())
@@ -100,8 +86,8 @@ bool is_stale_region(const Grower& grower, bool accepted, const Set& deleted, co
   for(const auto& c : grower.cells_read())
     if(deleted.count(c) > 0) return true;
   for(const auto& c : grower.cells_read())
-    for(int j = 0; j < number_of_neighbors; ++j)
-      if(created.count(c->neighbor(j)) > 0) return true;
+    for(int j = 0; j < Engine::number_of_neighbors; ++j)
+      if(created.count(engine.neighbor(c, j)) > 0) return true;
   return false;
 }
 
@@ -111,26 +97,24 @@ bool is_stale_region(const Grower& grower, bool accepted, const Set& deleted, co
   around one element, and reports deleted and created elements through the callbacks the driver
   gives it.
 
-  Engine concept:
-    typedef Element_handle;
+  The engine is a `Cavity_engine` (its interface to the driver):
+    typedef Element_handle; typedef Element_hash; static constexpr int number_of_neighbors;
     template <class F> void for_each_element(F f);      // f(h, quality) for every changeable element
-    double quality(Element_handle h);
-    double worst_quality();                               // over every changeable element
+    template <class F> void for_each_changeable_element(F f);   // f(h), for concurrent scans
+    double quality(Element_handle h) const;
+    Element_handle neighbor(Element_handle h, int j) const;
     template <class OnRemoved, class OnCreated>
     std::pair<bool, Refusal_reason> try_region(Element_handle seed, Region_info& info,
                                                OnRemoved on_removed, OnCreated on_created);
         // on_removed(h) before an element is deleted, on_created(h, quality) after one is created
-    std::size_t number_of_elements();
-    std::size_t number_of_relocations();                  // regions that were a vertex's star
     void set_threshold(double);                           // between rounds of passes
-
-  With `ConcurrencyTag` = `CGAL::Parallel_tag`, the engine also provides region growers that
-  only read the mesh, so that several regions can be grown at the same time, and the elements
-  without their qualities, which the scans then compute concurrently:
-    template <class F> void for_each_changeable_element(F f);   // f(h)
+    the counters number_of_elements_deleted(), ..._created(), number_of_vertices_created(),
+    ..._removed(), number_of_regions_without_new_vertex(), number_of_relocations();
+    and, for the parallel mode, region growers that only read the mesh, so that several regions
+    can be grown at the same time:
     Region_grower make_grower() const;
     // grower.grow(seed, info) -> std::pair<bool, Refusal_reason>, grower.cells() (the region
-    // decided), grower.cells_read() (the cells of every region its attempts grew)
+    // decided), grower.cells_read() (the elements of every region its attempts grew)
     template <class OnRemoved, class OnCreated>
     void apply(Region_grower& g, Region_info& info, OnRemoved on_removed, OnCreated on_created);
 
@@ -413,7 +397,7 @@ private:
         ++stats.number_of_elements_already_removed;
         continue;
       }
-      if(is_stale_region<Engine::number_of_neighbors>(m_growers[i], m_results[i].first, m_deleted, m_created)) {
+      if(is_stale_region(m_engine, m_growers[i], m_results[i].first, m_deleted, m_created)) {
         ++stats.number_of_regions_postponed;
         heap.push(Entry(std::make_pair(m_batch[i].second, seq++), seed));
         m_pending.insert(seed);
@@ -433,16 +417,16 @@ private:
   Engine& m_engine;
   Visitor& m_visitor;
   Driver_options m_options;
-  std::unordered_set<Element_handle, Handle_hash> m_pending;
+  std::unordered_set<Element_handle, typename Engine::Element_hash> m_pending;
 
   // The parallel mode's buffers.
   std::vector<std::pair<Element_handle, double>> m_batch;
   std::vector<Element_handle> m_scanned;
   std::vector<double> m_scanned_quality;
-  std::vector<typename Region_grower_of<Engine>::type> m_growers;
+  std::vector<typename Engine::Region_grower> m_growers;
   std::vector<Region_info> m_infos;
   std::vector<std::pair<bool, Refusal_reason>> m_results;
-  std::unordered_set<Element_handle, Handle_hash> m_deleted, m_created;
+  std::unordered_set<Element_handle, typename Engine::Element_hash> m_deleted, m_created;
 };
 
 } // namespace internal

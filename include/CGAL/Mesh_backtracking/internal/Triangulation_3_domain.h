@@ -7,8 +7,8 @@
 //
 // Author(s)     : The Mesh_backtracking developers
 
-#ifndef CGAL_MESH_BACKTRACKING_INTERNAL_ADAPTORS_3_H
-#define CGAL_MESH_BACKTRACKING_INTERNAL_ADAPTORS_3_H
+#ifndef CGAL_MESH_BACKTRACKING_INTERNAL_TRIANGULATION_3_DOMAIN_H
+#define CGAL_MESH_BACKTRACKING_INTERNAL_TRIANGULATION_3_DOMAIN_H
 
 #include <CGAL/assertions.h>
 #include <CGAL/property_map.h>
@@ -17,7 +17,6 @@
 
 #include <algorithm>
 #include <array>
-#include <set>
 #include <type_traits>
 #include <unordered_set>
 #include <utility>
@@ -26,66 +25,6 @@
 namespace CGAL {
 namespace Mesh_backtracking {
 namespace internal {
-
-/*
-  Adaptor of a `Mesh_complex_3_in_triangulation_3`: the changeable cells are the cells in the
-  complex (and selected); a region is a subdomain; facets in the complex (boundary, interfaces and
-  internal surfaces), edges in the complex (features) are constraints; a vertex may be removed
-  only if it lies in a volume (dimension 3) and is not a corner.
-*/
-template <class C3T3, class CellSelector>
-class C3T3_adaptor
-{
-public:
-  typedef typename C3T3::Triangulation Triangulation;
-  typedef typename C3T3::Subdomain_index Region_index;
-  typedef typename Triangulation::Cell_handle Cell_handle;
-  typedef typename Triangulation::Vertex_handle Vertex_handle;
-  typedef typename Triangulation::Facet Facet;
-
-  C3T3_adaptor(C3T3& c3t3, CellSelector selector) : m_c3t3(c3t3), m_selector(selector) {}
-
-  Triangulation& triangulation() { return m_c3t3.triangulation(); }
-
-  bool is_changeable(Cell_handle c) const { return m_c3t3.is_in_complex(c) && get(m_selector, c); }
-  Region_index region(Cell_handle c) const { return m_c3t3.subdomain_index(c); }
-  bool is_facet_constrained(Cell_handle c, int i) const { return m_c3t3.is_in_complex(c, i); }
-  bool has_edge_constraints() const { return m_c3t3.number_of_edges_in_complex() > 0; }
-  bool is_edge_constrained(Vertex_handle a, Vertex_handle b) const { return m_c3t3.is_in_complex(a, b); }
-  bool has_vertex_constraints() const { return true; }
-  bool is_vertex_removable(Vertex_handle v) const
-  {
-    return m_c3t3.in_dimension(v) == 3 && !m_c3t3.is_in_complex(v);
-  }
-
-  void before_remove(const std::vector<Cell_handle>& cells)
-  {
-    for(Cell_handle c : cells) m_c3t3.remove_from_complex(c);
-  }
-
-  void after_insert(Vertex_handle v, const std::vector<Cell_handle>& cells,
-                    const std::vector<Facet>& boundary, const Region_index& r)
-  {
-    for(Cell_handle c : cells) m_c3t3.add_to_complex(c, r);
-    // Facets of the complex on the cavity's boundary: the outside side still carries its surface
-    // patch index; the new side takes it (the complex's facet count is unchanged, as the facet
-    // itself, a vertex triple, is unchanged).
-    for(const Facet& f : boundary) {
-      Cell_handle n = f.first->neighbor(f.second);
-      const int j = n->index(f.first);
-      if(m_c3t3.is_in_complex(n, j)) f.first->set_surface_patch_index(f.second, n->surface_patch_index(j));
-    }
-    if(v != Vertex_handle()) {
-      m_c3t3.set_dimension(v, 3);
-      m_c3t3.set_index(v, typename C3T3::Index(r));
-    }
-  }
-
-private:
-  C3T3& m_c3t3;
-  CellSelector m_selector;
-};
-
 // Does the cell type carry surface patch indices (`surface_patch_index(i)` and
 // `set_surface_patch_index(i, index)`, as `Tetrahedral_remeshing::Remeshing_cell_base_3` and
 // Mesh_3's cells do)?
@@ -119,7 +58,7 @@ struct Vertex_triple_hash
 };
 
 /*
-  Adaptor of a plain `Triangulation_3` whose cells carry a subdomain index (`subdomain_index()`,
+  What the cells of a plain `Triangulation_3` mean, for `Tetrahedra_adaptor`: cells carry a subdomain index (`subdomain_index()`,
   as `Tetrahedral_remeshing::Remeshing_cell_base_3` does). Cells of index `Subdomain_index()`
   (0) are outside the domain. Constrained facets: those the user's map marks (read once, as
   vertex triples, since cell handles change) and, always, facets between different subdomains
@@ -130,7 +69,7 @@ struct Vertex_triple_hash
   dimension 3 and the subdomain index of its region, as Mesh_3 gives a vertex inside a volume.
 */
 template <class Tr, class CellSelector, class EdgeMap, class VertexMap>
-class Triangulation_3_adaptor
+class Triangulation_3_domain
 {
 public:
   typedef Tr Triangulation;
@@ -143,7 +82,7 @@ public:
   typedef std::array<Vertex_handle, 3> Triple;
 
   template <class FacetMap>
-  Triangulation_3_adaptor(Tr& tr, CellSelector selector, const FacetMap* facet_map, EdgeMap edges,
+  Triangulation_3_domain(Tr& tr, CellSelector selector, const FacetMap* facet_map, EdgeMap edges,
                           VertexMap vertices, bool has_edges, bool has_vertices)
     : m_tr(tr), m_selector(selector), m_edges(edges), m_vertices(vertices),
       m_has_edges(has_edges), m_has_vertices(has_vertices)
@@ -251,4 +190,4 @@ private:
 } // namespace Mesh_backtracking
 } // namespace CGAL
 
-#endif // CGAL_MESH_BACKTRACKING_INTERNAL_ADAPTORS_3_H
+#endif // CGAL_MESH_BACKTRACKING_INTERNAL_TRIANGULATION_3_DOMAIN_H

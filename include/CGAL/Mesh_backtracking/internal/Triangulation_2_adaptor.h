@@ -7,15 +7,18 @@
 //
 // Author(s)     : The Mesh_backtracking developers
 
-#ifndef CGAL_MESH_BACKTRACKING_INTERNAL_CAVITY_2_H
-#define CGAL_MESH_BACKTRACKING_INTERNAL_CAVITY_2_H
+#ifndef CGAL_MESH_BACKTRACKING_INTERNAL_TRIANGULATION_2_ADAPTOR_H
+#define CGAL_MESH_BACKTRACKING_INTERNAL_TRIANGULATION_2_ADAPTOR_H
 
-#include <CGAL/Mesh_backtracking/internal/Triangle_cavity.h>
+#include <CGAL/Mesh_backtracking/internal/Cavity_engine.h>
+#include <CGAL/Mesh_backtracking/internal/Disk_topology.h>
+#include <CGAL/Mesh_backtracking/internal/Element_set.h>
 #include <CGAL/assertions.h>
 #include <CGAL/enum.h>
 
 #include <algorithm>
 #include <array>
+#include <cstdint>
 #include <functional>
 #include <type_traits>
 #include <utility>
@@ -41,8 +44,8 @@ struct Has_domain_mark<F, std::void_t<decltype(std::declval<const F&>().is_in_do
                                       decltype(std::declval<F&>().set_in_domain(true))>> : std::true_type {};
 
 /*
-  Adaptor of a CGAL 2D triangulation (`Triangulation_2`, `Constrained_triangulation_2`,
-  `Constrained_Delaunay_triangulation_2`, ...) for `Triangle_cavity_engine`. The changeable faces
+  The adaptor of `Cavity_engine` for a CGAL 2D triangulation (`Triangulation_2`,
+  `Constrained_triangulation_2`, `Constrained_Delaunay_triangulation_2`, ...). The changeable faces
   are the finite faces in the domain: those marked `is_in_domain()` when the face base has the
   mark (`Delaunay_mesh_face_base_2`, as `refine_Delaunay_mesh_2()` leaves it), every finite face
   otherwise. Constrained edges (when the face base has constraint flags) are never crossed;
@@ -55,16 +58,22 @@ class Triangulation_2_adaptor
 {
 public:
   typedef Tr Triangulation;
-  typedef typename Tr::Face_handle Face;
+  typedef typename Tr::Face_handle Element;
   typedef typename Tr::Vertex_handle Vertex;
-  typedef std::pair<Face, int> Edge;
+  typedef std::pair<Element, int> Edge;
   typedef int Region_index;
   typedef typename Tr::Geom_traits GT;
-  typedef typename GT::Point_2 Point_2;
   typedef typename Tr::Point Point;
-  typedef Face Element_handle;
+  typedef Point Plane_point;
   typedef typename Tr::Triangulation_data_structure::Face Face_type;
+  typedef Key_hash<Triangulation_2_adaptor> Element_hash;
+  typedef Disk_topology<Element, Vertex> Topology;
+  struct Frame {};
 
+  static constexpr int dimension = 2;
+  static constexpr int number_of_ridges = 3; // the vertices
+  static constexpr bool has_plane_map = false;
+  static constexpr bool checks_stars = false;
   static constexpr bool has_constraints = Has_constraint_flags<Face_type>::value;
   static constexpr bool has_domain = Has_domain_mark<Face_type>::value;
 
@@ -74,116 +83,105 @@ public:
 
   Triangulation& triangulation() { return m_tr; }
 
-  Face null_face() const { return Face(); }
-  Element_handle element(Face f) const { return f; }
-  Face face(Element_handle h) const { return h; }
+  Element null_element() const { return Element(); }
+  Vertex null_vertex() const { return Vertex(); }
+  static std::uint64_t element_key(Element f) { return address_key(f); }
+  static std::uint64_t vertex_key(Vertex v) { return address_key(v); }
 
   template <class F>
-  void for_each_face(F f)
+  void for_each_element(F f) const
   {
     for(auto fit = m_tr.finite_faces_begin(), end = m_tr.finite_faces_end(); fit != end; ++fit) {
-      Face fh = fit;
+      Element fh = fit;
       if(in_domain(fh)) f(fh);
     }
   }
 
-  bool is_changeable(Face f) const { return f != Face() && !m_tr.is_infinite(f) && in_domain(f); }
-  Region_index region(Face) const { return 0; }
-
-  Vertex vertex(Face f, int k) const { return f->vertex(k); }
-  // The edge from vertex(k) to vertex(k+1): the TDS edge opposite vertex k+2.
-  Edge edge(Face f, int k) const { return Edge(f, (k + 2) % 3); }
-  Vertex source(const Edge& e) const { return e.first->vertex((e.second + 1) % 3); }
-  Vertex target(const Edge& e) const { return e.first->vertex((e.second + 2) % 3); }
-  Face face(const Edge& e) const { return e.first; }
-  Face opposite_face(const Edge& e) const { return e.first->neighbor(e.second); }
-
-  bool is_constrained(const Edge& e) const
+  bool is_changeable(Element f) const { return f != Element() && !m_tr.is_infinite(f) && in_domain(f); }
+  Region_index region(Element) const { return 0; }
+  Vertex vertex(Element f, int k) const { return f->vertex(k); }
+  Element neighbor(Element f, int i) const { return f->neighbor(i); }
+  Point point(Vertex v) const { return v->point(); }
+  CGAL::Comparison_result compare(const Point& p, const Point& q) const
   {
-    if constexpr(has_constraints)
-      return e.first->is_constrained(e.second);
-    else
-      return false;
+    return m_tr.geom_traits().compare_xy_2_object()(p, q);
+  }
+  CGAL::Orientation orientation(const std::array<Point, 3>& p) const
+  {
+    return m_tr.geom_traits().orientation_2_object()(p[0], p[1], p[2]);
   }
 
+  bool is_facet_constrained(Element f, int i) const
+  {
+    if constexpr(has_constraints)
+      return f->is_constrained(i);
+    else {
+      (void)f, (void)i;
+      return false;
+    }
+  }
   bool has_vertex_constraints() const { return m_has_vertices; }
   bool is_vertex_removable(Vertex v) const { return !m_has_vertices || !get(m_vertices, v); }
+  // The ridges of a triangle are its vertices: their constraints are the vertex constraints.
+  bool has_ridge_constraints() const { return false; }
+  bool is_ridge_constrained(Element, int) const { return false; }
 
-  void ring(Vertex v, Face start, std::vector<Face>& out) const
+  // The faces around vertex `k` of `f`, counter-clockwise from `f`.
+  void ring(Element f, int k, std::vector<Element>& out) const
   {
     out.clear();
-    auto fc = m_tr.incident_faces(v, start), done = fc;
+    auto fc = m_tr.incident_faces(f->vertex(k), f), done = fc;
     do {
       out.push_back(fc);
       ++fc;
     } while(fc != done);
   }
 
-  Point point(Vertex v) const { return v->point(); }
-
-  bool set_frame(const std::vector<Face>&) { return true; }
-  Point_2 to_plane(const Point& p) const { return p; }
-
-  bool realize(const Point_2& c, Point& p, Point_2& c2) const
+  Cavity_topology check_topology(const std::vector<Element>& cells, const std::vector<Edge>& boundary,
+                                 Topology& t) const
   {
-    p = Point(c);
-    c2 = c;
-    return true;
+    return check_disk(*this, cells, boundary, t);
   }
 
-  CGAL::Orientation orientation(const Point_2& a, const Point_2& b, const Point_2& c) const
-  {
-    return m_tr.geom_traits().orientation_2_object()(a, b, c);
-  }
-
-  bool is_star_valid(const Point&, const Point_2&, const std::vector<Point>&, const std::vector<Point_2>&,
-                     const std::vector<int>&) const
-  {
-    return true;
-  }
-
-  bool is_star_close(const Point&, const std::vector<Point>&, const std::vector<int>&) const { return true; }
-
-  // In the plane, a diagonal of a simple polygon cannot already be an edge outside of it.
-  bool can_connect(Vertex, Vertex, const std::vector<Face>&) const { return true; }
-
-  void commit(const std::vector<Face>& cavity, const std::vector<Edge>& cycle, const std::vector<Vertex>& interior,
-              const Point& new_point, int apex_index, std::vector<Face>& new_faces)
+  // Replaces the cavity by the star of `new_point` (apex null) or of the cycle vertex `apex`,
+  // with the TDS_2 API; the interior vertices are removed. Returns their number.
+  std::size_t commit(const std::vector<Element>& cavity, const std::vector<Edge>&, const Topology& t, Vertex apex,
+                     const Point& new_point, std::vector<Element>& new_faces)
   {
     auto& tds = m_tr.tds();
+    const std::vector<Edge>& cycle = t.cycle;
     const std::size_t B = cycle.size();
+    auto source = [](const Edge& e) { return e.first->vertex((e.second + 1) % 3); };
+    auto target = [](const Edge& e) { return e.first->vertex((e.second + 2) % 3); };
 
     // The outside side of every boundary edge, read before anything is deleted.
     m_outside.clear();
     for(const Edge& e : cycle) {
-      const Face n = e.first->neighbor(e.second);
-      m_outside.push_back(Outside{n, m_tr.mirror_index(e.first, e.second), is_constrained(e)});
+      const Element n = e.first->neighbor(e.second);
+      m_outside.push_back(Outside{n, m_tr.mirror_index(e.first, e.second), is_facet_constrained(e.first, e.second)});
     }
 
-    Vertex apex;
-    if(apex_index < 0) {
+    if(apex == Vertex()) {
       apex = tds.create_vertex();
       apex->set_point(new_point);
-    } else {
-      apex = source(cycle[apex_index]);
     }
 
     m_entries.clear();
     for(std::size_t b = 0; b < B; ++b) {
-      const Vertex s = source(cycle[b]), t = target(cycle[b]);
-      if(s == apex || t == apex) {
+      const Vertex s = source(cycle[b]), e = target(cycle[b]);
+      if(s == apex || e == apex) {
         // An edge incident to the apex stays on the boundary: the new face containing it is
         // matched with the outside face below.
-        m_entries.push_back(Entry{key(s, t), m_outside[b].face, m_outside[b].index, true, m_outside[b].constrained});
+        m_entries.push_back(Entry{key(s, e), m_outside[b].face, m_outside[b].index, true, m_outside[b].constrained});
         continue;
       }
-      Face nf = tds.create_face(apex, s, t);
+      Element nf = tds.create_face(apex, s, e);
       nf->set_neighbor(0, m_outside[b].face);
       m_outside[b].face->set_neighbor(m_outside[b].index, nf);
       if constexpr(has_constraints) nf->set_constraint(0, m_outside[b].constrained);
       if constexpr(has_domain) nf->set_in_domain(true);
       new_faces.push_back(nf);
-      m_entries.push_back(Entry{key(t, apex), nf, 1, false, false});
+      m_entries.push_back(Entry{key(e, apex), nf, 1, false, false});
       m_entries.push_back(Entry{key(apex, s), nf, 2, false, false});
     }
     std::sort(m_entries.begin(), m_entries.end(), [](const Entry& a, const Entry& b) { return a.key < b.key; });
@@ -200,14 +198,15 @@ public:
         if(b.outside) a.face->set_constraint(a.index, b.constrained);
       }
     }
-    for(Face nf : new_faces)
+    for(Element nf : new_faces)
       for(int k = 0; k < 3; ++k) nf->vertex(k)->set_face(nf);
-    for(Face f : cavity) tds.delete_face(f);
-    for(Vertex v : interior) tds.delete_vertex(v);
+    for(Element f : cavity) tds.delete_face(f);
+    for(Vertex v : t.interior) tds.delete_vertex(v);
+    return t.interior.size();
   }
 
 private:
-  bool in_domain(Face f) const
+  bool in_domain(Element f) const
   {
     if constexpr(has_domain)
       return f->is_in_domain();
@@ -225,14 +224,14 @@ private:
 
   struct Outside
   {
-    Face face;
+    Element face;
     int index;
     bool constrained;
   };
   struct Entry
   {
     Key key;
-    Face face;
+    Element face;
     int index;
     bool outside;
     bool constrained;
@@ -245,12 +244,8 @@ private:
   std::vector<Entry> m_entries;
 };
 
-/// The 2D engine: the triangle cavity machinery on a 2D triangulation.
-template <class Tr, class VertexMap, class QualityMeasure>
-using Cavity_engine_2 = Triangle_cavity_engine<Triangulation_2_adaptor<Tr, VertexMap>, QualityMeasure>;
-
 } // namespace internal
 } // namespace Mesh_backtracking
 } // namespace CGAL
 
-#endif // CGAL_MESH_BACKTRACKING_INTERNAL_CAVITY_2_H
+#endif // CGAL_MESH_BACKTRACKING_INTERNAL_TRIANGULATION_2_ADAPTOR_H

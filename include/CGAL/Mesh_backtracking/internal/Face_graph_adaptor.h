@@ -7,12 +7,13 @@
 //
 // Author(s)     : The Mesh_backtracking developers
 
-#ifndef CGAL_MESH_BACKTRACKING_INTERNAL_SURFACE_CAVITY_H
-#define CGAL_MESH_BACKTRACKING_INTERNAL_SURFACE_CAVITY_H
+#ifndef CGAL_MESH_BACKTRACKING_INTERNAL_FACE_GRAPH_ADAPTOR_H
+#define CGAL_MESH_BACKTRACKING_INTERNAL_FACE_GRAPH_ADAPTOR_H
 
-#include <CGAL/Mesh_backtracking/internal/Triangle_cavity.h>
+#include <CGAL/Mesh_backtracking/internal/Cavity_engine.h>
+#include <CGAL/Mesh_backtracking/internal/Disk_topology.h>
+#include <CGAL/Mesh_backtracking/internal/Element_set.h>
 #include <CGAL/AABB_tree.h>
-#include <CGAL/Dynamic_property_map.h>
 #include <CGAL/assertions.h>
 #include <CGAL/boost/graph/helpers.h>
 #include <CGAL/boost/graph/iterator.h>
@@ -34,8 +35,9 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
-#include <deque>
+#include <cstdint>
 #include <tuple>
+#include <type_traits>
 #include <utility>
 #include <vector>
 
@@ -51,54 +53,66 @@ template <class H, class G> auto bgl_face(H h, const G& g) { return face(h, g); 
 template <class H, class G> auto bgl_edge(H h, const G& g) { return edge(h, g); }
 template <class H, class G> bool bgl_is_border(H h, const G& g) { return is_border(h, g); }
 
-/*
-  Adaptor of a triangle mesh (a model of `MutableFaceGraph`: `Surface_mesh`, `Polyhedron_3`, ...)
-  for `Triangle_cavity_engine`. A region is a surface patch (`face_patch_map`); border edges and
-  edges of `EdgeMap` are constraints, and so are patch boundaries (the faces on the other side
-  belong to another region); vertices of `VertexMap` are never removed.
+// The key of a face graph descriptor: its index plus one when it has one (`Surface_mesh`), else
+// its address (`Polyhedron_3`).
+template <class D, class = void>
+struct Has_index : std::false_type {};
+template <class D>
+struct Has_index<D, std::void_t<decltype(std::declval<const D&>().idx())>> : std::true_type {};
 
-  Geometry: the plane of a cavity goes through the average of its vertices, orthogonal to its
-  area-weighted average normal; the cavity is refused when its normals are too spread out for a
-  plane to represent it (the resultant of the area-weighted unit normals is shorter than
-  cos(max angle) times the area). Points are projected onto that plane in double and the exact
-  `Orientation_2` of the kernel decides on the projected doubles. The new vertex is the point of
-  the plane lifted to 3D and moved to the closest point of the input surface (an AABB tree of a
-  copy of the input triangles); its image in the plane is computed again from its final
+template <class D>
+std::uint64_t descriptor_key(const D& d)
+{
+  if constexpr(Has_index<D>::value) return static_cast<std::uint64_t>(d.idx()) + 1;
+  else return address_key(d);
+}
+
+/*
+  The adaptor of `Cavity_engine` for a triangle mesh (a model of `MutableFaceGraph`:
+  `Surface_mesh`, `Polyhedron_3`, ...). A region is a surface patch (`face_patch_map`); border
+  edges and edges of `EdgeMap` are constraints, and so are patch boundaries (the faces on the
+  other side belong to another region); vertices of `VertexMap` are never removed. The local
+  vertex k of a face is the source of the k-th halfedge from `halfedge(f)`; facet i, the edge
+  opposite vertex i, is the halfedge from vertex i + 1 to vertex i + 2.
+
+  Geometry: the plane of a cavity (its `Frame`) goes through the average of its vertices,
+  orthogonal to its area-weighted average normal; the cavity is refused when its normals are too
+  spread out for a plane to represent it (the resultant of the area-weighted unit normals is
+  shorter than cos(max angle) times the area). Points are projected onto that plane in double and
+  the exact `Orientation_2` of the kernel decides on the projected doubles. The new vertex is the
+  point of the plane lifted to 3D and moved to the closest point of the input surface (an AABB
+  tree of a copy of the input triangles); its image in the plane is computed again from its final
   coordinates. Each new triangle's normal must be within the maximum angle of the plane's normal
   and of the average normal of the replaced triangles it overlaps in the plane (weighted by the
-  overlapping area), so that the star neither folds over nor tilts away from the surface; and the
-  centroid of each new triangle and the midpoint of each new edge must be within the maximum
-  relative deviation times the triangle's longest edge (the edge's length) of the input surface,
-  so that the star does not cut across a curved or creased part of it.
-
-  The star is built by halfedge surgery: the inner halfedges of the cavity's boundary cycle are
-  kept and become halfedges of the new triangles; new edges are created for the spokes (or the
-  diagonals of a fan); the cavity's faces, interior edges and interior vertices are removed.
-
-  The driver keeps element handles in hash sets that hash their address, which not every face
-  descriptor has (a `Surface_mesh` face is an index): an element handle is a pointer to a slot
-  that holds the face, one slot per face ever seen, found through a dynamic face property map.
+  overlapping area), so that the star neither folds over nor tilts away from the surface; the star
+  must turn once around its apex; and the centroid of each new triangle and the midpoint of each
+  new edge must be within the maximum relative deviation times the triangle's longest edge (the
+  edge's length) of the input surface, so that the star does not cut across a curved or creased
+  part of it. The frame is the grower's, so that regions can be grown concurrently.
 */
 template <class TriangleMesh, class VertexPointMap, class GeomTraits, class EdgeMap, class VertexMap, class PatchMap>
-class Surface_mesh_adaptor
+class Face_graph_adaptor
 {
   typedef boost::graph_traits<TriangleMesh> Graph_traits;
 
 public:
+  typedef typename Graph_traits::face_descriptor Element;
   typedef typename Graph_traits::face_descriptor Face;
-  typedef typename Graph_traits::halfedge_descriptor Edge;
+  typedef typename Graph_traits::halfedge_descriptor Halfedge;
   typedef typename Graph_traits::vertex_descriptor Vertex;
   typedef typename Graph_traits::edge_descriptor Mesh_edge;
   typedef typename boost::property_traits<PatchMap>::value_type Region_index;
   typedef typename GeomTraits::Point_3 Point;
-  typedef typename GeomTraits::Point_2 Point_2;
+  typedef typename GeomTraits::Point_2 Plane_point;
   typedef typename GeomTraits::Triangle_3 Triangle_3;
+  typedef std::pair<Element, int> Edge;
+  typedef Key_hash<Face_graph_adaptor> Element_hash;
+  typedef Disk_topology<Element, Vertex> Topology;
 
-  struct Face_slot
-  {
-    Face face;
-  };
-  typedef Face_slot* Element_handle;
+  static constexpr int dimension = 2;
+  static constexpr int number_of_ridges = 3; // the vertices
+  static constexpr bool has_plane_map = true;
+  static constexpr bool checks_stars = true;
 
 private:
   typedef typename std::vector<Triangle_3>::const_iterator Triangle_iterator;
@@ -110,7 +124,6 @@ private:
   typedef CGAL::AABB_traits<GeomTraits, Primitive> AABB_traits;
 #endif
   typedef CGAL::AABB_tree<AABB_traits> Tree;
-  typedef typename boost::property_map<TriangleMesh, CGAL::dynamic_face_property_t<Face_slot*>>::type Slot_map;
 
   struct V3
   {
@@ -132,18 +145,22 @@ private:
   };
 
 public:
-  Surface_mesh_adaptor(TriangleMesh& tm, VertexPointMap vpm, const GeomTraits& gt, EdgeMap edges, VertexMap vertices,
-                       PatchMap patches, bool has_vertices, double maximum_normal_angle_degrees,
-                       double maximum_relative_deviation)
+  // The plane of a region, and the replaced triangles seen in it.
+  struct Frame
+  {
+    V3 o = {0, 0, 0}, n = {0, 0, 1}, u = {1, 0, 0}, v = {0, 1, 0};
+    std::vector<Old_face> old;
+  };
+
+  Face_graph_adaptor(TriangleMesh& tm, VertexPointMap vpm, const GeomTraits& gt, EdgeMap edges, VertexMap vertices,
+                     PatchMap patches, bool has_vertices, double maximum_normal_angle_degrees,
+                     double maximum_relative_deviation)
     : m_tm(tm), m_vpm(vpm), m_gt(gt), m_edges(edges), m_vertices(vertices), m_patches(patches),
       m_has_vertices(has_vertices), m_cos_max(std::cos(maximum_normal_angle_degrees * CGAL_PI / 180.)),
-      m_max_deviation(maximum_relative_deviation),
-      m_slots_map(get(CGAL::dynamic_face_property_t<Face_slot*>(), tm))
+      m_max_deviation(maximum_relative_deviation)
   {
     for(Face f : faces(m_tm)) {
-      m_slots.push_back(Face_slot{f});
-      put(m_slots_map, f, &m_slots.back());
-      const Edge h = halfedge(f, m_tm);
+      const Halfedge h = halfedge(f, m_tm);
       m_triangles.push_back(Triangle_3(point(bgl_source(h, m_tm)), point(bgl_target(h, m_tm)),
                                        point(bgl_target(next(h, m_tm), m_tm))));
     }
@@ -154,45 +171,63 @@ public:
     }
   }
 
-  Face null_face() const { return Graph_traits::null_face(); }
-  Element_handle element(Face f) const { return get(m_slots_map, f); }
-  Face face(Element_handle h) const { return h->face; }
+  Element null_element() const { return Graph_traits::null_face(); }
+  Vertex null_vertex() const { return Graph_traits::null_vertex(); }
+  static std::uint64_t element_key(Element f) { return descriptor_key(f); }
+  static std::uint64_t vertex_key(Vertex v) { return descriptor_key(v); }
 
   template <class F>
-  void for_each_face(F f)
+  void for_each_element(F f) const
   {
     for(Face fh : faces(m_tm)) f(fh);
   }
 
-  bool is_changeable(Face f) const { return f != null_face(); }
-  Region_index region(Face f) const { return get(m_patches, f); }
+  bool is_changeable(Element f) const { return f != null_element(); }
+  Region_index region(Element f) const { return get(m_patches, f); }
 
-  Edge edge(Face f, int k) const
+  // The halfedge of `f` from its vertex k to its vertex k + 1.
+  Halfedge halfedge_from(Element f, int k) const
   {
-    Edge h = halfedge(f, m_tm);
+    Halfedge h = halfedge(f, m_tm);
     for(int i = 0; i < k; ++i) h = next(h, m_tm);
     return h;
   }
-  Vertex vertex(Face f, int k) const { return bgl_source(edge(f, k), m_tm); }
-  Vertex source(Edge h) const { return bgl_source(h, m_tm); }
-  Vertex target(Edge h) const { return bgl_target(h, m_tm); }
-  Face face(Edge h) const { return bgl_face(h, m_tm); }
-  Face opposite_face(Edge h) const { return bgl_face(opposite(h, m_tm), m_tm); }
-  bool is_constrained(Edge h) const { return get(m_edges, bgl_edge(h, m_tm)); }
-  bool has_vertex_constraints() const { return m_has_vertices; }
-  bool is_vertex_removable(Vertex v) const { return !m_has_vertices || !get(m_vertices, v); }
+  // The halfedge of facet i (opposite vertex i).
+  Halfedge facet_halfedge(Element f, int i) const { return halfedge_from(f, (i + 1) % 3); }
 
-  void ring(Vertex v, Face start, std::vector<Face>& out) const
+  Vertex vertex(Element f, int k) const { return bgl_source(halfedge_from(f, k), m_tm); }
+  Element neighbor(Element f, int i) const { return bgl_face(opposite(facet_halfedge(f, i), m_tm), m_tm); }
+  Point point(Vertex v) const { return get(m_vpm, v); }
+  CGAL::Comparison_result compare(const Point& p, const Point& q) const { return m_gt.compare_xyz_3_object()(p, q); }
+  CGAL::Orientation orientation(const std::array<Plane_point, 3>& p) const
   {
-    out.clear();
-    Edge h = halfedge(start, m_tm);
-    while(target(h) != v) h = next(h, m_tm);
-    for(Edge g : halfedges_around_target(h, m_tm)) out.push_back(bgl_face(g, m_tm));
+    return m_gt.orientation_2_object()(p[0], p[1], p[2]);
   }
 
-  Point point(Vertex v) const { return get(m_vpm, v); }
+  bool is_facet_constrained(Element f, int i) const { return get(m_edges, bgl_edge(facet_halfedge(f, i), m_tm)); }
+  bool has_vertex_constraints() const { return m_has_vertices; }
+  bool is_vertex_removable(Vertex v) const { return !m_has_vertices || !get(m_vertices, v); }
+  // The ridges of a triangle are its vertices: their constraints are the vertex constraints.
+  bool has_ridge_constraints() const { return false; }
+  bool is_ridge_constrained(Element, int) const { return false; }
 
-  bool set_frame(const std::vector<Face>& cavity)
+  // The faces around vertex `k` of `f`, from `f`, null in a border gap.
+  void ring(Element f, int k, std::vector<Element>& out) const
+  {
+    out.clear();
+    const Vertex v = vertex(f, k);
+    Halfedge h = halfedge(f, m_tm);
+    while(bgl_target(h, m_tm) != v) h = next(h, m_tm);
+    for(Halfedge g : halfedges_around_target(h, m_tm)) out.push_back(bgl_face(g, m_tm));
+  }
+
+  Cavity_topology check_topology(const std::vector<Element>& cells, const std::vector<Edge>& boundary,
+                                 Topology& t) const
+  {
+    return check_disk(*this, cells, boundary, t);
+  }
+
+  bool set_frame(const std::vector<Element>& cavity, Frame& fr) const
   {
     V3 n = {0, 0, 0}, o = {0, 0, 0}, r = {0, 0, 0};
     double area = 0;
@@ -208,90 +243,92 @@ public:
     const double ln = norm(n);
     if(!(area > 0) || !(ln > 0) || !std::isfinite(ln) || norm(r) < m_cos_max * area) return false;
     const double k = 1. / (3. * static_cast<double>(cavity.size()));
-    m_o = {o.x * k, o.y * k, o.z * k};
-    m_n = {n.x / ln, n.y / ln, n.z / ln};
+    fr.o = {o.x * k, o.y * k, o.z * k};
+    fr.n = {n.x / ln, n.y / ln, n.z / ln};
     // u: orthogonal to n, built from the axis least aligned with n; v = n x u.
-    const double ax = std::abs(m_n.x), ay = std::abs(m_n.y), az = std::abs(m_n.z);
+    const double ax = std::abs(fr.n.x), ay = std::abs(fr.n.y), az = std::abs(fr.n.z);
     const V3 e = (ax <= ay && ax <= az) ? V3{1, 0, 0} : (ay <= az ? V3{0, 1, 0} : V3{0, 0, 1});
-    V3 u = cross(m_n, e);
+    V3 u = cross(fr.n, e);
     const double lu = norm(u);
-    m_u = {u.x / lu, u.y / lu, u.z / lu};
-    m_v = cross(m_n, m_u);
+    fr.u = {u.x / lu, u.y / lu, u.z / lu};
+    fr.v = cross(fr.n, fr.u);
 
-    m_old.clear();
+    fr.old.clear();
     for(Face f : cavity) {
       Old_face of;
       V3 p3[3];
       for(int i = 0; i < 3; ++i) {
         p3[i] = v3(point(vertex(f, i)));
-        const V3 d = sub(p3[i], m_o);
-        of.p[i] = {dot(d, m_u), dot(d, m_v)};
+        const V3 d = sub(p3[i], fr.o);
+        of.p[i] = {dot(d, fr.u), dot(d, fr.v)};
       }
       if(signed_area(of.p[0], of.p[1], of.p[2]) < 0) std::swap(of.p[1], of.p[2]);
       const V3 nf = cross(sub(p3[1], p3[0]), sub(p3[2], p3[0]));
       const double l = norm(nf);
       of.n = l > 0 ? V3{nf.x / l, nf.y / l, nf.z / l} : V3{0, 0, 0};
-      m_old.push_back(of);
+      fr.old.push_back(of);
     }
     return true;
   }
 
-  Point_2 to_plane(const Point& p) const
+  Plane_point to_plane(const Frame& fr, const Point& p) const
   {
-    const V3 d = sub(v3(p), m_o);
-    return Point_2(dot(d, m_u), dot(d, m_v));
+    const V3 d = sub(v3(p), fr.o);
+    return Plane_point(dot(d, fr.u), dot(d, fr.v));
   }
 
-  bool realize(const Point_2& c, Point& p, Point_2& c2) const
+  bool realize(const Frame& fr, const Plane_point& c, Point& p, Plane_point& c2) const
   {
     if(m_triangles.empty()) return false;
     const double x = CGAL::to_double(c.x()), y = CGAL::to_double(c.y());
-    const Point lifted(m_o.x + x * m_u.x + y * m_v.x, m_o.y + x * m_u.y + y * m_v.y, m_o.z + x * m_u.z + y * m_v.z);
+    const Point lifted(fr.o.x + x * fr.u.x + y * fr.v.x, fr.o.y + x * fr.u.y + y * fr.v.y,
+                       fr.o.z + x * fr.u.z + y * fr.v.z);
     p = m_tree.closest_point(lifted);
-    c2 = to_plane(p);
+    c2 = to_plane(fr, p);
     return true;
   }
 
-  CGAL::Orientation orientation(const Point_2& a, const Point_2& b, const Point_2& c) const
+  // The normals of the new triangles, and one turn around the apex.
+  template <class Star>
+  bool is_star_valid(const Frame& fr, const Star& star) const
   {
-    return m_gt.orientation_2_object()(a, b, c);
-  }
-
-  bool is_star_valid(const Point& apex, const Point_2& apex_2, const std::vector<Point>& ring,
-                     const std::vector<Point_2>& ring_2, const std::vector<int>& triangles)
-  {
-    const std::size_t B = ring.size();
-    const V3 pa = v3(apex);
-    const std::array<double, 2> qa = {CGAL::to_double(apex_2.x()), CGAL::to_double(apex_2.y())};
-    for(int j : triangles) {
-      const std::size_t j1 = (static_cast<std::size_t>(j) + 1) % B;
-      const V3 nt = cross(sub(v3(ring[j]), pa), sub(v3(ring[j1]), pa));
+    double turn = 0.;
+    for(std::size_t k = 0; k < star.size(); ++k) {
+      const int a = star.apex_index(k);
+      const std::array<Point, 3> p = star.points(k);
+      const std::array<Plane_point, 3> q = star.plane_points(k);
+      const V3 pa = v3(p[a]), pb = v3(p[(a + 1) % 3]), pc = v3(p[(a + 2) % 3]);
+      const V3 nt = cross(sub(pb, pa), sub(pc, pa));
       const double lt = norm(nt);
-      if(!(lt > 0) || dot(nt, m_n) < m_cos_max * lt) return false;
-      const std::array<std::array<double, 2>, 3> t = {
-        qa, std::array<double, 2>{CGAL::to_double(ring_2[j].x()), CGAL::to_double(ring_2[j].y())},
-        std::array<double, 2>{CGAL::to_double(ring_2[j1].x()), CGAL::to_double(ring_2[j1].y())}};
+      if(!(lt > 0) || dot(nt, fr.n) < m_cos_max * lt) return false;
+      std::array<std::array<double, 2>, 3> t;
+      for(int j = 0; j < 3; ++j)
+        t[j] = {CGAL::to_double(q[(a + j) % 3].x()), CGAL::to_double(q[(a + j) % 3].y())};
       V3 w = {0, 0, 0};
-      for(const Old_face& of : m_old) {
-        const double a = overlap_area(t, of.p);
-        w = {w.x + a * of.n.x, w.y + a * of.n.y, w.z + a * of.n.z};
+      for(const Old_face& of : fr.old) {
+        const double ar = overlap_area(t, of.p);
+        w = {w.x + ar * of.n.x, w.y + ar * of.n.y, w.z + ar * of.n.z};
       }
       const double lw = norm(w);
       if(!(lw > 0) || dot(nt, w) < m_cos_max * lt * lw) return false;
+      // The angle at the apex, in (0, pi) for a counter-clockwise triangle.
+      const double ux = t[1][0] - t[0][0], uy = t[1][1] - t[0][1], vx = t[2][0] - t[0][0], vy = t[2][1] - t[0][1];
+      turn += std::atan2(ux * vy - uy * vx, ux * vx + uy * vy);
     }
-    return true;
+    // The fan of a boundary vertex turns by less than a full turn, the star of a new vertex once.
+    return turn < (star.is_new_vertex() ? 3. : 2.) * CGAL_PI;
   }
 
-  bool is_star_close(const Point& apex, const std::vector<Point>& ring, const std::vector<int>& triangles) const
+  // Distance to the input surface: the centroid of every new triangle, and the midpoint of its
+  // edge from the apex, within a fraction of the triangle's (the edge's) length.
+  template <class Star>
+  bool is_star_close(const Frame&, const Star& star) const
   {
-    const std::size_t B = ring.size();
-    const V3 pa = v3(apex);
-    // Distance to the input surface: the centroid of every new triangle, and the midpoint of its
-    // edge from the apex, within a fraction of the triangle's (the edge's) length.
     const double k2 = m_max_deviation * m_max_deviation;
-    for(int j : triangles) {
-      const std::size_t j1 = (static_cast<std::size_t>(j) + 1) % B;
-      const V3 a = v3(ring[j]), b = v3(ring[j1]);
+    for(std::size_t k = 0; k < star.size(); ++k) {
+      const int i = star.apex_index(k);
+      const std::array<Point, 3> p = star.points(k);
+      const V3 pa = v3(p[i]), a = v3(p[(i + 1) % 3]), b = v3(p[(i + 2) % 3]);
       const double la = dot(sub(a, pa), sub(a, pa)), lb = dot(sub(b, pa), sub(b, pa)), lab = dot(sub(a, b), sub(a, b));
       const Point c((pa.x + a.x + b.x) / 3., (pa.y + a.y + b.y) / 3., (pa.z + a.z + b.z) / 3.);
       if(CGAL::to_double(m_tree.squared_distance(c)) > k2 * (std::max)(la, (std::max)(lb, lab))) return false;
@@ -302,18 +339,28 @@ public:
   }
 
   // A diagonal a-b of the fan must not duplicate an edge kept outside the cavity.
-  bool can_connect(Vertex a, Vertex b, const std::vector<Face>& cavity) const
+  bool can_connect(Vertex a, Vertex b, const std::vector<Element>& cavity) const
   {
     const auto h = halfedge(a, b, m_tm);
     if(!h.second) return true;
-    const Face f = bgl_face(h.first, m_tm), g = opposite_face(h.first);
+    const Face f = bgl_face(h.first, m_tm), g = bgl_face(opposite(h.first, m_tm), m_tm);
     return std::find(cavity.begin(), cavity.end(), f) != cavity.end() &&
            std::find(cavity.begin(), cavity.end(), g) != cavity.end();
   }
 
-  void commit(const std::vector<Face>& cavity, const std::vector<Edge>& cycle, const std::vector<Vertex>& interior,
-              const Point& new_point, int apex_index, std::vector<Face>& new_faces)
+  // Replaces the cavity by the star of `new_point` (apex null) or of the cycle vertex `apex`, by
+  // halfedge surgery: the inner halfedges of the cavity's boundary cycle are kept and become
+  // halfedges of the new triangles; new edges are created for the spokes (or the diagonals of a
+  // fan); the cavity's faces, interior edges and interior vertices are removed. Returns the
+  // number of vertices removed.
+  std::size_t commit(const std::vector<Face>& cavity, const std::vector<Edge>&, const Topology& t, Vertex apex,
+                     const Point& new_point, std::vector<Face>& new_faces)
   {
+    m_cycle.clear();
+    for(const Edge& e : t.cycle) m_cycle.push_back(facet_halfedge(e.first, e.second));
+    const std::vector<Halfedge>& cycle = m_cycle;
+    const std::vector<Vertex>& interior = t.interior;
+    const bool new_vertex = apex == null_vertex();
     const std::size_t B = cycle.size();
     const Region_index r = region(cavity.front());
     auto in_cavity = [&](Face f) { return std::find(cavity.begin(), cavity.end(), f) != cavity.end(); };
@@ -321,28 +368,25 @@ public:
     // Interior edges, read before anything changes.
     m_removed_edges.clear();
     for(Face f : cavity)
-      for(Edge h : halfedges_around_face(halfedge(f, m_tm), m_tm))
-        if(in_cavity(opposite_face(h))) {
+      for(Halfedge h : halfedges_around_face(halfedge(f, m_tm), m_tm))
+        if(in_cavity(bgl_face(opposite(h, m_tm), m_tm))) {
           const Mesh_edge e = bgl_edge(h, m_tm);
           if(std::find(m_removed_edges.begin(), m_removed_edges.end(), e) == m_removed_edges.end())
             m_removed_edges.push_back(e);
         }
 
-    Vertex apex;
-    if(apex_index < 0) {
+    if(new_vertex) {
       apex = add_vertex(m_tm);
       put(m_vpm, apex, new_point);
-    } else {
-      apex = source(cycle[apex_index]);
     }
 
     m_new_halfedges.clear();
-    auto halfedge_from_to = [&](Vertex u, Vertex w) -> Edge {
-      for(Edge b : cycle)
-        if(source(b) == u && target(b) == w) return b;
+    auto halfedge_from_to = [&](Vertex u, Vertex w) -> Halfedge {
+      for(Halfedge b : cycle)
+        if(bgl_source(b, m_tm) == u && bgl_target(b, m_tm) == w) return b;
       for(const auto& e : m_new_halfedges)
         if(std::get<0>(e) == u && std::get<1>(e) == w) return std::get<2>(e);
-      const Edge h = halfedge(add_edge(m_tm), m_tm);
+      const Halfedge h = halfedge(add_edge(m_tm), m_tm);
       set_target(h, w, m_tm);
       set_target(opposite(h, m_tm), u, m_tm);
       m_new_halfedges.emplace_back(u, w, h);
@@ -351,9 +395,9 @@ public:
     };
 
     for(std::size_t b = 0; b < B; ++b) {
-      const Vertex s = source(cycle[b]), t = target(cycle[b]);
-      if(s == apex || t == apex) continue;
-      const Edge h0 = halfedge_from_to(apex, s), h1 = cycle[b], h2 = halfedge_from_to(t, apex);
+      const Vertex s = bgl_source(cycle[b], m_tm), e = bgl_target(cycle[b], m_tm);
+      if(s == apex || e == apex) continue;
+      const Halfedge h0 = halfedge_from_to(apex, s), h1 = cycle[b], h2 = halfedge_from_to(e, apex);
       const Face f = add_face(m_tm);
       set_halfedge(f, h1, m_tm);
       set_face(h0, f, m_tm);
@@ -363,28 +407,27 @@ public:
       set_next(h1, h2, m_tm);
       set_next(h2, h0, m_tm);
       put(m_patches, f, r);
-      m_slots.push_back(Face_slot{f});
-      put(m_slots_map, f, &m_slots.back());
       new_faces.push_back(f);
-      if(apex_index < 0 && b == 0) set_halfedge(apex, h2, m_tm);
+      if(new_vertex && b == 0) set_halfedge(apex, h2, m_tm);
     }
 
     // Vertices whose halfedge is about to be removed point to an incoming boundary halfedge (a
     // border halfedge if the vertex is on the border, as `Surface_mesh` expects).
-    auto is_removed = [&](Edge h) {
+    auto is_removed = [&](Halfedge h) {
       return std::find(m_removed_edges.begin(), m_removed_edges.end(), bgl_edge(h, m_tm)) != m_removed_edges.end();
     };
     for(std::size_t b = 0; b < B; ++b) {
-      const Vertex v = target(cycle[b]);
+      const Vertex v = bgl_target(cycle[b], m_tm);
       if(!is_removed(halfedge(v, m_tm))) continue;
       set_halfedge(v, cycle[b], m_tm);
-      for(Edge g : halfedges_around_target(cycle[b], m_tm))
+      for(Halfedge g : halfedges_around_target(cycle[b], m_tm))
         if(bgl_is_border(g, m_tm)) { set_halfedge(v, g, m_tm); break; }
     }
 
     for(Face f : cavity) remove_face(f, m_tm);
     for(const Mesh_edge& e : m_removed_edges) remove_edge(e, m_tm);
     for(Vertex v : interior) remove_vertex(v, m_tm);
+    return interior.size();
   }
 
 private:
@@ -435,26 +478,17 @@ private:
   double m_cos_max;
   double m_max_deviation;
 
-  std::deque<Face_slot> m_slots;
-  Slot_map m_slots_map;
   std::vector<Triangle_3> m_triangles;
   Tree m_tree;
 
-  V3 m_o = {0, 0, 0}, m_n = {0, 0, 1}, m_u = {1, 0, 0}, m_v = {0, 1, 0};
-  std::vector<Old_face> m_old;
+  // Buffers of `commit()`.
+  std::vector<Halfedge> m_cycle;
   std::vector<Mesh_edge> m_removed_edges;
-  std::vector<std::tuple<Vertex, Vertex, Edge>> m_new_halfedges;
+  std::vector<std::tuple<Vertex, Vertex, Halfedge>> m_new_halfedges;
 };
-
-/// The surface engine: the triangle cavity machinery on a triangle mesh.
-template <class TriangleMesh, class VertexPointMap, class GeomTraits, class EdgeMap, class VertexMap, class PatchMap,
-          class QualityMeasure>
-using Surface_cavity_engine =
-  Triangle_cavity_engine<Surface_mesh_adaptor<TriangleMesh, VertexPointMap, GeomTraits, EdgeMap, VertexMap, PatchMap>,
-                         QualityMeasure>;
 
 } // namespace internal
 } // namespace Mesh_backtracking
 } // namespace CGAL
 
-#endif // CGAL_MESH_BACKTRACKING_INTERNAL_SURFACE_CAVITY_H
+#endif // CGAL_MESH_BACKTRACKING_INTERNAL_FACE_GRAPH_ADAPTOR_H

@@ -1,0 +1,1094 @@
+// Copyright (c) 2026 The Mesh_backtracking project.
+// All rights reserved.
+//
+// This file is part of the Mesh_backtracking package for CGAL.
+//
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// Author(s)     : The Mesh_backtracking developers
+
+#ifndef CGAL_MESH_BACKTRACKING_INTERNAL_CAVITY_ENGINE_H
+#define CGAL_MESH_BACKTRACKING_INTERNAL_CAVITY_ENGINE_H
+
+#include <CGAL/Mesh_backtracking/Statistics.h>
+#include <CGAL/Mesh_backtracking/internal/Element_set.h>
+#include <CGAL/Mesh_backtracking/parameters.h>
+#include <CGAL/Mesh_backtracking/quality_measures.h>
+#include <CGAL/enum.h>
+#include <CGAL/number_utils.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstddef>
+#include <cstdint>
+#include <limits>
+#include <utility>
+#include <vector>
+
+namespace CGAL {
+namespace Mesh_backtracking {
+namespace internal {
+
+/*
+  The thresholds of a run so far: the base threshold, then the threshold of each raised round up
+  to the current one (ascending). A region is accepted only if, at each of them, its new elements
+  are no more numerous below it than the elements they replace: a raised round may then not add
+  elements below the base threshold or below the threshold of an earlier round (a region
+  {0.25, 0.32, 0.32, 0.32} replaced by {0.26, 0.26, 0.36, ...} has one ill element fewer at 0.35
+  but one more at 0.3). The counts are kept in vectors of one entry per threshold.
+*/
+class Run_thresholds
+{
+public:
+  explicit Run_thresholds(double base) : m_t(1, base) {}
+
+  // The threshold of the current round.
+  double current() const { return m_t.back(); }
+  const std::vector<double>& thresholds() const { return m_t; }
+
+  // The next round's threshold: above the current one it is added; below, the thresholds above it
+  // are forgotten (the driver goes back to the base threshold at the end of a run).
+  void set(double t)
+  {
+    while(!m_t.empty() && m_t.back() > t) m_t.pop_back();
+    if(m_t.empty() || m_t.back() < t) m_t.push_back(t);
+  }
+
+  void reset(std::vector<std::size_t>& counts) const { counts.assign(m_t.size(), 0); }
+
+  // Counts `q` below each threshold it is below.
+  void count(double q, std::vector<std::size_t>& counts) const
+  {
+    for(std::size_t k = m_t.size(); k-- > 0 && q < m_t[k];) ++counts[k];
+  }
+
+  // At no threshold more elements of `counts` than of `reference`.
+  static bool not_more(const std::vector<std::size_t>& counts, const std::vector<std::size_t>& reference)
+  {
+    for(std::size_t k = 0; k < counts.size(); ++k)
+      if(counts[k] > reference[k]) return false;
+    return true;
+  }
+
+private:
+  std::vector<double> m_t;
+};
+
+// The options of the cavity procedure (filled from the named parameters by `run_backtracking()`).
+struct Cavity_options
+{
+  std::size_t maximum_number_of_expansions = Default_settings::maximum_number_of_expansions_3;
+  Initial_region initial_region = Default_settings::initial_region;
+  Vertex_placement vertex_placement = Default_settings::vertex_placement;
+  bool remesh_from_boundary_vertex = Default_settings::do_remesh_from_boundary_vertex;
+  bool expand_when_not_better = Default_settings::do_expand_when_not_better;
+  // When the region grown from `initial_region` is refused, grow it again from the other two
+  // initial regions (the element alone, then the facet and ridge neighbours) before giving up.
+  bool retry_other_initial_regions = Default_settings::do_retry_other_initial_regions;
+  // Before growing a region, try to relocate each vertex of the ill-shaped element: the star of
+  // the vertex re-meshed from a better point.
+  bool relocate_vertices = Default_settings::do_relocate_vertices;
+  double threshold = 0.;
+};
+
+// The result of an adaptor's topology check of a cavity.
+enum class Cavity_topology
+{
+  BALL,       // a ball (a disk for triangles): a star fills it
+  REPAIRABLE, // pinched or holed: growing it may make it a ball
+  NOT_A_BALL
+};
+
+// The keys of the vertices of a face of a star (sorted), to pair the faces up.
+template <int D>
+using Face_key = std::array<std::uint64_t, D>;
+
+template <int D>
+bool keys_pair_up(std::vector<Face_key<D>>& keys)
+{
+  std::sort(keys.begin(), keys.end());
+  if(keys.size() % 2 != 0) return false;
+  for(std::size_t k = 0; k < keys.size(); k += 2)
+    if(keys[k] != keys[k + 1] || (k + 2 < keys.size() && keys[k + 2] == keys[k])) return false;
+  return true;
+}
+
+// Whether the faces of the star of `apex` over the boundary facets `boundary` of a cavity pair up,
+// as a rebuild wires them: each face of a new element that contains the apex (the apex and a ridge
+// of a boundary facet not incident to the apex), and each boundary facet incident to the apex
+// (which stays on the boundary, its outside element in the place of a new element), must be in
+// exactly two entries. `apex` is the null vertex for a new vertex. The boundary of a ball always
+// pairs up; the check is made in every build before the mesh is touched, so that a defect of the
+// topology check refuses a region instead of wiring the mesh wrongly. `keys` is a buffer.
+template <class Adaptor, class Facet, class Vertex>
+bool star_faces_pair_up(const Adaptor& ad, const std::vector<Facet>& boundary, Vertex apex,
+                        std::vector<Face_key<Adaptor::dimension>>& keys)
+{
+  constexpr int N = Adaptor::dimension + 1;
+  keys.clear();
+  const bool new_vertex = apex == ad.null_vertex();
+  const std::uint64_t a = new_vertex ? 0 : Adaptor::vertex_key(apex);
+  for(const Facet& f : boundary) {
+    const int i = f.second;
+    int ia = -1;
+    if(!new_vertex)
+      for(int k = 0; k < N; ++k)
+        if(ad.vertex(f.first, k) == apex) ia = k;
+    if(ia >= 0 && ia != i) {
+      Face_key<Adaptor::dimension> key;
+      int n = 0;
+      for(int k = 0; k < N; ++k)
+        if(k != i) key[n++] = Adaptor::vertex_key(ad.vertex(f.first, k));
+      std::sort(key.begin(), key.end());
+      keys.push_back(key);
+      continue;
+    }
+    // The new element: the facet's element with vertex `i` replaced by the apex; its faces
+    // opposite the facet's vertices contain the apex.
+    for(int k = 0; k < N; ++k) {
+      if(k == i) continue;
+      Face_key<Adaptor::dimension> key;
+      key[0] = a;
+      int n = 1;
+      for(int j = 0; j < N; ++j)
+        if(j != i && j != k) key[n++] = Adaptor::vertex_key(ad.vertex(f.first, j));
+      std::sort(key.begin(), key.end());
+      keys.push_back(key);
+    }
+  }
+  return keys_pair_up<Adaptor::dimension>(keys);
+}
+
+/*
+  The back-tracking procedure on one region, for every kind of simplex mesh: growth of the cavity
+  until its centre sees every boundary facet, the topology check, the search for the new point,
+  the re-meshing from a boundary vertex, the relocation of a vertex and the decision. It is
+  written once; what depends on the mesh is asked of the `Adaptor` (one per mesh kind):
+
+    static constexpr int dimension;            // 3: tetrahedra, 2: triangles (2D or surfaces)
+    typedef Element; Vertex; Point (the mesh's); Plane_point (where visibility is decided);
+    typedef Region_index; Frame (a region's plane); Topology (the topology check's buffers);
+    typedef Element_hash;
+    static constexpr bool has_plane_map;       // false: Plane_point is Point, to_plane() the identity
+    static constexpr bool checks_stars;        // is_star_valid()/is_star_close()/can_connect() matter
+    Element null_element() const; Vertex null_vertex() const;
+    static std::uint64_t element_key(Element); static std::uint64_t vertex_key(Vertex);  // not 0
+    template <class F> void for_each_element(F) const;   // f(e) for every changeable element
+    bool is_changeable(Element) const;         // false for the null and infinite elements
+    Region_index region(Element) const;
+    Vertex vertex(Element, int k) const;       // k in [0, dimension], positively oriented
+    Element neighbor(Element, int i) const;    // across the facet opposite vertex i (maybe null)
+    Point point(Vertex) const;
+    CGAL::Comparison_result compare(const Point&, const Point&) const;   // lexicographic
+    bool is_facet_constrained(Element, int i) const;
+    bool has_vertex_constraints() const; bool is_vertex_removable(Vertex) const;
+    bool has_ridge_constraints() const; bool is_ridge_constrained(Element, int r) const;
+    void ring(Element, int r, std::vector<Element>&) const;  // elements around ridge r, cyclic,
+        // from the element, null in a gap; ridges: the 6 edges of a tetrahedron (`ridge_vertices`),
+        // the 3 vertices of a triangle
+    bool set_frame(const std::vector<Element>& cells, Frame&) const;   // false: no plane
+    Plane_point to_plane(const Frame&, const Point&) const;
+    bool realize(const Frame&, const Plane_point&, Point&, Plane_point&) const;
+        // the point a new vertex would have for a point of the plane, and its image
+    CGAL::Orientation orientation(const std::array<Plane_point, dimension + 1>&) const;  // exact
+    Cavity_topology check_topology(const std::vector<Element>& cells,
+                                   const std::vector<std::pair<Element, int>>& boundary,
+                                   Topology&) const;
+    template <class Star> bool is_star_valid(const Frame&, const Star&) const;  // cheap checks
+    template <class Star> bool is_star_close(const Frame&, const Star&) const;  // costly checks
+    bool can_connect(Vertex, Vertex, const std::vector<Element>& cells) const;
+    std::size_t commit(const std::vector<Element>& cells, const std::vector<std::pair<Element, int>>& boundary,
+                       const Topology&, Vertex apex_or_null, const Point& new_point,
+                       std::vector<Element>& new_elements);
+        // replaces the cavity by the star; returns the number of vertices removed
+
+  A region is grown and decided by a `Region_grower`, which only reads the mesh (its cavity is a
+  set of elements of its own): nothing is modified before the decision to accept a region, and
+  several growers may work at the same time on regions of the same mesh. `apply()` then replaces
+  an accepted region by its star; it must not run concurrently with anything else, and a grower's
+  result is only valid while none of its elements has been deleted.
+*/
+template <class Adaptor, class QualityMeasure>
+class Cavity_engine
+{
+public:
+  static constexpr int D = Adaptor::dimension;
+  static constexpr int N = D + 1; // vertices (and facets) of an element
+  static constexpr int number_of_neighbors = N;
+  typedef typename Adaptor::Element Element_handle;
+  typedef typename Adaptor::Element Element;
+  typedef typename Adaptor::Vertex Vertex;
+  typedef typename Adaptor::Point Point;
+  typedef typename Adaptor::Plane_point Plane_point;
+  typedef typename Adaptor::Region_index Region_index;
+  typedef typename Adaptor::Frame Frame;
+  typedef typename Adaptor::Topology Topology;
+  typedef typename Adaptor::Element_hash Element_hash;
+  typedef std::pair<Element, int> Facet;
+  typedef std::array<Point, N> Points;
+  typedef std::array<Plane_point, N> Plane_points;
+
+  Cavity_engine(Adaptor& adaptor, const QualityMeasure& measure, const Cavity_options& options)
+    : m_ad(adaptor), m_q(measure), m_opt(options), m_thresholds(options.threshold), m_grower(*this)
+  {}
+  // The growers point to their engine.
+  Cavity_engine(const Cavity_engine&) = delete;
+  Cavity_engine& operator=(const Cavity_engine&) = delete;
+
+  class Region_grower;
+
+  // ------------------------------------------------------------------ driver interface
+  template <class F>
+  void for_each_element(F f)
+  {
+    m_ad.for_each_element([&](Element e) { f(e, quality(e)); });
+  }
+
+  // `f(e)` for every changeable element, without its quality (the parallel mode's scans).
+  template <class F>
+  void for_each_changeable_element(F f)
+  {
+    m_ad.for_each_element(f);
+  }
+
+  Element neighbor(Element e, int i) const { return m_ad.neighbor(e, i); }
+
+  double quality(Element e) const
+  {
+    Points p;
+    for(int k = 0; k < N; ++k) p[k] = m_ad.point(m_ad.vertex(e, k));
+    return evaluate(p);
+  }
+
+  // The measure evaluated on the points in a canonical order (sorted, then an even permutation
+  // so that the orientation is kept), so that an element gets the same value whatever the order
+  // of its vertices: a star and the elements it replaces are compared without rounding noise, and
+  // two configurations can never replace each other back and forth.
+  // With `bar`, the value is exact when the measure is above `bar`, and only known to be not above
+  // `bar` otherwise (see `evaluate_bounded()`).
+  double evaluate(Points p, double bar = -(std::numeric_limits<double>::max)()) const
+  {
+    bool odd = false;
+    for(int i = 1; i < N; ++i)
+      for(int j = i; j > 0 && m_ad.compare(p[j], p[j - 1]) == CGAL::SMALLER; --j) {
+        std::swap(p[j], p[j - 1]);
+        odd = !odd;
+      }
+    if(odd) std::swap(p[N - 2], p[N - 1]);
+    if constexpr(D == 3)
+      return checked_quality(evaluate_bounded(m_q, p[0], p[1], p[2], p[3], bar, 0), p[0], p[1], p[2], p[3]);
+    else {
+      (void)bar;
+      return checked_quality(m_q(p[0], p[1], p[2]), p[0], p[1], p[2]);
+    }
+  }
+
+  // The threshold of the options (the driver raises it between rounds of passes); the regions
+  // are then decided at every threshold of the run up to it (see `Run_thresholds`).
+  void set_threshold(double t)
+  {
+    m_opt.threshold = t;
+    m_thresholds.set(t);
+  }
+
+  std::size_t number_of_elements_deleted() const { return m_deleted; }
+  std::size_t number_of_elements_created() const { return m_created; }
+  std::size_t number_of_vertices_created() const { return m_vertices_created; }
+  std::size_t number_of_vertices_removed() const { return m_vertices_removed; }
+  std::size_t number_of_regions_without_new_vertex() const { return m_regions_without_new_vertex; }
+  std::size_t number_of_relocations() const { return m_relocations; }
+
+  // The sequential step: grow and decide the region of `seed`, and apply it if it is accepted.
+  template <class OnRemoved, class OnCreated>
+  std::pair<bool, Refusal_reason> try_region(Element seed, Region_info& info, OnRemoved on_removed,
+                                             OnCreated on_created)
+  {
+    const std::pair<bool, Refusal_reason> res = m_grower.grow(seed, info);
+    if(res.first) apply(m_grower, info, on_removed, on_created);
+    return res;
+  }
+
+  // ------------------------------------------------------------------ concurrent interface
+  Region_grower make_grower() const { return Region_grower(*this); }
+
+  // Replaces the accepted region of `g` by its star (sequential).
+  template <class OnRemoved, class OnCreated>
+  void apply(Region_grower& g, Region_info& /*info*/, OnRemoved on_removed, OnCreated on_created)
+  {
+    for(Element c : g.m_cells) on_removed(c);
+    m_new.clear();
+    const bool new_vertex = g.m_apex == m_ad.null_vertex();
+    m_vertices_removed += m_ad.commit(g.m_cells, g.m_boundary, g.m_topology, g.m_apex, g.m_point, m_new);
+    m_deleted += g.m_cells.size();
+    m_created += m_new.size();
+    if(new_vertex) ++m_vertices_created;
+    else ++m_regions_without_new_vertex;
+    if(g.m_relocation) ++m_relocations;
+    for(Element c : m_new) on_created(c, quality(c));
+  }
+
+  const Adaptor& adaptor() const { return m_ad; }
+
+  /*
+    The growth of one region and the decision on it. It reads the mesh, the adaptor and the
+    measure and writes only to its own buffers, which are reused from one region to the next (no
+    allocation in the steady state).
+  */
+  class Region_grower
+  {
+  public:
+    explicit Region_grower(const Cavity_engine& engine) : m_e(&engine), m_ad(&engine.m_ad) {}
+
+    // Grows and decides the region of `seed`: with `relocate_vertices`, first the star of each of
+    // its vertices (the first one accepted is kept), then the region grown from the initial
+    // region, and, when it is refused and `retry_other_initial_regions` is set, from each of the
+    // two other initial regions (nothing is modified before a region is accepted, so every
+    // attempt starts from the same mesh: a smaller cavity has fewer boundary facets to see, a
+    // larger one a wider kernel). The first accepted attempt is kept; when every attempt is
+    // refused, the first refusal of the initial regions is returned.
+    std::pair<bool, Refusal_reason> grow(Element seed, Region_info& info)
+    {
+      m_read.clear();
+      m_relocation = m_e->m_opt.relocate_vertices;
+      if(m_relocation)
+        for(int k = 0; k < N; ++k) {
+          const std::pair<bool, Refusal_reason> res = grow_vertex_star(seed, m_ad->vertex(seed, k), info);
+          m_read.insert(m_read.end(), m_cells.begin(), m_cells.end());
+          if(res.first) return res;
+        }
+      m_relocation = false;
+      const Cavity_options& o = m_e->m_opt;
+      const std::pair<bool, Refusal_reason> res = attempt(seed, info, o.initial_region);
+      if(res.first || !o.retry_other_initial_regions) return res;
+      for(Initial_region other : {Initial_region::ELEMENT_ONLY, Initial_region::FACET_NEIGHBORS,
+                                  Initial_region::FACET_AND_EDGE_NEIGHBORS}) {
+        if(other == o.initial_region) continue;
+        const std::pair<bool, Refusal_reason> again = attempt(seed, info, other);
+        if(again.first) return again;
+      }
+      return res;
+    }
+
+    // The elements of the last region grown (the one accepted, or the last one refused).
+    const std::vector<Element>& cells() const { return m_cells; }
+
+    // The elements of every region the last `grow()` grew (up to N + 3 attempts: the stars of the
+    // seed's vertices, then the initial regions), possibly repeated. Each attempt read its
+    // elements and their neighbours (behind its boundary facets): its decision holds as long as
+    // none of these elements changed.
+    const std::vector<Element>& cells_read() const { return m_read; }
+
+    // The boundary facets of the last region grown.
+    const std::vector<Facet>& boundary() const { return m_boundary; }
+
+  private:
+    friend class Cavity_engine;
+
+    std::pair<bool, Refusal_reason> attempt(Element seed, Region_info& info, Initial_region kind)
+    {
+      const std::pair<bool, Refusal_reason> res = grow_and_decide(seed, info, kind);
+      m_read.insert(m_read.end(), m_cells.begin(), m_cells.end());
+      return res;
+    }
+
+    // ---------------------------------------------------------------- membership and growth
+    bool in_cavity(Element e) const
+    {
+      return e != m_ad->null_element() && m_marks.contains(Adaptor::element_key(e));
+    }
+
+    void add(Element e)
+    {
+      m_marks.insert(Adaptor::element_key(e));
+      m_cells.push_back(e);
+    }
+
+    static int index_of(const Adaptor& ad, Element e, Vertex v)
+    {
+      for(int k = 0; k < N; ++k)
+        if(ad.vertex(e, k) == v) return k;
+      return -1;
+    }
+
+    // Would `v` become interior if `n` joined the cavity (every element around `v` in it)?
+    bool would_swallow_vertex(Vertex v, Element n)
+    {
+      // Breadth-first walk over the elements around `v`, stopped at the first one outside.
+      m_walk.clear();
+      m_walk.push_back(n);
+      for(std::size_t k = 0; k < m_walk.size(); ++k) {
+        const Element c = m_walk[k];
+        const int iv = index_of(*m_ad, c, v);
+        for(int j = 0; j < N; ++j) {
+          if(j == iv) continue;
+          const Element m = m_ad->neighbor(c, j);
+          if(m != n && !in_cavity(m)) return false;
+          if(std::find(m_walk.begin(), m_walk.end(), m) == m_walk.end()) m_walk.push_back(m);
+        }
+      }
+      return true;
+    }
+
+    bool would_swallow_ridge(Element n, int r)
+    {
+      m_ad->ring(n, r, m_ring);
+      for(Element c : m_ring)
+        if(c != n && !in_cavity(c)) return false;
+      return true;
+    }
+
+    bool is_addable(Element n, const Region_index& r)
+    {
+      if(!m_ad->is_changeable(n) || in_cavity(n) || !(m_ad->region(n) == r)) return false;
+      for(int i = 0; i < N; ++i)
+        if(in_cavity(m_ad->neighbor(n, i)) && m_ad->is_facet_constrained(n, i)) return false;
+      if(m_ad->has_vertex_constraints())
+        for(int i = 0; i < N; ++i) {
+          const Vertex v = m_ad->vertex(n, i);
+          if(!m_ad->is_vertex_removable(v) && would_swallow_vertex(v, n)) return false;
+        }
+      if(m_ad->has_ridge_constraints())
+        for(int k = 0; k < Adaptor::number_of_ridges; ++k)
+          if(m_ad->is_ridge_constrained(n, k) && would_swallow_ridge(n, k)) return false;
+      return true;
+    }
+
+    void initial_region(Element seed, const Region_index& r, Initial_region kind)
+    {
+      add(seed);
+      if(kind == Initial_region::ELEMENT_ONLY) return;
+      for(int i = 0; i < N; ++i) {
+        const Element n = m_ad->neighbor(seed, i);
+        if(is_addable(n, r)) add(n);
+      }
+      if(kind != Initial_region::FACET_AND_EDGE_NEIGHBORS) return;
+      // The elements around each ridge of the seed (edges of a tetrahedron, vertices of a
+      // triangle), walked from the seed both ways through facets, so that the region stays
+      // connected through facets and never crosses a constraint.
+      for(int k = 0; k < Adaptor::number_of_ridges; ++k) {
+        m_ad->ring(seed, k, m_ring);
+        const std::size_t n = m_ring.size();
+        for(std::size_t i = 1; i < n; ++i) {
+          const Element c = m_ring[i];
+          if(in_cavity(c)) continue;
+          if(!is_addable(c, r)) break;
+          add(c);
+        }
+        for(std::size_t i = n - 1; i >= 1; --i) {
+          const Element c = m_ring[i];
+          if(in_cavity(c)) continue;
+          if(!is_addable(c, r)) break;
+          add(c);
+        }
+      }
+    }
+
+    void compute_boundary()
+    {
+      m_boundary.clear();
+      for(Element c : m_cells)
+        for(int i = 0; i < N; ++i)
+          if(!in_cavity(m_ad->neighbor(c, i))) m_boundary.push_back(Facet(c, i));
+    }
+
+    // The boundary vertices of the cavity, each once, in the order of their keys.
+    void collect_boundary_vertices()
+    {
+      m_bverts.clear();
+      for(const Facet& f : m_boundary)
+        for(int k = 0; k < N; ++k)
+          if(k != f.second) m_bverts.push_back(m_ad->vertex(f.first, k));
+      std::sort(m_bverts.begin(), m_bverts.end(),
+                [](Vertex a, Vertex b) { return Adaptor::vertex_key(a) < Adaptor::vertex_key(b); });
+      m_bverts.erase(std::unique(m_bverts.begin(), m_bverts.end()), m_bverts.end());
+    }
+
+    // A neighbour that makes a pinched or holed cavity closer to a ball: the one across the
+    // boundary with the most facets on the cavity, preferring the ones that touch the vertices
+    // the topology check reported.
+    Element repair_candidate(const Region_index& r)
+    {
+      Element best = m_ad->null_element();
+      int best_score = 0;
+      for(const Facet& f : m_boundary) {
+        const Element n = m_ad->neighbor(f.first, f.second);
+        if(!is_addable(n, r)) continue;
+        int score = 0;
+        for(int k = 0; k < N; ++k) {
+          if(in_cavity(m_ad->neighbor(n, k))) ++score;
+          if(std::find(m_topology.pinched.begin(), m_topology.pinched.end(), m_ad->vertex(n, k)) !=
+             m_topology.pinched.end())
+            score += 2;
+        }
+        if(score > best_score) {
+          best_score = score;
+          best = n;
+        }
+      }
+      return best;
+    }
+
+    // ---------------------------------------------------------------- geometry
+    Plane_point plane(const Point& p) const
+    {
+      if constexpr(Adaptor::has_plane_map) return m_ad->to_plane(m_frame, p);
+      else return p;
+    }
+
+    static Plane_point make_plane_point(const std::array<double, D>& x)
+    {
+      if constexpr(D == 3) return Plane_point(x[0], x[1], x[2]);
+      else return Plane_point(x[0], x[1]);
+    }
+
+    static std::array<double, D> coordinates(const Plane_point& p)
+    {
+      if constexpr(D == 3) return {CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z())};
+      else return {CGAL::to_double(p.x()), CGAL::to_double(p.y())};
+    }
+
+    // Orientation of the element of facet `f` with the vertex opposite the facet replaced by `p`
+    // (read from the mesh).
+    CGAL::Orientation orientation_with(const Facet& f, const Plane_point& p) const
+    {
+      Plane_points pts;
+      for(int k = 0; k < N; ++k) pts[k] = (k == f.second) ? p : plane(m_ad->point(m_ad->vertex(f.first, k)));
+      return m_ad->orientation(pts);
+    }
+
+    // Volume (area) centroid of the cavity in the plane, or the average of its boundary vertices
+    // if the cavity has no volume there. It is computed in coordinates relative to a vertex of the
+    // cavity and divided by the cavity's extent, so that volumes neither underflow (coordinates
+    // around 1e-200) nor overflow (around 1e+200) and keep their precision far from the origin.
+    Plane_point centroid() const
+    {
+      const std::array<double, D> o = coordinates(plane(m_ad->point(m_ad->vertex(m_cells.front(), 0))));
+      double extent = 0;
+      for(Element c : m_cells)
+        for(int k = 0; k < N; ++k) {
+          const std::array<double, D> q = coordinates(plane(m_ad->point(m_ad->vertex(c, k))));
+          for(int d = 0; d < D; ++d) extent = (std::max)(extent, std::abs(q[d] - o[d]));
+        }
+      if(extent > 0 && std::isfinite(extent)) {
+        std::array<double, D> s;
+        s.fill(0.);
+        double sv = 0;
+        for(Element c : m_cells) {
+          std::array<std::array<double, D>, N> u;
+          for(int k = 0; k < N; ++k) {
+            const std::array<double, D> q = coordinates(plane(m_ad->point(m_ad->vertex(c, k))));
+            for(int d = 0; d < D; ++d) u[k][d] = (q[d] - o[d]) / extent;
+          }
+          double e[D][D];
+          for(int k = 0; k < D; ++k)
+            for(int d = 0; d < D; ++d) e[k][d] = u[k + 1][d] - u[0][d];
+          double v;
+          if constexpr(D == 3)
+            v = std::abs(e[0][0] * (e[1][1] * e[2][2] - e[1][2] * e[2][1]) -
+                         e[0][1] * (e[1][0] * e[2][2] - e[1][2] * e[2][0]) +
+                         e[0][2] * (e[1][0] * e[2][1] - e[1][1] * e[2][0]));
+          else
+            v = std::abs(e[0][0] * e[1][1] - e[0][1] * e[1][0]);
+          for(int d = 0; d < D; ++d) {
+            double t = u[0][d];
+            for(int k = 1; k < N; ++k) t += u[k][d];
+            s[d] += v * t / N;
+          }
+          sv += v;
+        }
+        if(sv > 0) {
+          std::array<double, D> x;
+          bool finite = true;
+          for(int d = 0; d < D; ++d) {
+            x[d] = o[d] + s[d] / sv * extent;
+            finite = finite && std::isfinite(x[d]);
+          }
+          if(finite) return make_plane_point(x);
+        }
+      }
+      // Degenerate cavity: average of the vertices of the boundary facets (relative to `o`).
+      double n = 0;
+      std::array<double, D> s;
+      s.fill(0.);
+      for(const Facet& f : m_boundary)
+        for(int k = 0; k < N; ++k)
+          if(k != f.second) {
+            const std::array<double, D> q = coordinates(plane(m_ad->point(m_ad->vertex(f.first, k))));
+            for(int d = 0; d < D; ++d) s[d] += q[d] - o[d];
+            n += 1;
+          }
+      std::array<double, D> x;
+      for(int d = 0; d < D; ++d) x[d] = o[d] + s[d] / n;
+      return make_plane_point(x);
+    }
+
+    // Every boundary facet strictly visible from `p` (positive orientation of the new element).
+    bool sees_all(const Plane_point& p) const
+    {
+      for(std::size_t b = 0; b < m_boundary.size(); ++b)
+        if(orientation_cached(b, p) != CGAL::POSITIVE) return false;
+      return true;
+    }
+
+    // The points of every boundary facet's element, read once per decision.
+    void cache_boundary_points()
+    {
+      m_worst_facet = 0;
+      m_fpts.resize(m_boundary.size());
+      if constexpr(Adaptor::has_plane_map) m_fppts.resize(m_boundary.size());
+      for(std::size_t b = 0; b < m_boundary.size(); ++b)
+        for(int k = 0; k < N; ++k) {
+          m_fpts[b][k] = m_ad->point(m_ad->vertex(m_boundary[b].first, k));
+          if constexpr(Adaptor::has_plane_map) m_fppts[b][k] = plane(m_fpts[b][k]);
+        }
+    }
+
+    const Plane_points& cached_plane_points(std::size_t b) const
+    {
+      if constexpr(Adaptor::has_plane_map) return m_fppts[b];
+      else return m_fpts[b];
+    }
+
+    CGAL::Orientation orientation_cached(std::size_t b, const Plane_point& p) const
+    {
+      Plane_points pts = cached_plane_points(b);
+      pts[m_boundary[b].second] = p;
+      return m_ad->orientation(pts);
+    }
+
+    // The quality of the new element on boundary facet `b` with apex `p` (exact above `bar`, see
+    // `evaluate()`).
+    double new_quality(std::size_t b, const Point& p, double bar = -(std::numeric_limits<double>::max)()) const
+    {
+      Points pts = m_fpts[b];
+      pts[m_boundary[b].second] = p;
+      return m_e->evaluate(pts, bar);
+    }
+
+    // Whether boundary facet `b` is incident to the vertex `v` (which then stays on the boundary
+    // of a star of `v`).
+    bool is_incident(std::size_t b, Vertex v) const
+    {
+      const int k = index_of(*m_ad, m_boundary[b].first, v);
+      return k >= 0 && k != m_boundary[b].second;
+    }
+
+    // The worst new element of the star of `p`; stops as soon as an element is not better than
+    // `bar`. The facets are visited from the one whose element was the worst at the previous
+    // call, which is most often the worst again for a nearby point: the early exit then comes at
+    // once. The order changes nothing else (a minimum, or some value not above `bar`).
+    double worst_new_quality(const Point& p, double bar = -(std::numeric_limits<double>::max)()) const
+    {
+      double w = (std::numeric_limits<double>::max)();
+      const std::size_t n = m_boundary.size();
+      const std::size_t start = m_worst_facet < n ? m_worst_facet : 0;
+      std::size_t worst = start;
+      for(std::size_t k = 0; k < n; ++k) {
+        const std::size_t b = start + k < n ? start + k : start + k - n;
+        const double q = new_quality(b, p, bar);
+        if(q < w) {
+          w = q;
+          worst = b;
+        }
+        if(w <= bar) break;
+      }
+      m_worst_facet = worst;
+      return w;
+    }
+
+    // At no threshold of the run more new elements of the star of `p` (of the vertex `apex` if
+    // not null) below it than old elements.
+    bool has_no_more_ill_new(const Point& p, Vertex apex)
+    {
+      const Run_thresholds& th = m_e->m_thresholds;
+      th.reset(m_ill_new);
+      const bool any = apex == m_ad->null_vertex();
+      for(std::size_t b = 0; b < m_boundary.size(); ++b)
+        if(any || !is_incident(b, apex)) th.count(new_quality(b, p), m_ill_new);
+      return Run_thresholds::not_more(m_ill_new, m_ill_old);
+    }
+
+  public:
+    // The new elements of a candidate star, for the adaptor's checks: `size()` elements, each
+    // with its points (`points(k)`, in the mesh; `plane_points(k)`, in the plane) and the index
+    // of the apex among them (`apex_index(k)`).
+    class Star
+    {
+    public:
+      Star(const Region_grower& g, const Point& p, const Plane_point& pp, Vertex apex)
+        : m_g(g), m_p(p), m_pp(pp)
+      {
+        const bool any = apex == g.m_ad->null_vertex();
+        for(std::size_t b = 0; b < g.m_boundary.size(); ++b)
+          if(any || !g.is_incident(b, apex)) m_facets.push_back(b);
+      }
+      std::size_t size() const { return m_facets.size(); }
+      int apex_index(std::size_t k) const { return m_g.m_boundary[m_facets[k]].second; }
+      Points points(std::size_t k) const
+      {
+        Points pts = m_g.m_fpts[m_facets[k]];
+        pts[apex_index(k)] = m_p;
+        return pts;
+      }
+      Plane_points plane_points(std::size_t k) const
+      {
+        Plane_points pts = m_g.cached_plane_points(m_facets[k]);
+        pts[apex_index(k)] = m_pp;
+        return pts;
+      }
+      const Point& apex() const { return m_p; }
+      const Plane_point& plane_apex() const { return m_pp; }
+      bool is_new_vertex() const { return m_facets.size() == m_g.m_boundary.size(); }
+
+    private:
+      const Region_grower& m_g;
+      Point m_p;
+      Plane_point m_pp;
+      std::vector<std::size_t> m_facets;
+    };
+
+  private:
+    bool is_star_valid(const Point& p, const Plane_point& pp, Vertex apex) const
+    {
+      if constexpr(Adaptor::checks_stars) return m_ad->is_star_valid(m_frame, Star(*this, p, pp, apex));
+      else {
+        (void)p, (void)pp, (void)apex;
+        return true;
+      }
+    }
+
+    bool is_star_close(const Point& p, const Plane_point& pp, Vertex apex) const
+    {
+      if constexpr(Adaptor::checks_stars) return m_ad->is_star_close(m_frame, Star(*this, p, pp, apex));
+      else {
+        (void)p, (void)pp, (void)apex;
+        return true;
+      }
+    }
+
+    // A star from the boundary vertex `v` must not make an edge that already exists outside the
+    // cavity (on a surface; in the plane and in space, a diagonal of a star-shaped region cannot
+    // be an edge outside of it).
+    bool connects(Vertex v) const
+    {
+      if constexpr(Adaptor::checks_stars) {
+        for(Vertex w : m_bverts)
+          if(w != v && !m_ad->can_connect(v, w, m_cells)) return false;
+      }
+      (void)v;
+      return true;
+    }
+
+    // Local search for a point of the kernel that maximizes the worst new element, from `p` (whose
+    // star is valid): a compass search over 14 directions in space, 8 in the plane, with a
+    // shrinking step. Every candidate is realized and checked with exact predicates like the
+    // first one.
+    double optimize_point(Point& p, Plane_point& pp)
+    {
+      double best = worst_new_quality(p);
+      // The initial step: a quarter of the distance to the nearest boundary vertex (std::hypot
+      // neither underflows nor overflows, whatever the scale of the coordinates).
+      const std::array<double, D> x0 = coordinates(pp);
+      double h = (std::numeric_limits<double>::max)();
+      for(Vertex v : m_bverts) {
+        const std::array<double, D> q = coordinates(plane(m_ad->point(v)));
+        if constexpr(D == 3) h = (std::min)(h, std::hypot(q[0] - x0[0], q[1] - x0[1], q[2] - x0[2]));
+        else h = (std::min)(h, std::hypot(q[0] - x0[0], q[1] - x0[1]));
+      }
+      if(!(h > 0) || !std::isfinite(h)) return best;
+      h *= 0.25;
+      // A relocation starts from a vertex the mesh generator placed, most often near a good
+      // place: a shorter search (the steps down to h/16, 16 moves at most) finds it for half the
+      // cost of a new vertex's search (down to h/64, 48 moves), and as good a mesh.
+      const double h_min = m_relocation ? h / 16 : h / 64;
+      const int iters = m_relocation ? 16 : 48;
+      static const double a = 0.57735026918962573, b = 0.70710678118654752;
+      static const double dirs3[14][3] = {{1, 0, 0}, {-1, 0, 0}, {0, 1, 0}, {0, -1, 0}, {0, 0, 1},
+                                          {0, 0, -1}, {a, a, a}, {-a, -a, -a}, {a, -a, a}, {-a, a, -a},
+                                          {a, a, -a}, {-a, -a, a}, {-a, a, a}, {a, -a, -a}};
+      static const double dirs2[8][2] = {{1, 0}, {-1, 0}, {0, 1}, {0, -1}, {b, b}, {-b, -b}, {b, -b}, {-b, b}};
+      constexpr int ndirs = D == 3 ? 14 : 8;
+      int last = 0;
+      for(int iter = 0; iter < iters && h >= h_min; ++iter) {
+        bool improved = false;
+        const std::array<double, D> x = coordinates(pp);
+        for(int t = 0; t < ndirs; ++t) {
+          const int d = (last + t) % ndirs;
+          std::array<double, D> y;
+          for(int k = 0; k < D; ++k) y[k] = x[k] + h * (D == 3 ? dirs3[d][k] : dirs2[d][k % 2]);
+          Point cp;
+          Plane_point cpp;
+          if constexpr(Adaptor::has_plane_map) {
+            if(!m_ad->realize(m_frame, make_plane_point(y), cp, cpp)) continue;
+          } else {
+            cp = make_plane_point(y);
+            cpp = cp;
+          }
+          const double w = worst_new_quality(cp, best);
+          if(w > best && sees_all(cpp) && is_star_valid(cp, cpp, m_ad->null_vertex())) {
+            best = w;
+            p = cp;
+            pp = cpp;
+            last = d;
+            improved = true;
+            break;
+          }
+        }
+        if(!improved) h *= 0.5;
+      }
+      return best;
+    }
+
+    // ---------------------------------------------------------------- the procedure
+    std::pair<bool, Refusal_reason> grow_and_decide(Element seed, Region_info& info, Initial_region kind)
+    {
+      m_cells.clear();
+      m_marks.clear();
+      const Cavity_options& o = m_e->m_opt;
+      const Region_index r = m_ad->region(seed);
+      initial_region(seed, r, kind);
+      std::size_t expansions = 0;
+      for(;;) {
+        compute_boundary();
+        info.size = m_cells.size();
+        info.expansions = expansions;
+        if constexpr(Adaptor::has_plane_map)
+          if(!m_ad->set_frame(m_cells, m_frame)) return std::make_pair(false, Refusal_reason::NOT_BETTER);
+        const Plane_point c0 = centroid();
+        Point p;
+        Plane_point pp;
+        if constexpr(Adaptor::has_plane_map) {
+          if(!m_ad->realize(m_frame, c0, p, pp)) return std::make_pair(false, Refusal_reason::NOT_BETTER);
+        } else {
+          p = c0;
+          pp = c0;
+        }
+        m_failing.clear();
+        for(const Facet& f : m_boundary)
+          if(orientation_with(f, pp) != CGAL::POSITIVE) m_failing.push_back(f);
+
+        if(m_failing.empty()) {
+          const Cavity_topology t = m_ad->check_topology(m_cells, m_boundary, m_topology);
+          if(t == Cavity_topology::REPAIRABLE) {
+            // Pinched or holed: fill the gap, as an expansion.
+            if(expansions >= o.maximum_number_of_expansions) return std::make_pair(false, Refusal_reason::NOT_A_BALL);
+            const Element n = repair_candidate(r);
+            if(n == m_ad->null_element()) return std::make_pair(false, Refusal_reason::NOT_A_BALL);
+            add(n);
+            ++expansions;
+            continue;
+          }
+          if(t == Cavity_topology::NOT_A_BALL) return std::make_pair(false, Refusal_reason::NOT_A_BALL);
+          std::pair<bool, Refusal_reason> res = decide(p, pp, info);
+          if(res.first || !o.expand_when_not_better || expansions >= o.maximum_number_of_expansions) return res;
+          // Not better: grow behind the facets of the worst new elements, worst first.
+          m_order.clear();
+          for(std::size_t b = 0; b < m_boundary.size(); ++b) m_order.emplace_back(new_quality(b, m_point), b);
+          std::sort(m_order.begin(), m_order.end());
+          Element next = m_ad->null_element();
+          for(const auto& e : m_order) {
+            const Element n = m_ad->neighbor(m_boundary[e.second].first, m_boundary[e.second].second);
+            if(is_addable(n, r)) {
+              next = n;
+              break;
+            }
+          }
+          if(next == m_ad->null_element()) return res;
+          add(next);
+          ++expansions;
+          continue;
+        }
+        if(expansions >= o.maximum_number_of_expansions) return std::make_pair(false, Refusal_reason::STEP_CAP_REACHED);
+
+        // The elements behind the failing facets, the one behind most failing facets first.
+        m_behind.clear();
+        for(const Facet& f : m_failing) {
+          const Element n = m_ad->neighbor(f.first, f.second);
+          auto it = std::find_if(m_behind.begin(), m_behind.end(), [&](const auto& e) { return e.first == n; });
+          if(it == m_behind.end()) m_behind.emplace_back(n, 1);
+          else ++it->second;
+        }
+        std::stable_sort(m_behind.begin(), m_behind.end(),
+                         [](const auto& x, const auto& y) { return x.second > y.second; });
+        Element next = m_ad->null_element();
+        for(const auto& e : m_behind)
+          if(is_addable(e.first, r)) {
+            next = e.first;
+            break;
+          }
+        if(next == m_ad->null_element()) {
+          // Internal alternative elements: the elements behind the other facets of the cavity
+          // elements that own a failing facet, which move the centre away from the blocking facet.
+          for(const Facet& f : m_failing) {
+            for(int j = 0; j < N && next == m_ad->null_element(); ++j) {
+              if(j == f.second) continue;
+              const Element n = m_ad->neighbor(f.first, j);
+              if(is_addable(n, r)) next = n;
+            }
+            if(next != m_ad->null_element()) break;
+          }
+        }
+        if(next == m_ad->null_element()) return std::make_pair(false, Refusal_reason::BLOCKED_BY_CONSTRAINTS);
+        add(next);
+        ++expansions;
+      }
+    }
+
+    // The relocation of a vertex `v` of the seed: the region is the star of `v` (every element
+    // around it), and its search starts from `v` itself, which sees every boundary facet (the
+    // elements around it are positive). Refused when an element of the star may not change (a
+    // constraint, another region, the outside, a vertex that must stay).
+    std::pair<bool, Refusal_reason> grow_vertex_star(Element seed, Vertex v, Region_info& info)
+    {
+      m_cells.clear();
+      m_marks.clear();
+      if(m_ad->has_vertex_constraints() && !m_ad->is_vertex_removable(v))
+        return std::make_pair(false, Refusal_reason::BLOCKED_BY_CONSTRAINTS);
+      const Region_index r = m_ad->region(seed);
+      add(seed);
+      for(std::size_t k = 0; k < m_cells.size(); ++k) {
+        const Element c = m_cells[k];
+        const int iv = index_of(*m_ad, c, v);
+        for(int j = 0; j < N; ++j) {
+          if(j == iv) continue;
+          const Element n = m_ad->neighbor(c, j);
+          if(in_cavity(n)) continue;
+          if(!is_addable(n, r)) return std::make_pair(false, Refusal_reason::BLOCKED_BY_CONSTRAINTS);
+          add(n);
+        }
+      }
+      compute_boundary();
+      info.size = m_cells.size();
+      info.expansions = 0;
+      if constexpr(Adaptor::has_plane_map)
+        if(!m_ad->set_frame(m_cells, m_frame)) return std::make_pair(false, Refusal_reason::NOT_BETTER);
+      const Point p = m_ad->point(v);
+      const Plane_point pp = plane(p);
+      for(const Facet& f : m_boundary)
+        if(orientation_with(f, pp) != CGAL::POSITIVE) return std::make_pair(false, Refusal_reason::NOT_A_BALL);
+      if(m_ad->check_topology(m_cells, m_boundary, m_topology) != Cavity_topology::BALL)
+        return std::make_pair(false, Refusal_reason::NOT_A_BALL);
+      return decide(p, pp, info);
+    }
+
+    std::pair<bool, Refusal_reason> decide(const Point& p0, const Plane_point& pp0, Region_info& info)
+    {
+      const Run_thresholds& th = m_e->m_thresholds;
+      double worst_old = (std::numeric_limits<double>::max)();
+      th.reset(m_ill_old);
+      for(Element c : m_cells) {
+        const double q = m_e->quality(c);
+        worst_old = (std::min)(worst_old, q);
+        th.count(q, m_ill_old);
+      }
+      info.worst_old_quality = worst_old;
+
+      collect_boundary_vertices();
+      cache_boundary_points();
+      const Vertex none = m_ad->null_vertex();
+      Point p = p0;
+      Plane_point pp = pp0;
+      double worst_new = worst_new_quality(p);
+      bool valid = is_star_valid(p, pp, none);
+      if(valid && m_e->m_opt.vertex_placement == Vertex_placement::OPTIMIZED) {
+        Point q = p;
+        Plane_point qq = pp;
+        const double wq = optimize_point(q, qq);
+        // The costly checks only on the point that would be kept: the optimized one, else the first.
+        if(wq > worst_new && is_star_close(q, qq, none)) {
+          p = q;
+          pp = qq;
+          worst_new = wq;
+        } else {
+          valid = is_star_close(p, pp, none);
+        }
+      } else if(valid) {
+        valid = is_star_close(p, pp, none);
+      }
+      m_apex = none;
+      m_point = p;
+      bool ok = valid && worst_new > worst_old && has_no_more_ill_new(p, none);
+
+      if(m_e->m_opt.remesh_from_boundary_vertex) {
+        // A star from an existing boundary vertex that sees every facet not incident to it.
+        Vertex best_v = none;
+        double best_w = ok ? worst_new : worst_old;
+        // Candidates in the lexicographic order of their points, not of their keys, so that ties
+        // are broken the same way whatever the memory layout of the mesh.
+        m_candidates.assign(m_bverts.begin(), m_bverts.end());
+        std::sort(m_candidates.begin(), m_candidates.end(), [this](Vertex x, Vertex y) {
+          return m_ad->compare(m_ad->point(x), m_ad->point(y)) == CGAL::SMALLER;
+        });
+        for(Vertex v : m_candidates) {
+          const Point pv = m_ad->point(v);
+          const Plane_point ppv = plane(pv);
+          double w = (std::numeric_limits<double>::max)();
+          bool candidate = true, any = false;
+          for(std::size_t b = 0; b < m_boundary.size(); ++b) {
+            if(is_incident(b, v)) continue;
+            any = true;
+            const double q = new_quality(b, pv, best_w);
+            if(q <= best_w || orientation_cached(b, ppv) != CGAL::POSITIVE) {
+              candidate = false;
+              break;
+            }
+            w = (std::min)(w, q);
+          }
+          if(!candidate || !any || !(w > best_w)) continue;
+          if(!has_no_more_ill_new(pv, v) || !connects(v) || !is_star_valid(pv, ppv, v) || !is_star_close(pv, ppv, v))
+            continue;
+          best_w = w;
+          best_v = v;
+        }
+        if(best_v != none) {
+          m_apex = best_v;
+          m_point = m_ad->point(best_v);
+          worst_new = best_w;
+          ok = true;
+        }
+      }
+      info.worst_new_quality = worst_new;
+      if(!ok) return std::make_pair(false, Refusal_reason::NOT_BETTER);
+      if(!star_faces_pair_up(*m_ad, m_boundary, m_apex, m_face_keys))
+        return std::make_pair(false, Refusal_reason::FACES_NOT_PAIRED);
+      return std::make_pair(true, Refusal_reason::NOT_BETTER);
+    }
+
+    const Cavity_engine* m_e;
+    const Adaptor* m_ad;
+    Element_set m_marks;
+    std::vector<Element> m_cells, m_walk, m_ring, m_read;
+    std::vector<Face_key<D>> m_face_keys;
+    std::vector<Facet> m_boundary, m_failing;
+    std::vector<std::pair<Element, int>> m_behind;
+    std::vector<Vertex> m_bverts, m_candidates;
+    std::vector<Points> m_fpts;
+    std::vector<Plane_points> m_fppts;
+    std::vector<std::pair<double, std::size_t>> m_order;
+    std::vector<std::size_t> m_ill_old, m_ill_new; // counts below each threshold of the run
+    mutable std::size_t m_worst_facet = 0;         // where worst_new_quality() starts (a hint)
+    Frame m_frame;
+    Topology m_topology;
+    Vertex m_apex = Vertex();
+    Point m_point;
+    bool m_relocation = false; // the region accepted is the star of a vertex of the seed
+  };
+
+private:
+  Adaptor& m_ad;
+  QualityMeasure m_q;
+  Cavity_options m_opt;
+  Run_thresholds m_thresholds;
+  Region_grower m_grower; // the sequential steps' grower
+  std::vector<Element> m_new;
+
+  std::size_t m_deleted = 0, m_created = 0, m_vertices_created = 0, m_vertices_removed = 0,
+              m_regions_without_new_vertex = 0, m_relocations = 0;
+};
+
+} // namespace internal
+} // namespace Mesh_backtracking
+} // namespace CGAL
+
+#endif // CGAL_MESH_BACKTRACKING_INTERNAL_CAVITY_ENGINE_H

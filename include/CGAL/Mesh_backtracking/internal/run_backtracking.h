@@ -1,0 +1,145 @@
+// Copyright (c) 2026 The Mesh_backtracking project.
+// All rights reserved.
+//
+// This file is part of the Mesh_backtracking package for CGAL.
+//
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// Author(s)     : The Mesh_backtracking developers
+
+#ifndef CGAL_MESH_BACKTRACKING_INTERNAL_RUN_BACKTRACKING_H
+#define CGAL_MESH_BACKTRACKING_INTERNAL_RUN_BACKTRACKING_H
+
+#include <CGAL/Mesh_backtracking/Statistics.h>
+#include <CGAL/Mesh_backtracking/Visitor.h>
+#include <CGAL/Mesh_backtracking/internal/Cavity_engine.h>
+#include <CGAL/Mesh_backtracking/internal/Driver.h>
+#include <CGAL/Mesh_backtracking/parameters.h>
+#include <CGAL/Mesh_backtracking/quality_measures.h>
+#include <CGAL/Mesh_optimization_return_code.h>
+#include <CGAL/Named_function_parameters.h>
+#include <CGAL/tags.h>
+
+#include <type_traits>
+
+namespace CGAL {
+namespace Mesh_backtracking {
+namespace internal {
+
+// The default threshold of a measure: its `default_threshold()` if it has one, else the table's
+// (`Default_settings::quality_threshold` for tetrahedra, `triangle_quality_threshold` for
+// triangles).
+template <class Measure>
+auto default_threshold_of_impl(const Measure&, int, int) -> decltype(Measure::default_threshold())
+{
+  return Measure::default_threshold();
+}
+template <class Measure>
+double default_threshold_of_impl(const Measure&, long, int dimension)
+{
+  return dimension == 3 ? Default_settings::quality_threshold : Default_settings::triangle_quality_threshold;
+}
+template <class Measure>
+double default_threshold_of(const Measure& m, int dimension)
+{
+  return default_threshold_of_impl(m, 0, dimension);
+}
+
+// The default measure of a mesh kind.
+template <int dimension>
+struct Default_measure
+{
+  typedef Dihedral_and_radius_ratio_3 type;
+};
+template <>
+struct Default_measure<2>
+{
+  typedef Triangle_radius_ratio type;
+};
+
+// The concurrency of a run: `Parallel_if_available_tag` is `Parallel_tag` when TBB is linked.
+template <class ConcurrencyTag>
+struct Run_concurrency
+{
+  typedef ConcurrencyTag type;
+};
+template <>
+struct Run_concurrency<CGAL::Parallel_if_available_tag>
+{
+#ifdef CGAL_LINKED_WITH_TBB
+  typedef CGAL::Parallel_tag type;
+#else
+  typedef CGAL::Sequential_tag type;
+#endif
+};
+
+/*
+  The shared entry of the three entry points: reads the named parameters once (the defaults from
+  `Default_settings`), builds the engine on the adaptor of the mesh kind, and runs it with the
+  driver, sequentially or in the parallel mode.
+*/
+template <class ConcurrencyTag, class Adaptor, class NamedParameters>
+Mesh_optimization_return_code run_backtracking(Adaptor& adaptor, const NamedParameters& np)
+{
+  using CGAL::parameters::choose_parameter;
+  using CGAL::parameters::get_parameter;
+  namespace cnp = CGAL::internal_np;
+  namespace mnp = CGAL::Mesh_backtracking::internal_np;
+  typedef Default_settings S;
+  constexpr int dimension = Adaptor::dimension;
+  typedef typename Default_measure<dimension>::type Default_measure_type;
+
+  typedef typename CGAL::internal_np::Lookup_named_param_def<mnp::quality_measure_t, NamedParameters,
+                                                             Default_measure_type>::type Measure;
+  const Measure measure = choose_parameter<Default_measure_type>(get_parameter(np, mnp::quality_measure));
+
+  Driver_options dopt;
+  dopt.threshold = choose_parameter(get_parameter(np, mnp::quality_threshold), default_threshold_of(measure, dimension));
+  dopt.final_threshold = choose_parameter(get_parameter(np, mnp::final_quality_threshold), dopt.threshold);
+  dopt.threshold_step = S::threshold_step;
+  dopt.maximum_number_of_passes = choose_parameter(get_parameter(np, cnp::number_of_iterations), S::number_of_iterations);
+  dopt.maximum_running_time = choose_parameter(get_parameter(np, cnp::maximum_running_time), S::maximum_running_time);
+  dopt.requeue_new_elements = choose_parameter(get_parameter(np, mnp::do_requeue_new_elements), S::do_requeue_new_elements);
+  dopt.verbose = choose_parameter(get_parameter(np, cnp::verbose), false);
+
+  Cavity_options copt;
+  copt.threshold = dopt.threshold;
+  copt.maximum_number_of_expansions =
+    choose_parameter(get_parameter(np, mnp::maximum_number_of_expansions),
+                     dimension == 3 ? S::maximum_number_of_expansions_3 : S::maximum_number_of_expansions_triangles);
+  copt.initial_region = choose_parameter(get_parameter(np, mnp::initial_region), S::initial_region);
+  copt.vertex_placement = choose_parameter(get_parameter(np, mnp::vertex_placement), S::vertex_placement);
+  copt.remesh_from_boundary_vertex =
+    choose_parameter(get_parameter(np, mnp::do_remesh_from_boundary_vertex), S::do_remesh_from_boundary_vertex);
+  copt.expand_when_not_better =
+    choose_parameter(get_parameter(np, mnp::do_expand_when_not_better), S::do_expand_when_not_better);
+  copt.retry_other_initial_regions =
+    choose_parameter(get_parameter(np, mnp::do_retry_other_initial_regions), S::do_retry_other_initial_regions);
+  copt.relocate_vertices = choose_parameter(get_parameter(np, mnp::do_relocate_vertices), S::do_relocate_vertices);
+
+  typedef typename CGAL::internal_np::Lookup_named_param_def<cnp::visitor_t, NamedParameters, Default_visitor>::type
+    Visitor_param;
+  Visitor_param visitor_param = choose_parameter<Default_visitor>(get_parameter(np, cnp::visitor));
+  auto& visitor = unwrap(visitor_param);
+
+  Backtracking_statistics* stats_out = choose_parameter<Backtracking_statistics*>(get_parameter(np, mnp::statistics));
+
+  typedef typename Run_concurrency<ConcurrencyTag>::type Concurrency;
+#ifndef CGAL_LINKED_WITH_TBB
+  static_assert(!std::is_same<Concurrency, CGAL::Parallel_tag>::value,
+                "CGAL::Parallel_tag needs TBB (link CGAL::TBB_support, which defines CGAL_LINKED_WITH_TBB)");
+#endif
+  typedef Cavity_engine<Adaptor, Measure> Engine;
+  Engine engine(adaptor, measure, copt);
+  Driver<Engine, std::remove_reference_t<decltype(visitor)>, Concurrency> driver(engine, visitor, dopt);
+  Backtracking_statistics stats;
+  const Mesh_optimization_return_code code = driver.run(stats);
+  if(stats_out != nullptr) *stats_out = stats;
+  return code;
+}
+
+} // namespace internal
+} // namespace Mesh_backtracking
+} // namespace CGAL
+
+#endif // CGAL_MESH_BACKTRACKING_INTERNAL_RUN_BACKTRACKING_H
