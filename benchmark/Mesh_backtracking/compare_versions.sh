@@ -98,11 +98,10 @@ done
 quality() { # report.csv -> "cells min_dihedral min_alpha"
   /usr/bin/python3 - "$1" <<'EOF'
 import csv, sys
-rows = list(csv.reader(open(sys.argv[1])))
-head = rows[0]
-col = len(head) - 1  # the last column: the mesh after the run
-get = lambda q, k: next(r[col] for r in rows if r[0] == q and r[1] == k)
-print(get("number_of_elements", ""), get("angle_degrees", "min"), get("radius_ratio", "min"))
+rows = [r for r in csv.reader(open(sys.argv[1])) if r and r[0] == "after"]
+get = lambda q, k: next(r[3] for r in rows if r[1] == q and r[2] == k)
+print(get("number_of_elements", ""), "%.2f" % float(get("angle_degrees", "min")),
+      "%.4f" % float(get("radius_ratio", "min")))
 EOF
 }
 median() { printf '%s\n' "$@" | sort -g | awk '{a[NR]=$1} END {print a[int((NR+1)/2)]}'; }

@@ -77,8 +77,9 @@ only if every new face is strictly better than the worst face it replaces (and t
 no more ill-shaped faces than the old ones); otherwise the region is left exactly as it was
 (nothing is modified before that decision). The interior vertices of an accepted cavity are
 removed, so a triangulation full of bad faces loses vertices (a third of them for a Delaunay
-triangulation of jittered grid points with a third of its edges flipped to bad ones); no vertex
-moves.
+triangulation of jittered grid points with a third of its edges flipped to bad ones). A vertex moves
+only when it is relocated (`do_relocate_vertices`): the star of an ill-shaped face's vertex is then
+re-meshed from a better point, which keeps the number of faces.
 
 The ill-shaped faces found by an initial scan are examined worst first; faces removed by an earlier
 region are skipped. The defaults are the package's recommended settings (the same as

@@ -112,7 +112,7 @@ overlaps in the plane (weighted by the overlapping area), and a cavity whose nor
 out for a plane (the area-weighted average of its unit normals is shorter than the cosine of that
 angle) is left alone: no fold-over, no flipped triangle, no flattened feature.
 
-Distance to the input: every new vertex lies on the input surface and no other vertex moves; the
+Distance to the input: every new vertex (a relocated vertex too) lies on the input surface; the
 centroid of every new triangle and the midpoint of every new edge are within
 `CGAL::Mesh_backtracking::surface_maximum_relative_deviation` (10%) of the triangle's longest edge
 (of the edge's length) of the input surface. So the one-sided Hausdorff distance from the result

@@ -195,6 +195,8 @@ bool star_faces_pair_up(const Adaptor& ad, const std::vector<Facet>& boundary, V
     Cavity_topology check_topology(const std::vector<Element>& cells,
                                    const std::vector<std::pair<Element, int>>& boundary,
                                    Topology&) const;
+        // fills `Topology::vertices` (the boundary vertices, each once) and, for a repairable
+        // cavity, `Topology::pinched` (the vertices where it is pinched)
     template <class Star> bool is_star_valid(const Frame&, const Star&) const;  // cheap checks
     template <class Star> bool is_star_close(const Frame&, const Star&) const;  // costly checks
     bool can_connect(Vertex, Vertex, const std::vector<Element>& cells) const;
@@ -466,17 +468,18 @@ public:
       // The elements around each ridge of the seed (edges of a tetrahedron, vertices of a
       // triangle), walked from the seed both ways through facets, so that the region stays
       // connected through facets and never crosses a constraint.
+      // (`m_ring_walk`: `is_addable()` uses `m_ring`.)
       for(int k = 0; k < Adaptor::number_of_ridges; ++k) {
-        m_ad->ring(seed, k, m_ring);
-        const std::size_t n = m_ring.size();
+        m_ad->ring(seed, k, m_ring_walk);
+        const std::size_t n = m_ring_walk.size();
         for(std::size_t i = 1; i < n; ++i) {
-          const Element c = m_ring[i];
+          const Element c = m_ring_walk[i];
           if(in_cavity(c)) continue;
           if(!is_addable(c, r)) break;
           add(c);
         }
         for(std::size_t i = n - 1; i >= 1; --i) {
-          const Element c = m_ring[i];
+          const Element c = m_ring_walk[i];
           if(in_cavity(c)) continue;
           if(!is_addable(c, r)) break;
           add(c);
@@ -490,18 +493,6 @@ public:
       for(Element c : m_cells)
         for(int i = 0; i < N; ++i)
           if(!in_cavity(m_ad->neighbor(c, i))) m_boundary.push_back(Facet(c, i));
-    }
-
-    // The boundary vertices of the cavity, each once, in the order of their keys.
-    void collect_boundary_vertices()
-    {
-      m_bverts.clear();
-      for(const Facet& f : m_boundary)
-        for(int k = 0; k < N; ++k)
-          if(k != f.second) m_bverts.push_back(m_ad->vertex(f.first, k));
-      std::sort(m_bverts.begin(), m_bverts.end(),
-                [](Vertex a, Vertex b) { return Adaptor::vertex_key(a) < Adaptor::vertex_key(b); });
-      m_bverts.erase(std::unique(m_bverts.begin(), m_bverts.end()), m_bverts.end());
     }
 
     // A neighbour that makes a pinched or holed cavity closer to a ball: the one across the
@@ -697,15 +688,13 @@ public:
       return w;
     }
 
-    // At no threshold of the run more new elements of the star of `p` (of the vertex `apex` if
-    // not null) below it than old elements.
-    bool has_no_more_ill_new(const Point& p, Vertex apex)
+    // At no threshold of the run more new elements of the star of the new point `p` below it
+    // than old elements.
+    bool has_no_more_ill_new(const Point& p)
     {
       const Run_thresholds& th = m_e->m_thresholds;
       th.reset(m_ill_new);
-      const bool any = apex == m_ad->null_vertex();
-      for(std::size_t b = 0; b < m_boundary.size(); ++b)
-        if(any || !is_incident(b, apex)) th.count(new_quality(b, p), m_ill_new);
+      for(std::size_t b = 0; b < m_boundary.size(); ++b) th.count(new_quality(b, p), m_ill_new);
       return Run_thresholds::not_more(m_ill_new, m_ill_old);
     }
 
@@ -773,8 +762,14 @@ public:
     bool connects(Vertex v) const
     {
       if constexpr(Adaptor::checks_stars) {
-        for(Vertex w : m_bverts)
-          if(w != v && !m_ad->can_connect(v, w, m_cells)) return false;
+        for(Vertex w : m_topology.vertices) {
+          if(w == v) continue;
+          // `v` and `w` on one boundary facet: their edge is kept, not made.
+          bool kept = false;
+          for(std::size_t b = 0; b < m_boundary.size() && !kept; ++b)
+            kept = is_incident(b, v) && is_incident(b, w);
+          if(!kept && !m_ad->can_connect(v, w, m_cells)) return false;
+        }
       }
       (void)v;
       return true;
@@ -791,7 +786,7 @@ public:
       // neither underflows nor overflows, whatever the scale of the coordinates).
       const std::array<double, D> x0 = coordinates(pp);
       double h = (std::numeric_limits<double>::max)();
-      for(Vertex v : m_bverts) {
+      for(Vertex v : m_topology.vertices) {
         const std::array<double, D> q = coordinates(plane(m_ad->point(v)));
         if constexpr(D == 3) h = (std::min)(h, std::hypot(q[0] - x0[0], q[1] - x0[1], q[2] - x0[2]));
         else h = (std::min)(h, std::hypot(q[0] - x0[0], q[1] - x0[1]));
@@ -984,7 +979,6 @@ public:
       }
       info.worst_old_quality = worst_old;
 
-      collect_boundary_vertices();
       cache_boundary_points();
       const Vertex none = m_ad->null_vertex();
       Point p = p0;
@@ -1008,7 +1002,7 @@ public:
       }
       m_apex = none;
       m_point = p;
-      bool ok = valid && worst_new > worst_old && has_no_more_ill_new(p, none);
+      bool ok = valid && worst_new > worst_old && has_no_more_ill_new(p);
 
       if(m_e->m_opt.remesh_from_boundary_vertex) {
         // A star from an existing boundary vertex that sees every facet not incident to it.
@@ -1016,7 +1010,7 @@ public:
         double best_w = ok ? worst_new : worst_old;
         // Candidates in the lexicographic order of their points, not of their keys, so that ties
         // are broken the same way whatever the memory layout of the mesh.
-        m_candidates.assign(m_bverts.begin(), m_bverts.end());
+        m_candidates.assign(m_topology.vertices.begin(), m_topology.vertices.end());
         std::sort(m_candidates.begin(), m_candidates.end(), [this](Vertex x, Vertex y) {
           return m_ad->compare(m_ad->point(x), m_ad->point(y)) == CGAL::SMALLER;
         });
@@ -1025,19 +1019,21 @@ public:
           const Plane_point ppv = plane(pv);
           double w = (std::numeric_limits<double>::max)();
           bool candidate = true, any = false;
+          th.reset(m_ill_new);
           for(std::size_t b = 0; b < m_boundary.size(); ++b) {
             if(is_incident(b, v)) continue;
             any = true;
+            // Exact when above `best_w` (see `evaluate()`), and the candidate fails otherwise.
             const double q = new_quality(b, pv, best_w);
             if(q <= best_w || orientation_cached(b, ppv) != CGAL::POSITIVE) {
               candidate = false;
               break;
             }
+            th.count(q, m_ill_new);
             w = (std::min)(w, q);
           }
-          if(!candidate || !any || !(w > best_w)) continue;
-          if(!has_no_more_ill_new(pv, v) || !connects(v) || !is_star_valid(pv, ppv, v) || !is_star_close(pv, ppv, v))
-            continue;
+          if(!candidate || !any || !(w > best_w) || !Run_thresholds::not_more(m_ill_new, m_ill_old)) continue;
+          if(!connects(v) || !is_star_valid(pv, ppv, v) || !is_star_close(pv, ppv, v)) continue;
           best_w = w;
           best_v = v;
         }
@@ -1058,11 +1054,11 @@ public:
     const Cavity_engine* m_e;
     const Adaptor* m_ad;
     Element_set m_marks;
-    std::vector<Element> m_cells, m_walk, m_ring, m_read;
+    std::vector<Element> m_cells, m_walk, m_ring, m_ring_walk, m_read;
     std::vector<Face_key<D>> m_face_keys;
     std::vector<Facet> m_boundary, m_failing;
     std::vector<std::pair<Element, int>> m_behind;
-    std::vector<Vertex> m_bverts, m_candidates;
+    std::vector<Vertex> m_candidates;
     std::vector<Points> m_fpts;
     std::vector<Plane_points> m_fppts;
     std::vector<std::pair<double, std::size_t>> m_order;

@@ -28,7 +28,7 @@ template <class Element, class Vertex>
 struct Disk_topology
 {
   std::vector<std::pair<Element, int>> cycle;
-  std::vector<Vertex> cycle_vertices, interior, pinched;
+  std::vector<Vertex> cycle_vertices, vertices, interior, pinched; // `vertices`: the cycle's, each once
 };
 
 /*
@@ -50,6 +50,7 @@ Cavity_topology check_disk(const Adaptor& ad, const std::vector<Element>& cells,
   t.pinched.clear();
   t.interior.clear();
   t.cycle_vertices.clear();
+  t.vertices.clear();
   if(B < 3) return Cavity_topology::REPAIRABLE;
   for(std::size_t i = 0; i < B; ++i) {
     const Vertex s = source(boundary[i]);
@@ -76,6 +77,7 @@ Cavity_topology check_disk(const Adaptor& ad, const std::vector<Element>& cells,
   }
   if(cur != 0 || t.cycle.size() != B) return Cavity_topology::REPAIRABLE; // several cycles
   for(std::size_t j = 0; j < B; ++j) t.cycle_vertices.push_back(source(t.cycle[j]));
+  t.vertices = t.cycle_vertices;
   for(Element f : cells)
     for(int k = 0; k < 3; ++k) {
       const Vertex v = ad.vertex(f, k);

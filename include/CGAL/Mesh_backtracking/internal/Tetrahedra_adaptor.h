@@ -72,7 +72,7 @@ public:
   struct Topology
   {
     std::vector<Vertex> pinched; // never filled: a cavity that is not a ball is refused
-    std::vector<Vertex> vertices;
+    std::vector<Vertex> vertices; // the boundary vertices, sorted
     std::vector<std::array<int, 3>> triangles, edges;
     std::vector<int> components;
     std::vector<std::pair<int, int>> link;
@@ -147,24 +147,20 @@ public:
 
   // Replaces the cavity by the star of the apex: a new vertex at `p` (with the TDS's
   // `insert_in_hole()`), or the boundary vertex `apex`. Returns the number of vertices removed.
-  std::size_t commit(const std::vector<Element>& cells, const std::vector<Facet>& boundary, const Topology&,
+  std::size_t commit(const std::vector<Element>& cells, const std::vector<Facet>& boundary, const Topology& t,
                      Vertex apex, const Point& p, std::vector<Element>& new_cells)
   {
     auto& tds = m_tr.tds();
     const Region_index r = m_domain.region(cells.front());
 
-    // Interior vertices of the cavity: vertices of cavity cells not on a boundary facet.
-    m_bverts.clear();
-    for(const Facet& f : boundary)
-      for(int k = 0; k < 4; ++k)
-        if(k != f.second) m_bverts.push_back(f.first->vertex(k));
-    std::sort(m_bverts.begin(), m_bverts.end());
-    m_bverts.erase(std::unique(m_bverts.begin(), m_bverts.end()), m_bverts.end());
+    // Interior vertices of the cavity: vertices of cavity cells not on a boundary facet (the ball
+    // check sorted the boundary vertices).
+    const std::vector<Vertex>& bverts = t.vertices;
     m_interior.clear();
     for(Element c : cells)
       for(int k = 0; k < 4; ++k) {
         Vertex v = c->vertex(k);
-        if(!std::binary_search(m_bverts.begin(), m_bverts.end(), v) &&
+        if(!std::binary_search(bverts.begin(), bverts.end(), v) &&
            std::find(m_interior.begin(), m_interior.end(), v) == m_interior.end())
           m_interior.push_back(v);
       }
@@ -174,11 +170,22 @@ public:
     const bool new_vertex = (apex == Vertex());
     if(new_vertex) {
       // The cells outside must not carry a conflict mark (`insert_in_hole()` walks the marks).
-      for(const Facet& f : boundary) f.first->neighbor(f.second)->tds_data().clear();
+      // The new cells are listed in the order of the boundary facets (the outside side of each,
+      // read before the hole is made, finds its new cell), so that the driver sees them in the
+      // same order whatever the order in which the TDS creates them.
+      m_outside.clear();
+      for(const Facet& f : boundary) {
+        const Element n = f.first->neighbor(f.second);
+        n->tds_data().clear();
+        m_outside.emplace_back(n, n->index(f.first));
+      }
       apex = tds.insert_in_hole(cells.begin(), cells.end(), boundary.front().first, boundary.front().second);
       apex->set_point(Tr_point(p));
-      tds.incident_cells(apex, std::back_inserter(new_cells));
-      for(Element nc : new_cells) m_new_outside.push_back(Facet(nc, nc->index(apex)));
+      for(const auto& o : m_outside) {
+        const Element nc = o.first->neighbor(o.second);
+        new_cells.push_back(nc);
+        m_new_outside.push_back(Facet(nc, nc->index(apex)));
+      }
     } else {
       build_star_of_vertex(cells, boundary, apex, new_cells);
     }
@@ -373,7 +380,7 @@ private:
   Tr& m_tr;
 
   // Buffers of `commit()`, reused from one region to the next.
-  std::vector<Vertex> m_bverts, m_interior;
+  std::vector<Vertex> m_interior;
   std::vector<Facet> m_new_outside, m_outside_faces;
   std::vector<std::pair<Element, int>> m_outside;
   std::vector<Face_entry> m_faces;
