@@ -9,6 +9,7 @@
 #include "triangle_makers.h"
 #include "triangulation_2_invariants.h"
 
+#include <CGAL/Exact_predicates_exact_constructions_kernel.h>
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Constrained_Delaunay_triangulation_2.h>
 #include <CGAL/Constrained_triangulation_2.h>
@@ -24,6 +25,8 @@
 
 #include <boost/property_map/function_property_map.hpp>
 
+#include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdlib>
 #include <functional>
@@ -32,6 +35,7 @@
 #include <list>
 #include <random>
 #include <string>
+#include <type_traits>
 #include <utility>
 #include <set>
 #include <vector>
@@ -305,6 +309,435 @@ int random_tests(std::size_t count, std::uint64_t first_seed)
   return EXIT_SUCCESS;
 }
 
+// ---------------------------------------------------------------------------------------------
+// The cavity engine on small hand-built triangulations, called directly (`Cavity_engine`, its
+// region grower and `apply()`), with outcomes derived by hand on each configuration.
+// ---------------------------------------------------------------------------------------------
+
+namespace MBI = CGAL::Mesh_backtracking::internal;
+typedef CGAL::Exact_predicates_exact_constructions_kernel EK;
+typedef CGAL::Constant_property_map<T2::Vertex_handle, bool> T2_no_vertices;
+
+EK::Point_2 exact_point(const Point& p) { return EK::Point_2(p.x(), p.y()); }
+
+// The vertex at `p`, or the null handle.
+template <class Tr>
+typename Tr::Vertex_handle vertex_at(const Tr& t, const Point& p)
+{
+  for(auto v = t.finite_vertices_begin(); v != t.finite_vertices_end(); ++v)
+    if(v->point() == p) return v;
+  return typename Tr::Vertex_handle();
+}
+
+// The vertices of a face, as a sorted triple of points (a key that survives the handles).
+template <class F>
+std::array<Point, 3> face_key(F f)
+{
+  std::array<Point, 3> k = {f->vertex(0)->point(), f->vertex(1)->point(), f->vertex(2)->point()};
+  std::sort(k.begin(), k.end());
+  return k;
+}
+
+std::array<Point, 3> face_key(const Point& a, const Point& b, const Point& c)
+{
+  std::array<Point, 3> k = {a, b, c};
+  std::sort(k.begin(), k.end());
+  return k;
+}
+
+// The cells of the last region grown, as keys.
+template <class Grower>
+std::set<std::array<Point, 3>> region_keys(const Grower& g)
+{
+  std::set<std::array<Point, 3>> s;
+  for(auto f : g.cells()) s.insert(face_key(f));
+  return s;
+}
+
+// The boundary edges of the last region grown, directed as the region sees them
+// (counter-clockwise): from vertex i + 1 to vertex i + 2 of the face.
+template <class Grower>
+std::set<std::pair<Point, Point>> boundary_edges(const Grower& g)
+{
+  std::set<std::pair<Point, Point>> s;
+  for(const auto& e : g.boundary())
+    s.insert(std::make_pair(e.first->vertex((e.second + 1) % 3)->point(), e.first->vertex((e.second + 2) % 3)->point()));
+  return s;
+}
+
+// The square [0, 4]^2 with P = (1, 2) and Q = (3, 2) joined by an edge (flipped from the diagonal
+// AC, or inserted as a constraint), and R = (2, 2.0625), 1/16 above the middle of PQ, inserted in
+// triangle PQC: the cap RPQ (radius ratio 0.0078, an angle of 173 degrees at R) among
+//   PAQ, RQC, RCP, PCD, PDA, QAB, QBC (8 faces, 7 vertices).
+// Its edge neighbours PAQ, RQC and RCP make with it the parallelogram AQCP, R inside, whose area
+// centroid is (2, 2).
+const Point cap_A(0, 0), cap_B(4, 0), cap_C(4, 4), cap_D(0, 4), cap_P(1, 2), cap_Q(3, 2), cap_R(2, 2.0625);
+
+template <class Tr>
+typename Tr::Face_handle build_cap_square(Tr& t, bool constrain_pq)
+{
+  for(const Point& p : {cap_A, cap_B, cap_C, cap_D, cap_P, cap_Q}) t.insert(p);
+  if constexpr(std::is_same<Tr, CT>::value) {
+    if(constrain_pq) t.insert_constraint(vertex_at(t, cap_P), vertex_at(t, cap_Q));
+  }
+  if(!t.is_edge(vertex_at(t, cap_P), vertex_at(t, cap_Q))) {
+    MB_CHECK(!constrain_pq);
+    typename Tr::Face_handle f;
+    int i;
+    MB_CHECK(t.is_edge(vertex_at(t, cap_A), vertex_at(t, cap_C), f, i));
+    t.flip(f, i);
+  }
+  MB_CHECK(t.is_edge(vertex_at(t, cap_P), vertex_at(t, cap_Q)));
+  t.insert(cap_R);
+  typename Tr::Face_handle cap;
+  MB_CHECK(t.is_face(vertex_at(t, cap_R), vertex_at(t, cap_P), vertex_at(t, cap_Q), cap));
+  MB_CHECK_EQUAL(t.number_of_faces(), std::size_t(8));
+  MB_CHECK_EQUAL(t.number_of_vertices(), std::size_t(7));
+  return cap;
+}
+
+// The options of the paper (section 2.2): the face and its edge neighbours, the centroid, no
+// fan from a boundary vertex, no growth when not better, one initial region, no relocation.
+MBI::Cavity_options paper_like_options(double threshold)
+{
+  MBI::Cavity_options o;
+  o.threshold = threshold;
+  o.maximum_number_of_expansions = 10;
+  o.initial_region = MB::Initial_region::FACET_NEIGHBORS;
+  o.vertex_placement = MB::Vertex_placement::CENTROID;
+  o.remesh_from_boundary_vertex = o.expand_when_not_better = o.retry_other_initial_regions = false;
+  o.relocate_vertices = false;
+  return o;
+}
+
+// The defaults of the entry point, without relocation unless asked.
+MBI::Cavity_options default_options(double threshold, bool relocate)
+{
+  MBI::Cavity_options o;
+  o.threshold = threshold;
+  o.maximum_number_of_expansions = MB::Default_settings::maximum_number_of_expansions_triangles;
+  o.relocate_vertices = relocate;
+  return o;
+}
+
+// Applies the accepted region of `g`; returns the new faces (checked against the engine's
+// quality and the region's worst new quality).
+template <class Engine, class Grower>
+std::vector<typename Engine::Element> apply_region(Engine& engine, Grower& g, MB::Region_info& info)
+{
+  std::vector<typename Engine::Element> created;
+  std::size_t removed = 0;
+  double worst = (std::numeric_limits<double>::max)();
+  const std::size_t expected_removed = g.cells().size();
+  engine.apply(g, info, [&](typename Engine::Element) { ++removed; },
+               [&](typename Engine::Element f, double q) {
+                 created.push_back(f);
+                 MB_CHECK_EQUAL(q, engine.quality(f));
+                 worst = (std::min)(worst, q);
+               });
+  MB_CHECK_EQUAL(removed, expected_removed);
+  MB_CHECK(!created.empty());
+  // The worst new quality the decision saw is the worst of the faces made.
+  MB_CHECK_EQUAL(worst, info.worst_new_quality);
+  MB_CHECK(info.worst_new_quality > info.worst_old_quality);
+  return created;
+}
+
+// The cap's region with the paper's options: the parallelogram AQCP, re-meshed from its area
+// centroid (2, 2): R removed, one vertex at (2, 2), 4 faces for 4 (the star of the 4 boundary
+// edges), the area, the hull and the validity kept, the worst quality raised from the cap's.
+void engine_2_centroid()
+{
+  MB::test::failure_context() = "engine 2D: the cap's region, the paper's options";
+  T2 t;
+  const T2::Face_handle cap = build_cap_square(t, false);
+  typedef MBI::Triangulation_2_adaptor<T2, T2_no_vertices> Adaptor;
+  typedef MBI::Cavity_engine<Adaptor, MB::Triangle_radius_ratio> Engine;
+  Adaptor adaptor(t, T2_no_vertices(false), false);
+  Engine engine(adaptor, MB::Triangle_radius_ratio(), paper_like_options(0.1));
+  const mb_test::Triangulation_2_snapshot<T2, MB::Triangle_radius_ratio> before(t, MB::Triangle_radius_ratio(), 0.1);
+  MB_CHECK(before.worst == engine.quality(cap) && before.worst < 0.01); // the cap is the worst face
+
+  Engine::Region_grower g = engine.make_grower();
+  MB::Region_info info;
+  const std::pair<bool, MB::Refusal_reason> res = g.grow(cap, info);
+  MB_CHECK(res.first);
+  MB_CHECK(g.cells().front() == cap);
+  const std::set<std::array<Point, 3>> expected_region = {
+    face_key(cap_R, cap_P, cap_Q), face_key(cap_P, cap_A, cap_Q), face_key(cap_R, cap_Q, cap_C),
+    face_key(cap_R, cap_C, cap_P)};
+  MB_CHECK(region_keys(g) == expected_region);
+  MB_CHECK_EQUAL(g.cells().size(), std::size_t(4));
+  const std::set<std::pair<Point, Point>> expected_boundary = {
+    {cap_A, cap_Q}, {cap_Q, cap_C}, {cap_C, cap_P}, {cap_P, cap_A}};
+  MB_CHECK(boundary_edges(g) == expected_boundary);
+  MB_CHECK_EQUAL(info.size, std::size_t(4));
+  MB_CHECK_EQUAL(info.expansions, std::size_t(0));
+  MB_CHECK_EQUAL(info.worst_old_quality, engine.quality(cap));
+  // Every region the grower read is in `cells_read()`: here the one region.
+  for(T2::Face_handle f : g.cells())
+    MB_CHECK(std::find(g.cells_read().begin(), g.cells_read().end(), f) != g.cells_read().end());
+  // The area centroid of the region, exactly: (2, 2).
+  EK::FT area = 0, cx = 0, cy = 0;
+  for(T2::Face_handle f : g.cells()) {
+    const EK::Point_2 a = exact_point(f->vertex(0)->point()), b = exact_point(f->vertex(1)->point()),
+                      c = exact_point(f->vertex(2)->point());
+    const EK::FT ar = CGAL::area(a, b, c);
+    area += ar;
+    cx += ar * (a.x() + b.x() + c.x()) / 3;
+    cy += ar * (a.y() + b.y() + c.y()) / 3;
+  }
+  MB_CHECK(cx / area == 2 && cy / area == 2);
+
+  const std::vector<T2::Face_handle> created = apply_region(engine, g, info);
+  MB_CHECK_EQUAL(created.size(), std::size_t(4));
+  MB_CHECK_EQUAL(engine.number_of_vertices_created(), std::size_t(1));
+  MB_CHECK_EQUAL(engine.number_of_vertices_removed(), std::size_t(1));
+  MB_CHECK_EQUAL(engine.number_of_elements_deleted(), std::size_t(4));
+  MB_CHECK_EQUAL(engine.number_of_elements_created(), std::size_t(4));
+  MB_CHECK_EQUAL(t.number_of_vertices(), std::size_t(7));
+  MB_CHECK_EQUAL(t.number_of_faces(), std::size_t(8));
+  MB_CHECK(vertex_at(t, cap_R) == T2::Vertex_handle());
+  // The new vertex: the one vertex that is not an input point; at the centroid (up to the
+  // rounding of the centroid's computation in double).
+  T2::Vertex_handle x;
+  for(auto v = t.finite_vertices_begin(); v != t.finite_vertices_end(); ++v) {
+    const Point& p = v->point();
+    if(p != cap_A && p != cap_B && p != cap_C && p != cap_D && p != cap_P && p != cap_Q) {
+      MB_CHECK(x == T2::Vertex_handle());
+      x = v;
+    }
+  }
+  MB_CHECK(x != T2::Vertex_handle());
+  MB_CHECK_CLOSE(x->point().x(), 2., 1e-14);
+  MB_CHECK_CLOSE(x->point().y(), 2., 1e-14);
+  // Every boundary edge strictly visible from it (exact), and each new face is the star of one.
+  for(const auto& e : expected_boundary)
+    MB_CHECK(CGAL::orientation(exact_point(e.first), exact_point(e.second), exact_point(x->point())) == CGAL::LEFT_TURN);
+  for(T2::Face_handle f : created) {
+    MB_CHECK(f->has_vertex(x));
+    const int i = f->index(x);
+    MB_CHECK(expected_boundary.count(std::make_pair(f->vertex((i + 1) % 3)->point(), f->vertex((i + 2) % 3)->point())) == 1);
+  }
+  mb_test::check_triangulation_2(t, t.is_valid());
+  const mb_test::Triangulation_2_snapshot<T2, MB::Triangle_radius_ratio> after(t, MB::Triangle_radius_ratio(), 0.1);
+  MB_CHECK(after.area == before.area && after.area == 16);
+  MB_CHECK(after.hull_edges == before.hull_edges);
+  MB_CHECK_MSG(after.worst > before.worst, before.worst << " -> " << after.worst);
+  std::cout << "engine 2D, centroid: the cap's region (4 faces) re-meshed from (" << x->point() << "), worst "
+            << before.worst << " -> " << after.worst << std::endl;
+}
+
+// The same region with the defaults (optimized point, fans from boundary vertices), without
+// relocation: no star of a point inside the parallelogram AQCP beats the fan from P (or Q), the
+// two triangles PAQ and PQC (radius ratio 0.506 each): a new triangle on AQ or on CP has a height
+// of at most the width of the parallelogram, 1.1, split between the two. R is removed and no
+// vertex is made: 6 faces, 6 vertices.
+void engine_2_fan()
+{
+  MB::test::failure_context() = "engine 2D: the cap's region, the defaults";
+  T2 t;
+  const T2::Face_handle cap = build_cap_square(t, false);
+  typedef MBI::Triangulation_2_adaptor<T2, T2_no_vertices> Adaptor;
+  typedef MBI::Cavity_engine<Adaptor, MB::Triangle_radius_ratio> Engine;
+  Adaptor adaptor(t, T2_no_vertices(false), false);
+  Engine engine(adaptor, MB::Triangle_radius_ratio(), default_options(0.1, false));
+  const mb_test::Triangulation_2_snapshot<T2, MB::Triangle_radius_ratio> before(t, MB::Triangle_radius_ratio(), 0.1);
+  Engine::Region_grower g = engine.make_grower();
+  MB::Region_info info;
+  MB_CHECK(g.grow(cap, info).first);
+  MB_CHECK_EQUAL(g.cells().size(), std::size_t(4));
+  const std::vector<T2::Face_handle> created = apply_region(engine, g, info);
+  MB_CHECK_EQUAL(created.size(), std::size_t(2));
+  MB_CHECK_EQUAL(engine.number_of_vertices_created(), std::size_t(0));
+  MB_CHECK_EQUAL(engine.number_of_regions_without_new_vertex(), std::size_t(1));
+  MB_CHECK_EQUAL(t.number_of_vertices(), std::size_t(6));
+  MB_CHECK_EQUAL(t.number_of_faces(), std::size_t(6));
+  MB_CHECK(vertex_at(t, cap_R) == T2::Vertex_handle());
+  MB_CHECK(t.is_face(vertex_at(t, cap_P), vertex_at(t, cap_A), vertex_at(t, cap_Q)));
+  MB_CHECK(t.is_face(vertex_at(t, cap_P), vertex_at(t, cap_Q), vertex_at(t, cap_C)));
+  mb_test::check_triangulation_2(t, t.is_valid());
+  const mb_test::Triangulation_2_snapshot<T2, MB::Triangle_radius_ratio> after(t, MB::Triangle_radius_ratio(), 0.1);
+  MB_CHECK(after.area == before.area);
+  MB_CHECK_MSG(after.worst > before.worst, before.worst << " -> " << after.worst);
+  MB_CHECK_CLOSE(info.worst_new_quality, MB::Triangle_radius_ratio()(cap_P, cap_A, cap_Q), 1e-15);
+  std::cout << "engine 2D, defaults: the cap's region replaced by the fan PAQ, PQC, worst " << before.worst << " -> "
+            << after.worst << std::endl;
+}
+
+// PQ a constrained edge (Constrained_triangulation_2): the cap's region may not cross it. It is
+// the triangle PQC with R inside (RPQ, RQC, RCP; PAQ is behind the constraint), whose best
+// re-meshing is the triangle PQC itself (the fan from P). The constrained edge is still there.
+void engine_2_constrained_edge()
+{
+  MB::test::failure_context() = "engine 2D: a constrained edge along the cap";
+  CT t;
+  const CT::Face_handle cap = build_cap_square(t, true);
+  typedef CGAL::Constant_property_map<CT::Vertex_handle, bool> No_vertices;
+  typedef MBI::Triangulation_2_adaptor<CT, No_vertices> Adaptor;
+  typedef MBI::Cavity_engine<Adaptor, MB::Triangle_radius_ratio> Engine;
+  Adaptor adaptor(t, No_vertices(false), false);
+  Engine engine(adaptor, MB::Triangle_radius_ratio(), default_options(0.1, false));
+  const mb_test::Triangulation_2_snapshot<CT, MB::Triangle_radius_ratio> before(t, MB::Triangle_radius_ratio(), 0.1);
+  MB_CHECK_EQUAL(before.constrained_edges.size(), std::size_t(1));
+  Engine::Region_grower g = engine.make_grower();
+  MB::Region_info info;
+  MB_CHECK(g.grow(cap, info).first);
+  const std::set<std::array<Point, 3>> expected_region = {
+    face_key(cap_R, cap_P, cap_Q), face_key(cap_R, cap_Q, cap_C), face_key(cap_R, cap_C, cap_P)};
+  MB_CHECK(region_keys(g) == expected_region);
+  const std::set<std::pair<Point, Point>> expected_boundary = {{cap_P, cap_Q}, {cap_Q, cap_C}, {cap_C, cap_P}};
+  MB_CHECK(boundary_edges(g) == expected_boundary);
+  const std::vector<CT::Face_handle> created = apply_region(engine, g, info);
+  MB_CHECK_EQUAL(created.size(), std::size_t(1));
+  MB_CHECK_EQUAL(t.number_of_vertices(), std::size_t(6));
+  MB_CHECK_EQUAL(t.number_of_faces(), std::size_t(6));
+  CT::Face_handle f;
+  int i;
+  MB_CHECK(t.is_edge(vertex_at(t, cap_P), vertex_at(t, cap_Q), f, i));
+  MB_CHECK(f->is_constrained(i));
+  MB_CHECK(t.is_face(vertex_at(t, cap_P), vertex_at(t, cap_Q), vertex_at(t, cap_C)));
+  MB_CHECK(t.is_face(vertex_at(t, cap_P), vertex_at(t, cap_A), vertex_at(t, cap_Q)));
+  mb_test::check_triangulation_2(t, t.is_valid());
+  const mb_test::Triangulation_2_snapshot<CT, MB::Triangle_radius_ratio> after(t, MB::Triangle_radius_ratio(), 0.1);
+  MB_CHECK(after.constrained_edges == before.constrained_edges);
+  MB_CHECK(after.area == before.area);
+  MB_CHECK(after.worst > before.worst);
+  std::cout << "engine 2D, constrained edge PQ: the region stops at it and is replaced by PQC" << std::endl;
+}
+
+// A region walled in by constraints: the pentagon P(-2, 0), Q(2, 0), X2(3, 2), U(0, 3), X1(-3, 2)
+// (its convex hull) with R = (0, 0.1) joined to every corner, the edges RX1, RU and RX2
+// constrained. The cap RPQ with its neighbours RQX2 and RX1P is a V whose area centroid,
+// (0, 0.67), is above R and sees neither X2R nor RX1; the faces behind them are behind
+// constraints, and the other faces around are outside the hull: the region is refused,
+// BLOCKED_BY_CONSTRAINTS, whatever the retries, and nothing changes.
+void engine_2_blocked()
+{
+  const Point p(-2, 0), q(2, 0), x2(3, 2), u(0, 3), x1(-3, 2), r(0, 0.1);
+  for(int retry = 0; retry < 2; ++retry) {
+    MB::test::failure_context() = std::string("engine 2D: a region walled in by constraints, ") +
+                                  (retry ? "the defaults" : "one initial region, no relocation");
+    CT t;
+    for(const Point& a : {p, q, x2, u, x1, r}) t.insert(a);
+    for(const Point& a : {u, x1, x2}) t.insert_constraint(vertex_at(t, r), vertex_at(t, a));
+    const CT::Vertex_handle vr = vertex_at(t, r);
+    MB_CHECK_EQUAL(t.number_of_faces(), std::size_t(5));
+    CT::Face_handle cap;
+    MB_CHECK(t.is_face(vr, vertex_at(t, p), vertex_at(t, q), cap));
+    for(const auto& e : {std::make_pair(q, x2), std::make_pair(x2, u), std::make_pair(u, x1), std::make_pair(x1, p)})
+      MB_CHECK(t.is_face(vr, vertex_at(t, e.first), vertex_at(t, e.second)));
+    typedef CGAL::Constant_property_map<CT::Vertex_handle, bool> No_vertices;
+    typedef MBI::Triangulation_2_adaptor<CT, No_vertices> Adaptor;
+    typedef MBI::Cavity_engine<Adaptor, MB::Triangle_radius_ratio> Engine;
+    Adaptor adaptor(t, No_vertices(false), false);
+    MBI::Cavity_options o = default_options(0.3, retry != 0);
+    o.retry_other_initial_regions = retry != 0;
+    Engine engine(adaptor, MB::Triangle_radius_ratio(), o);
+    const std::string faces_before = mb_test::dump_faces(t);
+    Engine::Region_grower g = engine.make_grower();
+    MB::Region_info info;
+    const std::pair<bool, MB::Refusal_reason> res = g.grow(cap, info);
+    MB_CHECK(!res.first);
+    MB_CHECK_MSG(res.second == MB::Refusal_reason::BLOCKED_BY_CONSTRAINTS, MB::to_string(res.second));
+    if(!retry) {
+      const std::set<std::array<Point, 3>> expected_region = {face_key(r, p, q), face_key(r, q, x2), face_key(r, x1, p)};
+      MB_CHECK(region_keys(g) == expected_region);
+    }
+    MB_CHECK(mb_test::dump_faces(t) == faces_before);
+  }
+  std::cout << "engine 2D: a region walled in by constraints refused (BLOCKED_BY_CONSTRAINTS)" << std::endl;
+}
+
+// Relocation: the square [0, 4]^2 with V = (0.2, 2) joined to its corners (VAB, VBC, VCD, VDA):
+// V is 0.2 from the hull edge DA, the cap VDA has a radius ratio of 0.02. The star of V is
+// re-meshed from a better point of its kernel (the square): the vertex count stays 5, V's point is
+// gone, the new point is strictly inside the square. With V in `vertex_is_constrained`, V may not
+// move nor disappear: every region of VDA is refused (the square less VBC, the largest one that
+// keeps V, is not star-shaped from its centroid and cannot grow) and nothing changes.
+void engine_2_relocation()
+{
+  const Point a(0, 0), b(4, 0), c(4, 4), d(0, 4), v(0.2, 2);
+  for(int pinned = 0; pinned < 2; ++pinned) {
+    MB::test::failure_context() = std::string("engine 2D: relocation of a vertex") + (pinned ? ", pinned" : "");
+    T2 t;
+    for(const Point& x : {a, b, c, d, v}) t.insert(x);
+    T2::Face_handle f;
+    int i;
+    if(!t.is_face(vertex_at(t, v), vertex_at(t, a), vertex_at(t, b))) {
+      MB_CHECK(t.is_edge(vertex_at(t, a), vertex_at(t, c), f, i));
+      t.flip(f, i);
+    }
+    const T2::Vertex_handle vv = vertex_at(t, v);
+    T2::Face_handle seed;
+    MB_CHECK(t.is_face(vv, vertex_at(t, d), vertex_at(t, a), seed));
+    MB_CHECK(t.is_face(vv, vertex_at(t, a), vertex_at(t, b)) && t.is_face(vv, vertex_at(t, b), vertex_at(t, c)) &&
+             t.is_face(vv, vertex_at(t, c), vertex_at(t, d)));
+    auto is_pinned = [vv, pinned](T2::Vertex_handle w) { return pinned != 0 && w == vv; };
+    auto map = boost::make_function_property_map<T2::Vertex_handle>(is_pinned);
+    typedef MBI::Triangulation_2_adaptor<T2, decltype(map)> Adaptor;
+    typedef MBI::Cavity_engine<Adaptor, MB::Triangle_radius_ratio> Engine;
+    Adaptor adaptor(t, map, pinned != 0);
+    MBI::Cavity_options o = default_options(0.1, true);
+    o.remesh_from_boundary_vertex = false; // the fan ABC, ACD would remove V
+    Engine engine(adaptor, MB::Triangle_radius_ratio(), o);
+    const mb_test::Triangulation_2_snapshot<T2, MB::Triangle_radius_ratio> before(t, MB::Triangle_radius_ratio(), 0.1);
+    const std::string faces_before = mb_test::dump_faces(t);
+    Engine::Region_grower g = engine.make_grower();
+    MB::Region_info info;
+    const std::pair<bool, MB::Refusal_reason> res = g.grow(seed, info);
+    if(pinned) {
+      MB_CHECK(!res.first);
+      MB_CHECK(mb_test::dump_faces(t) == faces_before);
+      // With one initial region: the square less VBC, blocked by the vertex.
+      o.retry_other_initial_regions = false;
+      Engine one(adaptor, MB::Triangle_radius_ratio(), o);
+      Engine::Region_grower g1 = one.make_grower();
+      const std::pair<bool, MB::Refusal_reason> r1 = g1.grow(seed, info);
+      MB_CHECK(!r1.first);
+      MB_CHECK_MSG(r1.second == MB::Refusal_reason::BLOCKED_BY_CONSTRAINTS, MB::to_string(r1.second));
+      const std::set<std::array<Point, 3>> expected_region = {face_key(v, d, a), face_key(v, a, b), face_key(v, c, d)};
+      MB_CHECK(region_keys(g1) == expected_region);
+      MB_CHECK(vertex_at(t, v) == vv);
+      continue;
+    }
+    MB_CHECK(res.first);
+    const std::set<std::array<Point, 3>> star = {face_key(v, a, b), face_key(v, b, c), face_key(v, c, d), face_key(v, d, a)};
+    MB_CHECK(region_keys(g) == star);
+    const std::set<std::pair<Point, Point>> square = {{a, b}, {b, c}, {c, d}, {d, a}};
+    MB_CHECK(boundary_edges(g) == square);
+    const std::vector<T2::Face_handle> created = apply_region(engine, g, info);
+    MB_CHECK_EQUAL(created.size(), std::size_t(4));
+    MB_CHECK_EQUAL(engine.number_of_relocations(), std::size_t(1));
+    MB_CHECK_EQUAL(t.number_of_vertices(), std::size_t(5));
+    MB_CHECK_EQUAL(t.number_of_faces(), std::size_t(4));
+    MB_CHECK(vertex_at(t, v) == T2::Vertex_handle());
+    T2::Vertex_handle x;
+    for(auto w = t.finite_vertices_begin(); w != t.finite_vertices_end(); ++w)
+      if(w->point() != a && w->point() != b && w->point() != c && w->point() != d) x = w;
+    MB_CHECK(x != T2::Vertex_handle());
+    for(const auto& e : square)
+      MB_CHECK(CGAL::orientation(exact_point(e.first), exact_point(e.second), exact_point(x->point())) == CGAL::LEFT_TURN);
+    mb_test::check_triangulation_2(t, t.is_valid());
+    const mb_test::Triangulation_2_snapshot<T2, MB::Triangle_radius_ratio> after(t, MB::Triangle_radius_ratio(), 0.1);
+    MB_CHECK(after.area == before.area);
+    MB_CHECK_MSG(after.worst > before.worst, before.worst << " -> " << after.worst);
+    std::cout << "engine 2D, relocation: V moved from (" << v << ") to (" << x->point() << "), worst " << before.worst
+              << " -> " << after.worst << std::endl;
+  }
+  std::cout << "engine 2D: a pinned vertex is neither moved nor removed" << std::endl;
+}
+
+void engine_tests_2()
+{
+  engine_2_centroid();
+  engine_2_fan();
+  engine_2_constrained_edge();
+  engine_2_blocked();
+  engine_2_relocation();
+  MB::test::failure_context().clear();
+}
+
 int main(int argc, char** argv)
 {
   if(argc > 1 && std::string(argv[1]) == "random")
@@ -428,6 +861,7 @@ int main(int argc, char** argv)
 #endif
   grid_degeneracies();
   pinned_vertices();
+  engine_tests_2();
   std::cout << "done" << std::endl;
   return EXIT_SUCCESS;
 }
