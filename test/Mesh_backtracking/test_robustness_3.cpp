@@ -20,6 +20,9 @@
 //   test_robustness_3 decisions              the acceptance of regions: raised rounds never add cells
 //                                            below an earlier round's threshold, a measure that
 //                                            returns NaN is refused with an exception
+//   test_robustness_3 engine                 the cavity engine called directly on a hand-built mesh
+//                                            (a sliver in a cube of points) and on hand-made
+//                                            boundaries that are balls or not
 #include "robustness_3.h"
 #include <CGAL/Real_timer.h>
 #include "test_check.h"
@@ -701,6 +704,255 @@ int test_decisions()
   return EXIT_SUCCESS;
 }
 
+// ---------------------------------------------------------------------------------------------
+// The cavity engine on a small hand-built tetrahedral mesh, called directly
+// ---------------------------------------------------------------------------------------------
+
+typedef CGAL::Constant_property_map<Robust_cell, bool> Engine_selector;
+typedef CGAL::Constant_property_map<std::pair<Robust_vertex, Robust_vertex>, bool> Engine_edges;
+typedef CGAL::Constant_property_map<Robust_vertex, bool> Engine_vertices;
+typedef CGAL::Constant_property_map<Robust_facet, bool> Engine_facets;
+typedef MBI::Triangulation_3_domain<Robust_triangulation, Engine_selector, Engine_edges, Engine_vertices> Engine_domain;
+typedef MBI::Tetrahedra_adaptor<Engine_domain> Engine_adaptor;
+typedef MBI::Cavity_engine<Engine_adaptor, MB::Dihedral_and_radius_ratio_3> Engine_3;
+
+// The corners of the cube [0, 4]^3 and a sliver at its centre: S1 = (1, 2, 2 - e), S2 = (3, 2, 2 - e),
+// S3 = (2, 1, 2 + e), S4 = (2, 3, 2 + e), e = 1/64, on the sphere of radius sqrt(1 + e^2) around
+// (2, 2, 2), whose inside holds no other point: the sliver is a cell of the Delaunay
+// tetrahedralization, with dihedral angles of 2 atan(2 e) = 3.6 degrees at S1S2 and S3S4 (0.051 of
+// the regular tetrahedron's).
+std::vector<Pt> cube_and_sliver()
+{
+  std::vector<Pt> pts;
+  for(int i = 0; i < 8; ++i) pts.push_back({4. * (i & 1), 4. * ((i >> 1) & 1), 4. * ((i >> 2) & 1)});
+  const double e = 1. / 64;
+  for(const Pt& s : std::vector<Pt>{{1, 2, 2 - e}, {3, 2, 2 - e}, {2, 1, 2 + e}, {2, 3, 2 + e}}) pts.push_back(s);
+  return pts;
+}
+
+bool has_point(Robust_cell c, const Pt& p)
+{
+  for(int k = 0; k < 4; ++k) {
+    const auto& q = c->vertex(k)->point();
+    if(q.x() == p[0] && q.y() == p[1] && q.z() == p[2]) return true;
+  }
+  return false;
+}
+
+CGAL::Exact_rational exact_volume(const Robust_triangulation& tr)
+{
+  CGAL::Exact_rational v = 0;
+  for(auto c = tr.finite_cells_begin(); c != tr.finite_cells_end(); ++c) v += mb_test::exact_cell_volume(tr, c);
+  return v;
+}
+
+double worst_cell(const Robust_triangulation& tr, const Engine_3& engine)
+{
+  double w = (std::numeric_limits<double>::max)();
+  for(auto c = tr.finite_cells_begin(); c != tr.finite_cells_end(); ++c) w = (std::min)(w, engine.quality(c));
+  return w;
+}
+
+// The sliver's region, with the paper's options (a new vertex at the centroid) and with the
+// defaults (relocation and fans included): accepted; the new cells are the star of the apex over
+// the region's boundary, every one positive (each boundary facet strictly visible from the apex,
+// exact), better than the worst old cell; the triangulation is valid, every cell positive, the
+// volume the same exact number (64); the counts of cells and vertices add up.
+int test_engine_sliver()
+{
+  for(int defaults = 0; defaults < 2; ++defaults) {
+    MB::test::failure_context() = std::string("engine 3D: the sliver, ") + (defaults ? "the defaults" : "the paper's options");
+    Rng rng(1);
+    mb_test::Robust_tr mt(mb_test::delaunay_mesh(cube_and_sliver(), {}, mb_test::Listed_constraints(), rng, "sliver"));
+    Robust_triangulation& tr = mt.triangulation();
+    MB_CHECK_EQUAL(tr.number_of_vertices(), std::size_t(12));
+    Engine_domain domain(tr, Engine_selector(true), static_cast<const Engine_facets*>(nullptr), Engine_edges(false),
+                         Engine_vertices(false), false, false);
+    Engine_adaptor adaptor(domain);
+    MBI::Cavity_options o;
+    // The paper's run at 0.06, just above the sliver: at 0.3, the star of the centroid of its
+    // region (17 cells) has a worst cell of 0.092 but more cells below 0.3 than the region had,
+    // and is refused (NOT_BETTER).
+    o.threshold = defaults ? 0.3 : 0.06;
+    if(!defaults) {
+      o.maximum_number_of_expansions = 10;
+      o.initial_region = MB::Initial_region::FACET_AND_EDGE_NEIGHBORS;
+      o.vertex_placement = MB::Vertex_placement::CENTROID;
+      o.remesh_from_boundary_vertex = o.expand_when_not_better = o.retry_other_initial_regions = false;
+      o.relocate_vertices = false;
+    }
+    Engine_3 engine(adaptor, MB::Dihedral_and_radius_ratio_3(), o);
+    const std::vector<Pt> pts = cube_and_sliver();
+    Robust_cell sliver;
+    for(auto c = tr.finite_cells_begin(); c != tr.finite_cells_end(); ++c)
+      if(has_point(c, pts[8]) && has_point(c, pts[9]) && has_point(c, pts[10]) && has_point(c, pts[11])) sliver = c;
+    MB_CHECK_MSG(sliver != Robust_cell(), "the sliver is not a cell of the Delaunay tetrahedralization");
+    const double worst_before = worst_cell(tr, engine);
+    MB_CHECK_EQUAL(worst_before, engine.quality(sliver));
+    MB_CHECK_MSG(worst_before < 0.06, worst_before);
+    const CGAL::Exact_rational volume_before = exact_volume(tr);
+    MB_CHECK(volume_before == 64);
+    const std::size_t cells_before = tr.number_of_finite_cells(), vertices_before = tr.number_of_vertices();
+
+    Engine_3::Region_grower g = engine.make_grower();
+    MB::Region_info info;
+    const std::pair<bool, MB::Refusal_reason> res = g.grow(sliver, info);
+    MB_CHECK_MSG(res.first, "refused: " << MB::to_string(res.second) << ", region of " << info.size << " cells after "
+                                         << info.expansions << " expansions, worst old " << info.worst_old_quality
+                                         << ", worst new " << info.worst_new_quality);
+    MB_CHECK(std::find(g.cells().begin(), g.cells().end(), sliver) != g.cells().end());
+    for(Robust_cell c : g.cells()) {
+      MB_CHECK(!tr.is_infinite(c));
+      MB_CHECK(std::find(g.cells_read().begin(), g.cells_read().end(), c) != g.cells_read().end());
+    }
+    const std::vector<Robust_facet> boundary = g.boundary();
+    MB_CHECK(boundary.size() >= 4);
+    // The boundary of the region is a ball's: its faces pair up, and the adaptor finds a ball.
+    std::vector<MBI::Face_key<3>> keys;
+    MB_CHECK(MBI::star_faces_pair_up(adaptor, boundary, Robust_vertex(), keys));
+    Engine_adaptor::Topology topology;
+    MB_CHECK(adaptor.check_topology(g.cells(), boundary, topology) == MBI::Cavity_topology::BALL);
+    // Each boundary facet, its vertices in the order of its cell (the apex at index i).
+    std::vector<std::array<Robust_vertex, 4>> facets;
+    for(const Robust_facet& f : boundary) {
+      std::array<Robust_vertex, 4> v;
+      for(int k = 0; k < 4; ++k) v[k] = k == f.second ? Robust_vertex() : f.first->vertex(k);
+      facets.push_back(v);
+    }
+    const std::size_t region_size = g.cells().size();
+
+    std::vector<Robust_cell> created;
+    std::size_t removed = 0;
+    double worst_new = (std::numeric_limits<double>::max)();
+    engine.apply(g, info, [&](Robust_cell) { ++removed; }, [&](Robust_cell c, double q) {
+      created.push_back(c);
+      worst_new = (std::min)(worst_new, q);
+    });
+    MB_CHECK_EQUAL(removed, region_size);
+    MB_CHECK_EQUAL(worst_new, info.worst_new_quality);
+    MB_CHECK(info.worst_new_quality > info.worst_old_quality);
+    MB_CHECK_EQUAL(info.worst_old_quality, worst_before);
+    // The apex: the vertex common to every new cell.
+    Robust_vertex apex;
+    for(int k = 0; k < 4; ++k) {
+      const Robust_vertex v = created.front()->vertex(k);
+      bool all = true;
+      for(Robust_cell c : created) all = all && c->has_vertex(v);
+      if(all) apex = v;
+    }
+    MB_CHECK(apex != Robust_vertex());
+    const bool new_vertex = engine.number_of_vertices_created() == 1;
+    MB_CHECK_EQUAL(engine.number_of_vertices_created() + engine.number_of_regions_without_new_vertex(), std::size_t(1));
+    if(!defaults) MB_CHECK(new_vertex);
+    std::size_t stars = 0;
+    for(auto& v : facets) {
+      if(std::find(v.begin(), v.end(), apex) != v.end()) continue; // stays on the boundary (a fan)
+      ++stars;
+      for(int k = 0; k < 4; ++k)
+        if(v[k] == Robust_vertex()) v[k] = apex;
+      MB_CHECK(CGAL::orientation(v[0]->point(), v[1]->point(), v[2]->point(), v[3]->point()) == CGAL::POSITIVE);
+      bool found = false;
+      for(Robust_cell c : created) {
+        bool same = true;
+        for(int k = 0; k < 4; ++k) same = same && c->has_vertex(v[k]);
+        found = found || same;
+      }
+      MB_CHECK(found);
+    }
+    MB_CHECK_EQUAL(created.size(), stars);
+    if(new_vertex) MB_CHECK_EQUAL(stars, boundary.size());
+    std::vector<Robust_cell> around;
+    tr.incident_cells(apex, std::back_inserter(around));
+    if(new_vertex) MB_CHECK_EQUAL(around.size(), created.size());
+    MB_CHECK(tr.is_valid());
+    mb_test::check_triangulation(tr);
+    MB_CHECK(exact_volume(tr) == volume_before);
+    MB_CHECK_EQUAL(tr.number_of_finite_cells() + region_size, cells_before + created.size());
+    MB_CHECK_EQUAL(tr.number_of_vertices() + engine.number_of_vertices_removed(),
+                   vertices_before + engine.number_of_vertices_created());
+    const double worst_after = worst_cell(tr, engine);
+    MB_CHECK_MSG(worst_after > worst_before, worst_before << " -> " << worst_after);
+    std::cout << "engine 3D, the sliver (" << (defaults ? "defaults" : "paper") << "): a region of " << region_size
+              << " cells, " << boundary.size() << " boundary facets, " << info.expansions << " expansions, "
+              << (new_vertex ? "a new vertex" : "a boundary vertex") << (engine.number_of_relocations() ? " (relocation)" : "")
+              << ", " << engine.number_of_vertices_removed() << " vertices removed, worst " << worst_before << " -> "
+              << worst_after << std::endl;
+  }
+  return EXIT_SUCCESS;
+}
+
+// Hand-made boundaries from the cells of the same mesh: the boundary of one cell and of two cells
+// sharing a facet are balls (the faces of a star pair up, the adaptor finds a ball); one cell
+// without one facet, two cells sharing only an edge (pinched along it: the edge is in four
+// facets) are not, and their faces do not pair up; two cells sharing only a vertex (pinched at
+// it, V - E + F = 7 - 12 + 8 = 3) are not a ball for the adaptor.
+int test_engine_boundaries()
+{
+  MB::test::failure_context() = "engine 3D: hand-made boundaries";
+  Rng rng(1);
+  mb_test::Robust_tr mt(mb_test::delaunay_mesh(cube_and_sliver(), {}, mb_test::Listed_constraints(), rng, "boundaries"));
+  Robust_triangulation& tr = mt.triangulation();
+  Engine_domain domain(tr, Engine_selector(true), static_cast<const Engine_facets*>(nullptr), Engine_edges(false),
+                       Engine_vertices(false), false, false);
+  const Engine_adaptor adaptor(domain);
+  std::vector<MBI::Face_key<3>> keys;
+  Engine_adaptor::Topology topology;
+  auto all_facets = [](Robust_cell c, std::vector<Robust_facet>& b) {
+    for(int i = 0; i < 4; ++i) b.push_back(Robust_facet(c, i));
+  };
+  auto shared = [](Robust_cell a, Robust_cell b) {
+    int n = 0;
+    for(int k = 0; k < 4; ++k) n += b->has_vertex(a->vertex(k));
+    return n;
+  };
+  std::vector<Robust_cell> cells;
+  for(auto c = tr.finite_cells_begin(); c != tr.finite_cells_end(); ++c) cells.push_back(c);
+  std::size_t found[4] = {0, 0, 0, 0};
+  for(Robust_cell a : cells) {
+    std::vector<Robust_facet> one;
+    all_facets(a, one);
+    MB_CHECK(MBI::star_faces_pair_up(adaptor, one, Robust_vertex(), keys));
+    MB_CHECK(adaptor.check_topology({a}, one, topology) == MBI::Cavity_topology::BALL);
+    const std::vector<Robust_facet> open(one.begin() + 1, one.end());
+    MB_CHECK(!MBI::star_faces_pair_up(adaptor, open, Robust_vertex(), keys));
+    MB_CHECK(adaptor.check_topology({a}, open, topology) == MBI::Cavity_topology::NOT_A_BALL);
+    for(Robust_cell b : cells) {
+      if(b == a) continue;
+      const int n = shared(a, b);
+      if(n == 0) continue;
+      std::vector<Robust_facet> two;
+      if(n == 3) {
+        // The boundary of the union: the six facets other than the shared one.
+        for(int i = 0; i < 4; ++i) {
+          if(a->neighbor(i) != b) two.push_back(Robust_facet(a, i));
+          if(b->neighbor(i) != a) two.push_back(Robust_facet(b, i));
+        }
+        MB_CHECK_EQUAL(two.size(), std::size_t(6));
+        MB_CHECK(MBI::star_faces_pair_up(adaptor, two, Robust_vertex(), keys));
+        MB_CHECK(adaptor.check_topology({a, b}, two, topology) == MBI::Cavity_topology::BALL);
+      } else {
+        all_facets(a, two);
+        all_facets(b, two);
+        if(n == 2) MB_CHECK(!MBI::star_faces_pair_up(adaptor, two, Robust_vertex(), keys));
+        MB_CHECK(adaptor.check_topology({a, b}, two, topology) == MBI::Cavity_topology::NOT_A_BALL);
+      }
+      ++found[n];
+    }
+  }
+  std::cout << "engine 3D, boundaries of " << cells.size() << " cells: pairs of cells sharing a vertex " << found[1]
+            << ", an edge " << found[2] << ", a facet " << found[3] << std::endl;
+  MB_CHECK(found[1] > 0 && found[2] > 0 && found[3] > 0); // not vacuous
+  return EXIT_SUCCESS;
+}
+
+int test_engine()
+{
+  if(test_engine_sliver() != EXIT_SUCCESS) return EXIT_FAILURE;
+  if(test_engine_boundaries() != EXIT_SUCCESS) return EXIT_FAILURE;
+  MB::test::failure_context().clear();
+  return EXIT_SUCCESS;
+}
+
 int main(int argc, char** argv)
 {
   const std::string mode = argc > 1 ? argv[1] : "";
@@ -710,6 +962,7 @@ int main(int argc, char** argv)
   if(mode == "random") return test_random(count, seed, false);
   if(mode == "interrupt") return test_random(count, seed, true);
   if(mode == "decisions") return test_decisions();
-  std::cerr << "usage: test_robustness_3 degenerate | random [N] [SEED] | interrupt [N] [SEED] | decisions" << std::endl;
+  if(mode == "engine") return test_engine();
+  std::cerr << "usage: test_robustness_3 degenerate | random [N] [SEED] | interrupt [N] [SEED] | decisions | engine" << std::endl;
   return EXIT_FAILURE;
 }

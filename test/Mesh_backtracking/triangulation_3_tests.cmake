@@ -102,7 +102,10 @@ add_test(NAME test_robustness_3_interrupt COMMAND test_robustness_3 interrupt 10
 # The acceptance of regions (raised rounds, a NaN measure), the parallel mode's staleness check and
 # the face pairing of a rebuild.
 add_test(NAME test_robustness_3_decisions COMMAND test_robustness_3 decisions)
-set_tests_properties(test_robustness_3_random test_robustness_3_interrupt test_robustness_3_decisions PROPERTIES
+# The cavity engine called directly on a hand-built mesh and on hand-made boundaries.
+add_test(NAME test_robustness_3_engine COMMAND test_robustness_3 engine)
+set_tests_properties(test_robustness_3_random test_robustness_3_interrupt test_robustness_3_decisions
+                     test_robustness_3_engine PROPERTIES
   TIMEOUT 900 LABELS "Mesh_backtracking;triangulation_3;robustness")
 
 # --- The program interrupted by SIGINT and SIGTERM: no partial output, no temporary file ---
