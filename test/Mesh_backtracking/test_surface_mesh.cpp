@@ -26,6 +26,8 @@
 #include <CGAL/Triangulation_2.h>
 #include <CGAL/boost/graph/copy_face_graph.h>
 #include <CGAL/Bbox_3.h>
+#include <CGAL/Exact_rational.h>
+#include <CGAL/Simple_cartesian.h>
 
 #include <CGAL/backtrack_optimize_surface_mesh.h>
 
@@ -33,10 +35,15 @@
 #  include <tbb/global_control.h>
 #endif
 
+#include <algorithm>
+#include <array>
+#include <cmath>
 #include <cstdlib>
 #include <functional>
 #include <iostream>
+#include <limits>
 #include <map>
+#include <set>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -198,6 +205,444 @@ std::string dump(const SM& sm)
   return os.str();
 }
 
+// ---------------------------------------------------------------------------------------------
+// The cavity engine on small hand-built surface meshes, called directly (`Cavity_engine` on the
+// `Face_graph_adaptor`, its region grower and `apply()`), with outcomes derived by hand.
+// ---------------------------------------------------------------------------------------------
+
+namespace MBI = CGAL::Mesh_backtracking::internal;
+typedef SM::Property_map<SM::Vertex_index, Point> SM_points;
+typedef SM::Property_map<SM::Face_index, int> SM_patches;
+typedef CGAL::Constant_property_map<SM::Edge_index, bool> SM_no_edges;
+typedef CGAL::Constant_property_map<SM::Vertex_index, bool> SM_no_vertices;
+typedef MBI::Face_graph_adaptor<SM, SM_points, K, SM_no_edges, SM_no_vertices, SM_patches> SM_adaptor;
+typedef MBI::Cavity_engine<SM_adaptor, MB::Triangle_radius_ratio> SM_engine;
+typedef std::array<Point, 3> SM_face_key;
+
+SM_face_key sm_face_key(const Point& a, const Point& b, const Point& c)
+{
+  SM_face_key k = {a, b, c};
+  std::sort(k.begin(), k.end());
+  return k;
+}
+
+SM_face_key sm_face_key(const SM& sm, SM::Face_index f)
+{
+  const SM::Halfedge_index h = sm.halfedge(f);
+  return sm_face_key(sm.point(sm.source(h)), sm.point(sm.target(h)), sm.point(sm.target(sm.next(h))));
+}
+
+// A mesh of the points lifted by `z` and the triangles `tris` (indices, counter-clockwise seen from
+// above), with a patch map (every face in patch 1).
+template <class Lift>
+SM lifted_mesh(const std::vector<K::Point_2>& pts, const std::vector<std::array<int, 3>>& tris, Lift z)
+{
+  SM sm;
+  std::vector<SM::Vertex_index> v;
+  for(const K::Point_2& p : pts) v.push_back(sm.add_vertex(Point(p.x(), p.y(), z(p.x(), p.y()))));
+  for(const auto& t : tris) MB_CHECK(sm.add_face(v[t[0]], v[t[1]], v[t[2]]) != SM::null_face());
+  SM_patches patches = sm.add_property_map<SM::Face_index, int>("f:engine_test_patch", 1).first;
+  (void)patches;
+  MB_CHECK(CGAL::is_valid_polygon_mesh(sm) && CGAL::is_triangle_mesh(sm));
+  return sm;
+}
+
+SM_patches patches_of(SM& sm) { return sm.property_map<SM::Face_index, int>("f:engine_test_patch").first; }
+
+SM::Face_index sm_face(const SM& sm, const SM_face_key& k)
+{
+  for(SM::Face_index f : sm.faces())
+    if(sm_face_key(sm, f) == k) return f;
+  return SM::null_face();
+}
+
+SM::Vertex_index sm_vertex(const SM& sm, const Point& p)
+{
+  for(SM::Vertex_index v : sm.vertices())
+    if(sm.point(v) == p) return v;
+  return SM::null_vertex();
+}
+
+std::set<SM_face_key> sm_region(const SM& sm, const SM_engine::Region_grower& g)
+{
+  std::set<SM_face_key> s;
+  for(SM::Face_index f : g.cells()) s.insert(sm_face_key(sm, f));
+  return s;
+}
+
+// The boundary edges of the last region, directed as the region sees them (vertex i + 1 to i + 2).
+std::set<std::pair<Point, Point>> sm_boundary(const SM_adaptor& ad, const SM_engine::Region_grower& g)
+{
+  std::set<std::pair<Point, Point>> s;
+  for(const auto& e : g.boundary())
+    s.insert(std::make_pair(ad.point(ad.vertex(e.first, (e.second + 1) % 3)), ad.point(ad.vertex(e.first, (e.second + 2) % 3))));
+  return s;
+}
+
+// The border edges, as point pairs.
+std::set<std::pair<Point, Point>> border_edges(const SM& sm)
+{
+  std::set<std::pair<Point, Point>> s;
+  for(SM::Halfedge_index h : sm.halfedges())
+    if(sm.is_border(h)) s.insert(std::make_pair(sm.point(sm.source(h)), sm.point(sm.target(h))));
+  return s;
+}
+
+// The mesh seen from above (every face counter-clockwise in the xy plane, exact) and its area
+// there, exactly.
+CGAL::Exact_rational xy_area(const SM& sm)
+{
+  typedef CGAL::Simple_cartesian<CGAL::Exact_rational>::Point_2 QP;
+  CGAL::Exact_rational a = 0;
+  for(SM::Face_index f : sm.faces()) {
+    const SM::Halfedge_index h = sm.halfedge(f);
+    const Point p = sm.point(sm.source(h)), q = sm.point(sm.target(h)), r = sm.point(sm.target(sm.next(h)));
+    MB_CHECK(CGAL::orientation(K::Point_2(p.x(), p.y()), K::Point_2(q.x(), q.y()), K::Point_2(r.x(), r.y())) == CGAL::LEFT_TURN);
+    a += CGAL::area(QP(p.x(), p.y()), QP(q.x(), q.y()), QP(r.x(), r.y()));
+  }
+  return a;
+}
+
+double sm_worst(const SM& sm, const SM_engine& engine)
+{
+  double w = (std::numeric_limits<double>::max)();
+  for(SM::Face_index f : sm.faces()) w = (std::min)(w, engine.quality(f));
+  return w;
+}
+
+// The one vertex whose point is not in `old`, or the null vertex.
+SM::Vertex_index new_vertex(const SM& sm, const std::vector<Point>& old)
+{
+  SM::Vertex_index x = SM::null_vertex();
+  for(SM::Vertex_index v : sm.vertices())
+    if(std::find(old.begin(), old.end(), sm.point(v)) == old.end()) {
+      MB_CHECK(x == SM::null_vertex());
+      x = v;
+    }
+  return x;
+}
+
+// Applies the accepted region of `g`; returns the new faces.
+std::vector<SM::Face_index> sm_apply(SM_engine& engine, SM_engine::Region_grower& g, MB::Region_info& info)
+{
+  std::vector<SM::Face_index> created;
+  std::size_t removed = 0;
+  const std::size_t expected_removed = g.cells().size();
+  double worst = (std::numeric_limits<double>::max)();
+  engine.apply(g, info, [&](SM::Face_index) { ++removed; }, [&](SM::Face_index f, double q) {
+    created.push_back(f);
+    worst = (std::min)(worst, q);
+  });
+  MB_CHECK_EQUAL(removed, expected_removed);
+  MB_CHECK_EQUAL(worst, info.worst_new_quality);
+  MB_CHECK(info.worst_new_quality > info.worst_old_quality);
+  return created;
+}
+
+// The paper's options (no relocation), or the defaults (with or without relocation); a relocation
+// without fans from boundary vertices moves the vertex instead of collapsing its star.
+MBI::Cavity_options surface_options(bool paper, bool relocate, bool fans = true)
+{
+  MBI::Cavity_options o;
+  o.threshold = 0.1;
+  o.maximum_number_of_expansions = MB::Default_settings::maximum_number_of_expansions_triangles;
+  if(paper) {
+    o.maximum_number_of_expansions = 10;
+    o.vertex_placement = MB::Vertex_placement::CENTROID;
+    o.remesh_from_boundary_vertex = o.expand_when_not_better = o.retry_other_initial_regions = false;
+  }
+  o.relocate_vertices = relocate;
+  if(!fans) o.remesh_from_boundary_vertex = false;
+  return o;
+}
+
+SM_adaptor make_sm_adaptor(SM& sm)
+{
+  return SM_adaptor(sm, sm.points(), K(), SM_no_edges(false), SM_no_vertices(false), patches_of(sm), false,
+                    MB::surface_maximum_normal_deviation, MB::surface_maximum_relative_deviation);
+}
+
+// The cap square of test_mesh_2 on a surface: the square [0, 4]^2, P = (1, 2), Q = (3, 2),
+// R = (2, 2.0625) and the faces PAQ, RPQ (the cap), RQC, RCP, PCD, PDA, QAB, QBC.
+const std::vector<K::Point_2> cap_points = {K::Point_2(0, 0), K::Point_2(4, 0), K::Point_2(4, 4), K::Point_2(0, 4),
+                                            K::Point_2(1, 2), K::Point_2(3, 2), K::Point_2(2, 2.0625)};
+enum { cA, cB, cC, cD, cP, cQ, cR };
+const std::vector<std::array<int, 3>> cap_faces = {{cP, cA, cQ}, {cR, cP, cQ}, {cR, cQ, cC}, {cR, cC, cP},
+                                                   {cP, cC, cD}, {cP, cD, cA}, {cQ, cA, cB}, {cQ, cB, cC}};
+
+// The cap's region with the paper's options, on the plane z = 0 and on the tilted plane
+// z = x/2 + y/4 (exact on these points): the parallelogram AQCP re-meshed from its area centroid,
+// (2, 2) seen from above, a point of the input surface (z = 0 exactly on the first plane); the
+// border, the area seen from above, the validity kept; 8 faces, 7 vertices.
+void engine_surface_centroid()
+{
+  for(int tilted = 0; tilted < 2; ++tilted) {
+    MB::test::failure_context() = std::string("engine surface: the cap's region, the paper's options, ") +
+                                  (tilted ? "tilted plane" : "plane z = 0");
+    auto z = [tilted](double x, double y) { return tilted ? x / 2 + y / 4 : 0.; };
+    SM sm = lifted_mesh(cap_points, cap_faces, z);
+    std::vector<Point> p;
+    for(SM::Vertex_index v : sm.vertices()) p.push_back(sm.point(v));
+    SM_adaptor ad = make_sm_adaptor(sm);
+    SM_engine engine(ad, MB::Triangle_radius_ratio(), surface_options(true, false));
+    const SM::Face_index cap = sm_face(sm, sm_face_key(p[cR], p[cP], p[cQ]));
+    MB_CHECK(cap != SM::null_face());
+    const double worst_before = sm_worst(sm, engine);
+    MB_CHECK(worst_before == engine.quality(cap));
+    const auto border_before = border_edges(sm);
+    MB_CHECK_EQUAL(border_before.size(), std::size_t(4));
+
+    SM_engine::Region_grower g = engine.make_grower();
+    MB::Region_info info;
+    MB_CHECK(g.grow(cap, info).first);
+    MB_CHECK(g.cells().front() == cap);
+    const std::set<SM_face_key> region = {sm_face_key(p[cR], p[cP], p[cQ]), sm_face_key(p[cP], p[cA], p[cQ]),
+                                          sm_face_key(p[cR], p[cQ], p[cC]), sm_face_key(p[cR], p[cC], p[cP])};
+    MB_CHECK(sm_region(sm, g) == region);
+    const std::set<std::pair<Point, Point>> boundary = {{p[cA], p[cQ]}, {p[cQ], p[cC]}, {p[cC], p[cP]}, {p[cP], p[cA]}};
+    MB_CHECK(sm_boundary(ad, g) == boundary);
+    const std::vector<SM::Face_index> created = sm_apply(engine, g, info);
+    MB_CHECK_EQUAL(created.size(), std::size_t(4));
+    MB_CHECK(CGAL::is_valid_polygon_mesh(sm) && CGAL::is_triangle_mesh(sm));
+    MB_CHECK_EQUAL(sm.number_of_faces(), std::size_t(8));
+    MB_CHECK_EQUAL(sm.number_of_vertices(), std::size_t(7));
+    MB_CHECK(sm_vertex(sm, p[cR]) == SM::null_vertex());
+    const SM::Vertex_index x = new_vertex(sm, p);
+    MB_CHECK(x != SM::null_vertex());
+    const Point px = sm.point(x);
+    MB_CHECK_CLOSE(px.x(), 2., 1e-12);
+    MB_CHECK_CLOSE(px.y(), 2., 1e-12);
+    if(tilted) MB_CHECK_CLOSE(px.z(), px.x() / 2 + px.y() / 4, 1e-12);
+    else MB_CHECK_EQUAL(px.z(), 0.);
+    for(const auto& e : boundary)
+      MB_CHECK(CGAL::orientation(K::Point_2(e.first.x(), e.first.y()), K::Point_2(e.second.x(), e.second.y()),
+                                 K::Point_2(px.x(), px.y())) == CGAL::LEFT_TURN);
+    MB_CHECK(border_edges(sm) == border_before);
+    MB_CHECK(xy_area(sm) == 16);
+    const double worst_after = sm_worst(sm, engine);
+    MB_CHECK_MSG(worst_after > worst_before, worst_before << " -> " << worst_after);
+    std::cout << "engine surface, centroid, " << (tilted ? "tilted plane" : "plane z = 0") << ": the cap's region re-meshed from ("
+              << px << "), worst " << worst_before << " -> " << worst_after << std::endl;
+  }
+}
+
+// The same region with the defaults, no relocation, on z = 0: the fan from P, PAQ and PQC (as in
+// 2D). The fan keeps the boundary edges of P (PA, CP) and adds the diagonal PQ.
+void engine_surface_fan()
+{
+  MB::test::failure_context() = "engine surface: the cap's region, the defaults";
+  SM sm = lifted_mesh(cap_points, cap_faces, [](double, double) { return 0.; });
+  std::vector<Point> p;
+  for(SM::Vertex_index v : sm.vertices()) p.push_back(sm.point(v));
+  SM_adaptor ad = make_sm_adaptor(sm);
+  SM_engine engine(ad, MB::Triangle_radius_ratio(), surface_options(false, false));
+  const SM::Face_index cap = sm_face(sm, sm_face_key(p[cR], p[cP], p[cQ]));
+  const double worst_before = sm_worst(sm, engine);
+  SM_engine::Region_grower g = engine.make_grower();
+  MB::Region_info info;
+  MB_CHECK(g.grow(cap, info).first);
+  MB_CHECK_EQUAL(g.cells().size(), std::size_t(4));
+  const std::vector<SM::Face_index> created = sm_apply(engine, g, info);
+  MB_CHECK_EQUAL(created.size(), std::size_t(2));
+  MB_CHECK_EQUAL(engine.number_of_regions_without_new_vertex(), std::size_t(1));
+  MB_CHECK(CGAL::is_valid_polygon_mesh(sm));
+  MB_CHECK_EQUAL(sm.number_of_faces(), std::size_t(6));
+  MB_CHECK_EQUAL(sm.number_of_vertices(), std::size_t(6));
+  MB_CHECK(sm_face(sm, sm_face_key(p[cP], p[cA], p[cQ])) != SM::null_face());
+  MB_CHECK(sm_face(sm, sm_face_key(p[cP], p[cQ], p[cC])) != SM::null_face());
+  MB_CHECK(xy_area(sm) == 16);
+  MB_CHECK(sm_worst(sm, engine) > worst_before);
+  std::cout << "engine surface, defaults: the cap's region replaced by the fan PAQ, PQC" << std::endl;
+}
+
+// A valley folded along PQ: z = k |y - 2|. The cap RPQ lies on the upper side (y >= 2), its
+// neighbour PAQ on the lower one. With k = 2 (the two sides 127 degrees apart) the cap's region
+// with the paper's options (the cap and its three neighbours, half of its area on each side) has
+// normals too spread out for a plane: the resultant of its unit normals, weighted by area, is
+// cos(63.4 degrees) = 0.45 of its area, under cos 30 degrees: refused, NOT_BETTER, and nothing
+// changes. With k = 1/4 (28 degrees apart, 0.97 of the area) the same region is accepted and
+// re-meshed from a point of the input surface. With k = 2 and relocation, the star of R (all on
+// the upper side) is re-meshed from a point of the upper side, inside PQC (without fans from
+// boundary vertices), or collapsed to the triangle PQC (with them: the fan from P, Q or C).
+void engine_surface_tent()
+{
+  for(int run = 0; run < 4; ++run) {
+    const double k = run == 1 ? 0.25 : 2.;
+    MB::test::failure_context() = std::string("engine surface: a valley, ") +
+                                  (run == 0   ? "steep, the paper's options"
+                                   : run == 1 ? "gentle, the paper's options"
+                                   : run == 2 ? "steep, relocation"
+                                              : "steep, relocation with fans");
+    const auto z = [k](double, double y) { return k * std::abs(y - 2); };
+    SM sm = lifted_mesh(cap_points, cap_faces, z);
+    std::vector<Point> p;
+    for(SM::Vertex_index v : sm.vertices()) p.push_back(sm.point(v));
+    SM_adaptor ad = make_sm_adaptor(sm);
+    SM_engine engine(ad, MB::Triangle_radius_ratio(), surface_options(run < 2, run >= 2, run != 2));
+    const SM::Face_index cap = sm_face(sm, sm_face_key(p[cR], p[cP], p[cQ]));
+    const std::string before = dump(sm);
+    const double worst_before = sm_worst(sm, engine);
+    SM_engine::Region_grower g = engine.make_grower();
+    MB::Region_info info;
+    const std::pair<bool, MB::Refusal_reason> res = g.grow(cap, info);
+    if(run == 0) {
+      MB_CHECK(!res.first);
+      MB_CHECK_MSG(res.second == MB::Refusal_reason::NOT_BETTER, MB::to_string(res.second));
+      MB_CHECK_EQUAL(g.cells().size(), std::size_t(4));
+      MB_CHECK(dump(sm) == before);
+      std::cout << "engine surface, steep valley: the region across the fold refused" << std::endl;
+      continue;
+    }
+    MB_CHECK(res.first);
+    const std::set<SM_face_key> region =
+      run == 1 ? std::set<SM_face_key>{sm_face_key(p[cR], p[cP], p[cQ]), sm_face_key(p[cP], p[cA], p[cQ]),
+                                       sm_face_key(p[cR], p[cQ], p[cC]), sm_face_key(p[cR], p[cC], p[cP])}
+               : std::set<SM_face_key>{sm_face_key(p[cR], p[cP], p[cQ]), sm_face_key(p[cR], p[cQ], p[cC]),
+                                       sm_face_key(p[cR], p[cC], p[cP])};
+    MB_CHECK(sm_region(sm, g) == region);
+    sm_apply(engine, g, info);
+    MB_CHECK_EQUAL(engine.number_of_relocations(), std::size_t(run >= 2));
+    if(run == 3) {
+      MB_CHECK_EQUAL(engine.number_of_regions_without_new_vertex(), std::size_t(1));
+      MB_CHECK(CGAL::is_valid_polygon_mesh(sm));
+      MB_CHECK_EQUAL(sm.number_of_vertices(), std::size_t(6));
+      MB_CHECK_EQUAL(sm.number_of_faces(), std::size_t(6));
+      MB_CHECK(sm_vertex(sm, p[cR]) == SM::null_vertex());
+      MB_CHECK(sm_face(sm, sm_face_key(p[cP], p[cQ], p[cC])) != SM::null_face());
+      MB_CHECK(xy_area(sm) == 16);
+      MB_CHECK(sm_worst(sm, engine) > worst_before);
+      std::cout << "engine surface, steep valley: the star of R collapsed to PQC" << std::endl;
+      continue;
+    }
+    MB_CHECK(CGAL::is_valid_polygon_mesh(sm));
+    MB_CHECK_EQUAL(sm.number_of_vertices(), std::size_t(7));
+    MB_CHECK_EQUAL(sm.number_of_faces(), std::size_t(8));
+    MB_CHECK(sm_vertex(sm, p[cR]) == SM::null_vertex());
+    const SM::Vertex_index x = new_vertex(sm, p);
+    MB_CHECK(x != SM::null_vertex());
+    const Point px = sm.point(x);
+    // On the input surface.
+    MB_CHECK_CLOSE(px.z(), k * std::abs(px.y() - 2), 1e-12);
+    if(run == 2) {
+      // On the upper side, inside PQC seen from above.
+      MB_CHECK(px.y() > 2);
+      const std::array<int, 4> tri = {cP, cQ, cC, cP};
+      for(int j = 0; j < 3; ++j)
+        MB_CHECK(CGAL::orientation(K::Point_2(p[tri[j]].x(), p[tri[j]].y()), K::Point_2(p[tri[j + 1]].x(), p[tri[j + 1]].y()),
+                                   K::Point_2(px.x(), px.y())) == CGAL::LEFT_TURN);
+    }
+    MB_CHECK(xy_area(sm) == 16);
+    MB_CHECK(sm_worst(sm, engine) > worst_before);
+    std::cout << "engine surface, " << (run == 1 ? "gentle valley: the region across the fold re-meshed from ("
+                                                 : "steep valley: R relocated on its side to (")
+              << px << ")" << std::endl;
+  }
+}
+
+// Borders: the square [0, 4]^2 with O = (2, 2) joined to its corners, and R = (2, 0.0625) near the
+// border edge AB in OAB: the cap RAB (on the border), RBO, ROA, OBC, OCD, ODA. The cap's region
+// stops at the border: OAB, R inside, with the border edge AB on its boundary; with the paper's
+// options it is re-meshed from the centroid of OAB, (2, 2/3, 0), and AB stays a border edge. With
+// relocation (no fans from boundary vertices), the border vertices A and B (whose stars are open)
+// stay in place and R moves inside OAB.
+void engine_surface_border()
+{
+  const std::vector<K::Point_2> pts = {K::Point_2(0, 0), K::Point_2(4, 0), K::Point_2(4, 4),
+                                      K::Point_2(0, 4), K::Point_2(2, 2), K::Point_2(2, 0.0625)};
+  enum { A, B, C, D, O, R };
+  const std::vector<std::array<int, 3>> tris = {{R, A, B}, {R, B, O}, {R, O, A}, {O, B, C}, {O, C, D}, {O, D, A}};
+  for(int relocate = 0; relocate < 2; ++relocate) {
+    MB::test::failure_context() = std::string("engine surface: border, ") + (relocate ? "relocation" : "the paper's options");
+    SM sm = lifted_mesh(pts, tris, [](double, double) { return 0.; });
+    std::vector<Point> p;
+    for(SM::Vertex_index v : sm.vertices()) p.push_back(sm.point(v));
+    SM_adaptor ad = make_sm_adaptor(sm);
+    MBI::Cavity_options o = surface_options(!relocate, relocate != 0, false);
+    SM_engine engine(ad, MB::Triangle_radius_ratio(), o);
+    const SM::Face_index cap = sm_face(sm, sm_face_key(p[R], p[A], p[B]));
+    const auto border_before = border_edges(sm);
+    const double worst_before = sm_worst(sm, engine);
+    SM_engine::Region_grower g = engine.make_grower();
+    MB::Region_info info;
+    MB_CHECK(g.grow(cap, info).first);
+    const std::set<SM_face_key> region = {sm_face_key(p[R], p[A], p[B]), sm_face_key(p[R], p[B], p[O]),
+                                          sm_face_key(p[R], p[O], p[A])};
+    MB_CHECK(sm_region(sm, g) == region);
+    const std::set<std::pair<Point, Point>> boundary = {{p[A], p[B]}, {p[B], p[O]}, {p[O], p[A]}};
+    MB_CHECK(sm_boundary(ad, g) == boundary);
+    sm_apply(engine, g, info);
+    MB_CHECK_EQUAL(engine.number_of_relocations(), std::size_t(relocate));
+    MB_CHECK(CGAL::is_valid_polygon_mesh(sm));
+    MB_CHECK_EQUAL(sm.number_of_vertices(), std::size_t(6));
+    MB_CHECK_EQUAL(sm.number_of_faces(), std::size_t(6));
+    MB_CHECK(border_edges(sm) == border_before);
+    for(int k : {A, B, C, D, O}) MB_CHECK(sm_vertex(sm, p[k]) != SM::null_vertex());
+    MB_CHECK(sm_vertex(sm, p[R]) == SM::null_vertex());
+    const SM::Vertex_index x = new_vertex(sm, p);
+    MB_CHECK(x != SM::null_vertex());
+    const Point px = sm.point(x);
+    MB_CHECK_EQUAL(px.z(), 0.);
+    if(!relocate) {
+      MB_CHECK_CLOSE(px.x(), 2., 1e-12);
+      MB_CHECK_CLOSE(px.y(), 2. / 3., 1e-12);
+    }
+    for(const auto& e : boundary)
+      MB_CHECK(CGAL::orientation(K::Point_2(e.first.x(), e.first.y()), K::Point_2(e.second.x(), e.second.y()),
+                                 K::Point_2(px.x(), px.y())) == CGAL::LEFT_TURN);
+    MB_CHECK(xy_area(sm) == 16);
+    MB_CHECK(sm_worst(sm, engine) > worst_before);
+    std::cout << "engine surface, border" << (relocate ? ", relocation" : "") << ": the region stops at the border, new point ("
+              << px << ")" << std::endl;
+  }
+}
+
+// Patches: the cap square with PAQ and QAB in patch 2, the rest in patch 1. The cap's region may
+// not take PAQ: it is PQC with R inside (RPQ, RQC, RCP), replaced by the triangle PQC (the fan
+// from P) in patch 1; PAQ stays, in patch 2, and so does the patch boundary PQ.
+void engine_surface_patches()
+{
+  MB::test::failure_context() = "engine surface: two patches";
+  SM sm = lifted_mesh(cap_points, cap_faces, [](double, double) { return 0.; });
+  std::vector<Point> p;
+  for(SM::Vertex_index v : sm.vertices()) p.push_back(sm.point(v));
+  SM_patches patches = patches_of(sm);
+  const SM_face_key paq = sm_face_key(p[cP], p[cA], p[cQ]), qab = sm_face_key(p[cQ], p[cA], p[cB]);
+  put(patches, sm_face(sm, paq), 2);
+  put(patches, sm_face(sm, qab), 2);
+  SM_adaptor ad = make_sm_adaptor(sm);
+  SM_engine engine(ad, MB::Triangle_radius_ratio(), surface_options(false, false));
+  const SM::Face_index cap = sm_face(sm, sm_face_key(p[cR], p[cP], p[cQ]));
+  SM_engine::Region_grower g = engine.make_grower();
+  MB::Region_info info;
+  MB_CHECK(g.grow(cap, info).first);
+  const std::set<SM_face_key> region = {sm_face_key(p[cR], p[cP], p[cQ]), sm_face_key(p[cR], p[cQ], p[cC]),
+                                        sm_face_key(p[cR], p[cC], p[cP])};
+  MB_CHECK(sm_region(sm, g) == region);
+  const std::vector<SM::Face_index> created = sm_apply(engine, g, info);
+  MB_CHECK_EQUAL(created.size(), std::size_t(1));
+  MB_CHECK(CGAL::is_valid_polygon_mesh(sm));
+  MB_CHECK_EQUAL(sm.number_of_faces(), std::size_t(6));
+  MB_CHECK(sm_face_key(sm, created.front()) == sm_face_key(p[cP], p[cQ], p[cC]));
+  MB_CHECK_EQUAL(get(patches, created.front()), 1);
+  MB_CHECK(sm_face(sm, paq) != SM::null_face() && get(patches, sm_face(sm, paq)) == 2);
+  MB_CHECK(sm_face(sm, qab) != SM::null_face() && get(patches, sm_face(sm, qab)) == 2);
+  std::size_t in_1 = 0;
+  for(SM::Face_index f : sm.faces()) in_1 += get(patches, f) == 1;
+  MB_CHECK_EQUAL(in_1, std::size_t(4));
+  MB_CHECK(xy_area(sm) == 16);
+  std::cout << "engine surface, patches: the region stays in its patch" << std::endl;
+}
+
+void engine_tests_surface()
+{
+  engine_surface_centroid();
+  engine_surface_fan();
+  engine_surface_tent();
+  engine_surface_border();
+  engine_surface_patches();
+  MB::test::failure_context().clear();
+}
+
 int main(int argc, char** argv)
 {
   std::cout << "seed " << CGAL::get_default_random().get_seed() << std::endl;
@@ -205,6 +650,11 @@ int main(int argc, char** argv)
   // `small`: the same runs on fewer and smaller inputs, for the sanitizer build (man.off, whose
   // run takes the paths of cow.off on a surface six times larger, is left out; the planar grids
   // have 15 x 15 points instead of 25 x 25; the Hausdorff distance is sampled at fewer points).
+  // `engine`: only the tests of the cavity engine on hand-built meshes (no data needed).
+  if(argc == 2 && std::string(argv[1]) == "engine") {
+    engine_tests_surface();
+    return EXIT_SUCCESS;
+  }
   const bool small = argc == 2 && std::string(argv[1]) == "small";
   small_inputs = small;
   if(argc > 1 && !small) {
@@ -333,6 +783,7 @@ int main(int argc, char** argv)
     CGAL::backtrack_optimize_surface_mesh(tm);
     MB_CHECK(CGAL::is_valid_polygon_mesh(tm));
   }
+  engine_tests_surface();
   std::cout << "done" << std::endl;
   return EXIT_SUCCESS;
 }
