@@ -474,6 +474,30 @@ void engine_2_centroid()
   MB_CHECK_EQUAL(info.size, std::size_t(4));
   MB_CHECK_EQUAL(info.expansions, std::size_t(0));
   MB_CHECK_EQUAL(info.worst_old_quality, engine.quality(cap));
+  // A disk: one boundary cycle of 4 edges, R its only interior vertex; the faces of its star pair up.
+  Adaptor::Topology disk;
+  MB_CHECK(adaptor.check_topology(g.cells(), g.boundary(), disk) == MBI::Cavity_topology::BALL);
+  MB_CHECK_EQUAL(disk.cycle.size(), std::size_t(4));
+  MB_CHECK(disk.interior.size() == 1 && disk.interior.front()->point() == cap_R);
+  std::vector<MBI::Face_key<2>> keys;
+  MB_CHECK(MBI::star_faces_pair_up(adaptor, g.boundary(), T2::Vertex_handle(), keys));
+  MB_CHECK(MBI::star_faces_pair_up(adaptor, g.boundary(), vertex_at(t, cap_P), keys));
+  // Not a disk: PAQ and RCP, which share only P (the boundary passes twice through P: pinched,
+  // REPAIRABLE), and the boundary without one of its edges (the faces of a star do not pair up).
+  {
+    std::vector<T2::Face_handle> pinched;
+    for(T2::Face_handle f : g.cells())
+      if(face_key(f) == face_key(cap_P, cap_A, cap_Q) || face_key(f) == face_key(cap_R, cap_C, cap_P)) pinched.push_back(f);
+    MB_CHECK_EQUAL(pinched.size(), std::size_t(2));
+    std::vector<std::pair<T2::Face_handle, int>> b;
+    for(T2::Face_handle f : pinched)
+      for(int i = 0; i < 3; ++i)
+        if(std::find(pinched.begin(), pinched.end(), f->neighbor(i)) == pinched.end()) b.emplace_back(f, i);
+    MB_CHECK(adaptor.check_topology(pinched, b, disk) == MBI::Cavity_topology::REPAIRABLE);
+    MB_CHECK(disk.pinched.size() == 1 && disk.pinched.front()->point() == cap_P);
+    std::vector<std::pair<T2::Face_handle, int>> open(g.boundary().begin() + 1, g.boundary().end());
+    MB_CHECK(!MBI::star_faces_pair_up(adaptor, open, T2::Vertex_handle(), keys));
+  }
   // Every region the grower read is in `cells_read()`: here the one region.
   for(T2::Face_handle f : g.cells())
     MB_CHECK(std::find(g.cells_read().begin(), g.cells_read().end(), f) != g.cells_read().end());

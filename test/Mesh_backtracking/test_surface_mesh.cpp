@@ -401,6 +401,10 @@ void engine_surface_centroid()
     MB_CHECK(sm_region(sm, g) == region);
     const std::set<std::pair<Point, Point>> boundary = {{p[cA], p[cQ]}, {p[cQ], p[cC]}, {p[cC], p[cP]}, {p[cP], p[cA]}};
     MB_CHECK(sm_boundary(ad, g) == boundary);
+    // A disk, R its only interior vertex.
+    SM_adaptor::Topology disk;
+    MB_CHECK(ad.check_topology(g.cells(), g.boundary(), disk) == MBI::Cavity_topology::BALL);
+    MB_CHECK(disk.interior.size() == 1 && sm.point(disk.interior.front()) == p[cR]);
     const std::vector<SM::Face_index> created = sm_apply(engine, g, info);
     MB_CHECK_EQUAL(created.size(), std::size_t(4));
     MB_CHECK(CGAL::is_valid_polygon_mesh(sm) && CGAL::is_triangle_mesh(sm));
