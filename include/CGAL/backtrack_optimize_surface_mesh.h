@@ -127,9 +127,10 @@ Border edges, the edges of `edge_is_constrained_map`, the edges between faces of
 `face_patch_map` values, and their vertices, are never removed or moved; a cavity never spans two
 patches; the vertices of `vertex_is_constrained_map` are never removed. The interior vertices of
 an accepted cavity are removed. The genus and the borders of the mesh are kept. The mesh is
-modified with the low-level halfedge operations of `MutableFaceGraph`; the faces, edges and
-vertices of a `Surface_mesh` are only marked as removed (call `collect_garbage()` to compact it;
-until then `num_vertices()` and the like count the removed elements too).
+modified with CGAL's Euler operations (`CGAL::Euler::remove_center_vertex()`, `join_face()`,
+`add_center_vertex()` and `split_face()`); the faces, edges and vertices of a `Surface_mesh` are
+only marked as removed (call `collect_garbage()` to compact it; until then `num_vertices()` and
+the like count the removed elements too).
 Property maps other than the ones below are not updated for new elements.
 
 @tparam ConcurrencyTag `CGAL::Sequential_tag` (the default), `CGAL::Parallel_tag` (needs TBB: link
@@ -275,7 +276,8 @@ Property maps other than the ones below are not updated for new elements.
     \cgalParamDefault{no edge is constrained besides the border edges and the patch boundaries}
     \cgalParamExtra{the map is read during the run and not written; the new edges must read as
                     not constrained (which is the default value of the dynamic and `Surface_mesh`
-                    property maps)}
+                    property maps; a new edge may reuse the descriptor of a removed edge, and
+                    the removed edges are never constrained)}
   \cgalParamNEnd
   \cgalParamNBegin{vertex_is_constrained_map}
     \cgalParamDescription{vertices that must not be removed}

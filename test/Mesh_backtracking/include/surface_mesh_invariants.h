@@ -88,6 +88,9 @@ struct Surface_snapshot
   std::size_t n_faces = 0, n_vertices = 0, n_edges = 0, borders = 0, ill = 0, below_01 = 0, below_03 = 0;
   double worst = (std::numeric_limits<double>::max)(), min_angle = 180., area = 0.;
   bool self_intersects = false;
+  // Every vertex with an incoming border halfedge has one as its halfedge (as `Surface_mesh`
+  // expects: its `is_border(v)` reads the vertex's halfedge only).
+  bool border_vertices_point_to_border = true;
 
   template <class EdgeMap, class PatchMap>
   Surface_snapshot(const TM& tm, const Measure& m, double threshold, const EdgeMap& ecm, const PatchMap& fpm,
@@ -100,7 +103,13 @@ struct Surface_snapshot
     n_faces = static_cast<std::size_t>(std::distance(faces(tm).begin(), faces(tm).end()));
     borders = number_of_borders(tm);
     auto vpm = get(CGAL::vertex_point, tm);
-    for(auto v : vertices(tm)) positions.insert(p3(get(vpm, v)));
+    for(auto v : vertices(tm)) {
+      positions.insert(p3(get(vpm, v)));
+      const auto h = halfedge(v, tm);
+      if(h == boost::graph_traits<TM>::null_halfedge() || is_border(h, tm)) continue;
+      for(auto g : halfedges_around_target(h, tm))
+        if(is_border(g, tm)) border_vertices_point_to_border = false;
+    }
     for(auto e : edges(tm)) {
       const auto h = halfedge(e, tm);
       const bool kept = is_border(e, tm) || get(ecm, e) ||
@@ -181,6 +190,8 @@ Surface_snapshot<TM, Measure> check_after_surface(const TM& tm, const TM& input,
   MB_CHECK_MSG(after.euler() == before.euler(), "Euler characteristic changed: " << before.euler() << " -> " << after.euler());
   MB_CHECK_EQUAL(after.borders, before.borders);
   MB_CHECK_MSG(after.kept_edges == before.kept_edges, "border, constrained or patch boundary edges changed");
+  if(before.border_vertices_point_to_border)
+    MB_CHECK_MSG(after.border_vertices_point_to_border, "a border vertex whose halfedge is not a border halfedge");
   MB_CHECK_MSG(after.worst >= before.worst, "worst quality lower: " << before.worst << " -> " << after.worst);
   MB_CHECK_MSG(after.ill <= before.ill, "more ill-shaped triangles: " << before.ill << " -> " << after.ill);
   if(opt.check_self_intersections && !before.self_intersects)

@@ -15,6 +15,7 @@
 #include <CGAL/Mesh_backtracking/internal/Element_set.h>
 #include <CGAL/AABB_tree.h>
 #include <CGAL/assertions.h>
+#include <CGAL/boost/graph/Euler_operations.h>
 #include <CGAL/boost/graph/helpers.h>
 #include <CGAL/boost/graph/iterator.h>
 #include <CGAL/boost/graph/properties.h>
@@ -36,7 +37,6 @@
 #include <array>
 #include <cmath>
 #include <cstdint>
-#include <tuple>
 #include <type_traits>
 #include <utility>
 #include <vector>
@@ -88,7 +88,8 @@ std::uint64_t descriptor_key(const D& d)
   must turn once around its apex; and the centroid of each new triangle and the midpoint of each
   new edge must be within the maximum relative deviation times the triangle's longest edge (the
   edge's length) of the input surface, so that the star does not cut across a curved or creased
-  part of it. The frame is the grower's, so that regions can be grown concurrently.
+  part of it. The frame is the grower's, so that regions can be grown concurrently. The star is
+  built with CGAL's Euler operations (see `commit()`).
 */
 template <class TriangleMesh, class VertexPointMap, class GeomTraits, class EdgeMap, class VertexMap, class PatchMap>
 class Face_graph_adaptor
@@ -348,11 +349,31 @@ public:
            std::find(cavity.begin(), cavity.end(), g) != cavity.end();
   }
 
-  // Replaces the cavity by the star of `new_point` (apex null) or of the cycle vertex `apex`, by
-  // halfedge surgery: the inner halfedges of the cavity's boundary cycle are kept and become
-  // halfedges of the new triangles; new edges are created for the spokes (or the diagonals of a
-  // fan); the cavity's faces, interior edges and interior vertices are removed. Returns the
-  // number of vertices removed.
+  /*
+    Replaces the cavity by the star of `new_point` (apex null) or of the cycle vertex `apex`, with
+    CGAL's Euler operations. Returns the number of vertices removed.
+    1. each interior vertex is removed with `Euler::remove_center_vertex()`, which merges the
+       faces around it. The vertices are removed farthest from the cycle first (distance in edges
+       of the cavity): then the faces around each are distinct when it is removed. (Were a merged
+       face, the union of the stars of a connected set C of removed vertices, around `v` twice, a
+       cycle through `v` and C would enclose a neighbour of `v` that is not removed yet although
+       it is farther from the cycle than `v`: every path from it to the cycle goes through `v` or
+       C, whose vertices are no closer to the cycle than `v`.)
+    2. the interior edges left join two cycle vertices: they cut the disk into faces whose
+       adjacency is a tree, and `Euler::join_face()` across each of them (never a face with
+       itself) leaves one face bounded by the cycle.
+    3. `Euler::add_center_vertex()` puts the new vertex in that face, or a fan of
+       `Euler::split_face()` from the apex cuts it into triangles.
+    These operations remove only interior edges of the cavity and create only spokes and
+    diagonals: the halfedges of the cycle stay (so do their edges' values in the user's edge maps)
+    and each new triangle is the face of one of them. The edge and vertex maps are not written: a
+    new element may reuse the index (the address) of a removed one, even one removed by this
+    commit; a `Surface_mesh` then resets its properties to their default value, and a map keyed by
+    descriptors (the dynamic maps of a `Polyhedron_3`) may give the value of the removed element,
+    an interior edge or vertex of a cavity, which was not constrained (the engine never lets a
+    constrained edge or vertex become interior to a cavity). The new faces get the patch of the
+    cavity.
+  */
   std::size_t commit(const std::vector<Face>& cavity, const std::vector<Edge>&, const Topology& t, Vertex apex,
                      const Point& new_point, std::vector<Face>& new_faces)
   {
@@ -360,77 +381,125 @@ public:
     for(const Edge& e : t.cycle) m_cycle.push_back(facet_halfedge(e.first, e.second));
     const std::vector<Halfedge>& cycle = m_cycle;
     const std::vector<Vertex>& interior = t.interior;
-    const bool new_vertex = apex == null_vertex();
-    const std::size_t B = cycle.size();
+    const std::size_t B = cycle.size(), I = interior.size();
+    std::size_t apex_index = B; // B: a new vertex
+    for(std::size_t b = 0; b < B && apex != null_vertex(); ++b)
+      if(bgl_source(cycle[b], m_tm) == apex) apex_index = b;
     const Region_index r = region(cavity.front());
     auto in_cavity = [&](Face f) { return std::find(cavity.begin(), cavity.end(), f) != cavity.end(); };
+    auto interior_index = [&](Vertex v) {
+      return static_cast<std::size_t>(std::find(interior.begin(), interior.end(), v) - interior.begin());
+    };
 
-    // Interior edges, read before anything changes.
-    m_removed_edges.clear();
+    // Read before anything changes: the interior edges between two cycle vertices (one halfedge
+    // each), and the halfedge of each cycle vertex if it is not on an interior edge.
+    m_chords.clear();
     for(Face f : cavity)
-      for(Halfedge h : halfedges_around_face(halfedge(f, m_tm), m_tm))
-        if(in_cavity(bgl_face(opposite(h, m_tm), m_tm))) {
-          const Mesh_edge e = bgl_edge(h, m_tm);
-          if(std::find(m_removed_edges.begin(), m_removed_edges.end(), e) == m_removed_edges.end())
-            m_removed_edges.push_back(e);
-        }
-
-    if(new_vertex) {
-      apex = add_vertex(m_tm);
-      put(m_vpm, apex, new_point);
-    }
-
-    m_new_halfedges.clear();
-    auto halfedge_from_to = [&](Vertex u, Vertex w) -> Halfedge {
-      for(Halfedge b : cycle)
-        if(bgl_source(b, m_tm) == u && bgl_target(b, m_tm) == w) return b;
-      for(const auto& e : m_new_halfedges)
-        if(std::get<0>(e) == u && std::get<1>(e) == w) return std::get<2>(e);
-      const Halfedge h = halfedge(add_edge(m_tm), m_tm);
-      set_target(h, w, m_tm);
-      set_target(opposite(h, m_tm), u, m_tm);
-      m_new_halfedges.emplace_back(u, w, h);
-      m_new_halfedges.emplace_back(w, u, opposite(h, m_tm));
-      return h;
-    };
-
+      for(Halfedge h : halfedges_around_face(halfedge(f, m_tm), m_tm)) {
+        const Halfedge o = opposite(h, m_tm);
+        if(in_cavity(bgl_face(o, m_tm)) && interior_index(bgl_source(h, m_tm)) == I &&
+           interior_index(bgl_target(h, m_tm)) == I && std::find(m_chords.begin(), m_chords.end(), o) == m_chords.end())
+          m_chords.push_back(h);
+      }
+    m_vertex_halfedges.resize(B);
     for(std::size_t b = 0; b < B; ++b) {
-      const Vertex s = bgl_source(cycle[b], m_tm), e = bgl_target(cycle[b], m_tm);
-      if(s == apex || e == apex) continue;
-      const Halfedge h0 = halfedge_from_to(apex, s), h1 = cycle[b], h2 = halfedge_from_to(e, apex);
-      const Face f = add_face(m_tm);
-      set_halfedge(f, h1, m_tm);
-      set_face(h0, f, m_tm);
-      set_face(h1, f, m_tm);
-      set_face(h2, f, m_tm);
-      set_next(h0, h1, m_tm);
-      set_next(h1, h2, m_tm);
-      set_next(h2, h0, m_tm);
-      put(m_patches, f, r);
-      new_faces.push_back(f);
-      if(new_vertex && b == 0) set_halfedge(apex, h2, m_tm);
+      const Halfedge h = halfedge(bgl_target(cycle[b], m_tm), m_tm);
+      m_vertex_halfedges[b] = std::make_pair(
+        h, !(in_cavity(bgl_face(h, m_tm)) && in_cavity(bgl_face(opposite(h, m_tm), m_tm))));
     }
 
-    // Vertices whose halfedge is about to be removed point to an incoming boundary halfedge (a
-    // border halfedge if the vertex is on the border, as `Surface_mesh` expects).
-    auto is_removed = [&](Halfedge h) {
-      return std::find(m_removed_edges.begin(), m_removed_edges.end(), bgl_edge(h, m_tm)) != m_removed_edges.end();
-    };
+    // 1. The interior vertices, farthest from the cycle first (breadth-first levels; the cavity
+    // is connected, so every interior vertex is reached).
+    m_distance.assign(I, 0);
+    std::size_t reached = 0;
+    for(int d = 1; reached < I; ++d) {
+      const std::size_t reached_before = reached;
+      for(std::size_t i = 0; i < I; ++i) {
+        if(m_distance[i] != 0) continue;
+        for(Halfedge g : halfedges_around_target(halfedge(interior[i], m_tm), m_tm)) {
+          const std::size_t j = interior_index(bgl_source(g, m_tm));
+          if(j == I ? d == 1 : d > 1 && m_distance[j] == d - 1) { // 0: not reached yet
+            m_distance[i] = d;
+            ++reached;
+            break;
+          }
+        }
+      }
+      CGAL_assertion(reached > reached_before);
+      if(reached == reached_before) break;
+    }
+    m_removal_order.resize(I);
+    for(std::size_t i = 0; i < I; ++i) m_removal_order[i] = i;
+    std::stable_sort(m_removal_order.begin(), m_removal_order.end(),
+                     [&](std::size_t a, std::size_t b) { return m_distance[a] > m_distance[b]; });
+    for(std::size_t i : m_removal_order) {
+      const Vertex v = interior[i];
+      CGAL_assertion(has_distinct_faces(v));
+      CGAL::Euler::remove_center_vertex(halfedge(v, m_tm), m_tm);
+    }
+
+    // 2. One face bounded by the cycle.
+    for(Halfedge h : m_chords) {
+      CGAL_assertion(bgl_face(h, m_tm) != bgl_face(opposite(h, m_tm), m_tm));
+      CGAL::Euler::join_face(h, m_tm);
+    }
+#if !defined(CGAL_NO_ASSERTIONS)
+    for(std::size_t b = 0; b < B; ++b) {
+      CGAL_assertion(next(cycle[b], m_tm) == cycle[(b + 1) % B]);
+      CGAL_assertion(bgl_face(cycle[b], m_tm) == bgl_face(cycle[0], m_tm));
+    }
+#endif
+
+    // 3. The star.
+    if(apex_index == B) {
+      const Halfedge h = CGAL::Euler::add_center_vertex(cycle[0], m_tm);
+      put(m_vpm, bgl_target(h, m_tm), new_point);
+    } else {
+      const Halfedge into_apex = cycle[(apex_index + B - 1) % B];
+      for(std::size_t k = 1; k + 2 < B; ++k) CGAL::Euler::split_face(cycle[(apex_index + k) % B], into_apex, m_tm);
+    }
+
+    // Cycle vertices: the halfedge they had if it is still there, else an incoming border
+    // halfedge if they are on the border (as `Surface_mesh` expects), else `cycle[b]`.
     for(std::size_t b = 0; b < B; ++b) {
       const Vertex v = bgl_target(cycle[b], m_tm);
-      if(!is_removed(halfedge(v, m_tm))) continue;
+      if(m_vertex_halfedges[b].second) {
+        set_halfedge(v, m_vertex_halfedges[b].first, m_tm);
+        continue;
+      }
       set_halfedge(v, cycle[b], m_tm);
       for(Halfedge g : halfedges_around_target(cycle[b], m_tm))
-        if(bgl_is_border(g, m_tm)) { set_halfedge(v, g, m_tm); break; }
+        if(bgl_is_border(g, m_tm)) {
+          set_halfedge(v, g, m_tm);
+          break;
+        }
     }
 
-    for(Face f : cavity) remove_face(f, m_tm);
-    for(const Mesh_edge& e : m_removed_edges) remove_edge(e, m_tm);
-    for(Vertex v : interior) remove_vertex(v, m_tm);
-    return interior.size();
+    // The new faces, in the order of the cycle, each with its cycle halfedge as its halfedge.
+    for(std::size_t b = 0; b < B; ++b) {
+      if(apex_index < B && (b == apex_index || (b + 1) % B == apex_index)) continue;
+      const Face f = bgl_face(cycle[b], m_tm);
+      CGAL_assertion(next(next(next(cycle[b], m_tm), m_tm), m_tm) == cycle[b]);
+      set_halfedge(f, cycle[b], m_tm);
+      put(m_patches, f, r);
+      new_faces.push_back(f);
+    }
+    return I;
   }
 
 private:
+  // Are the faces around the vertex `v` distinct (no face around it twice)?
+  bool has_distinct_faces(Vertex v) const
+  {
+    std::vector<Face> around;
+    for(Halfedge g : halfedges_around_target(halfedge(v, m_tm), m_tm)) {
+      const Face f = bgl_face(g, m_tm);
+      if(f == null_element() || std::find(around.begin(), around.end(), f) != around.end()) return false;
+      around.push_back(f);
+    }
+    return true;
+  }
+
   static double signed_area(const std::array<double, 2>& a, const std::array<double, 2>& b,
                             const std::array<double, 2>& c)
   {
@@ -482,9 +551,10 @@ private:
   Tree m_tree;
 
   // Buffers of `commit()`.
-  std::vector<Halfedge> m_cycle;
-  std::vector<Mesh_edge> m_removed_edges;
-  std::vector<std::tuple<Vertex, Vertex, Halfedge>> m_new_halfedges;
+  std::vector<Halfedge> m_cycle, m_chords;
+  std::vector<std::pair<Halfedge, bool>> m_vertex_halfedges;
+  std::vector<int> m_distance;
+  std::vector<std::size_t> m_removal_order;
 };
 
 } // namespace internal
