@@ -243,4 +243,52 @@ struct Default_visitor
 } // namespace Mesh_backtracking
 } // namespace CGAL
 
+namespace CGAL {
+namespace Mesh_backtracking {
+
+/*!
+\ingroup PkgMeshBacktrackingRef
+
+calls `f(name, value)` for each figure of `s`, in the order of the declaration of
+`Backtracking_statistics`, with the name of its field (e.g. `"number_of_regions_tried"`) as a
+`const char*` and its value: a `std::size_t` for the counts, a `double` for the qualities and
+times. The one list of the statistics, which the writers of
+`<CGAL/Mesh_backtracking/IO/report_output.h>` and the program `backtrack_mesh` read; the derived
+`number_of_regions_refused()` is not in it.
+
+@tparam F a function object callable as `f(const char*, std::size_t)` and
+        `f(const char*, double)`, e.g. a generic lambda
+*/
+template <class F>
+void for_each_statistic(const Backtracking_statistics& s, F&& f)
+{
+  f("number_of_elements_scanned", s.number_of_elements_scanned);
+  f("number_of_ill_shaped_elements", s.number_of_ill_shaped_elements);
+  f("number_of_ill_shaped_elements_after", s.number_of_ill_shaped_elements_after);
+  f("number_of_elements_already_removed", s.number_of_elements_already_removed);
+  f("number_of_regions_postponed", s.number_of_regions_postponed);
+  f("number_of_regions_tried", s.number_of_regions_tried);
+  f("number_of_regions_remeshed", s.number_of_regions_remeshed);
+  f("number_of_regions_remeshed_without_new_vertex", s.number_of_regions_remeshed_without_new_vertex);
+  f("number_of_vertex_relocations", s.number_of_vertex_relocations);
+  f("number_of_regions_refused_step_cap", s.number_of_regions_refused_step_cap);
+  f("number_of_regions_refused_constraints", s.number_of_regions_refused_constraints);
+  f("number_of_regions_refused_not_a_ball", s.number_of_regions_refused_not_a_ball);
+  f("number_of_regions_refused_not_better", s.number_of_regions_refused_not_better);
+  f("number_of_regions_refused_faces_not_paired", s.number_of_regions_refused_faces_not_paired);
+  f("number_of_elements_deleted", s.number_of_elements_deleted);
+  f("number_of_elements_created", s.number_of_elements_created);
+  f("number_of_vertices_created", s.number_of_vertices_created);
+  f("number_of_vertices_removed", s.number_of_vertices_removed);
+  f("number_of_passes", s.number_of_passes);
+  f("largest_cavity", s.largest_cavity);
+  f("worst_quality_before", s.worst_quality_before);
+  f("worst_quality_after", s.worst_quality_after);
+  f("time", s.time);
+  f("scan_time", s.scan_time);
+}
+
+} // namespace Mesh_backtracking
+} // namespace CGAL
+
 #endif // CGAL_MESH_BACKTRACKING_STATISTICS_H
