@@ -13,6 +13,7 @@
 #ifndef MESH_BACKTRACKING_BENCHMARK_COMMON_H
 #define MESH_BACKTRACKING_BENCHMARK_COMMON_H
 
+#include <CGAL/Mesh_backtracking/IO/report_output.h>
 #include <CGAL/Mesh_backtracking/Quality_report.h>
 #include <CGAL/Mesh_backtracking/Statistics.h>
 #include <CGAL/Mesh_backtracking/quality_measures.h>
@@ -123,40 +124,15 @@ struct Memory_probe
 // Records: one JSON object per line
 // ---------------------------------------------------------------------------------------------
 
-inline std::string json_escape(const std::string& s)
-{
-  std::string r = "\"";
-  for(char c : s) {
-    switch(c) {
-    case '"': r += "\\\""; break;
-    case '\\': r += "\\\\"; break;
-    case '\n': r += "\\n"; break;
-    case '\t': r += "\\t"; break;
-    default:
-      if(static_cast<unsigned char>(c) < 0x20) {
-        char buf[8];
-        std::snprintf(buf, sizeof buf, "\\u%04x", c);
-        r += buf;
-      } else
-        r += c;
-    }
-  }
-  return r + "\"";
-}
-
-inline std::string json_number(double v)
-{
-  if(!std::isfinite(v)) return "null";
-  std::ostringstream os;
-  os << std::setprecision(12) << v;
-  return os.str();
-}
+// Strings and numbers are written by the package's JSON writer (IO/report_output.h).
+using CGAL::Mesh_backtracking::IO::json_number;
+using CGAL::Mesh_backtracking::IO::json_string;
 
 class Record
 {
 public:
-  Record& add(const std::string& key, const std::string& v) { return raw(key, json_escape(v)); }
-  Record& add(const std::string& key, const char* v) { return raw(key, json_escape(v)); }
+  Record& add(const std::string& key, const std::string& v) { return raw(key, json_string(v)); }
+  Record& add(const std::string& key, const char* v) { return raw(key, json_string(v)); }
   Record& add(const std::string& key, double v) { return raw(key, json_number(v)); }
   Record& add(const std::string& key, int v) { return raw(key, std::to_string(v)); }
   Record& add(const std::string& key, long v) { return raw(key, std::to_string(v)); }
@@ -171,7 +147,7 @@ public:
   {
     std::string s = "{";
     for(std::size_t i = 0; i < m_fields.size(); ++i)
-      s += (i ? ", " : "") + json_escape(m_fields[i].first) + ": " + m_fields[i].second;
+      s += (i ? ", " : "") + json_string(m_fields[i].first) + ": " + m_fields[i].second;
     return s + "}";
   }
   // Appends the record as one line (one write(), so that processes never interleave).
@@ -189,27 +165,14 @@ private:
   std::vector<std::pair<std::string, std::string>> m_fields;
 };
 
-// The quality report as one line of JSON (Quality_report::write_json() without line breaks).
+// The quality report as one line of JSON (IO::write_quality_report_json() without line breaks).
 inline std::string report_json(const MB::Quality_report& r)
 {
   std::ostringstream os;
-  r.write_json(os);
+  MB::IO::write_quality_report_json(os, r);
   std::string s = os.str();
   std::replace(s.begin(), s.end(), '\n', ' ');
   return s;
-}
-
-inline const char* to_string(CGAL::Mesh_optimization_return_code c)
-{
-  switch(c) {
-  case CGAL::BOUND_REACHED: return "BOUND_REACHED";
-  case CGAL::TIME_LIMIT_REACHED: return "TIME_LIMIT_REACHED";
-  case CGAL::CANT_IMPROVE_ANYMORE: return "CANT_IMPROVE_ANYMORE";
-  case CGAL::CONVERGENCE_REACHED: return "CONVERGENCE_REACHED";
-  case CGAL::MAX_ITERATION_NUMBER_REACHED: return "MAX_ITERATION_NUMBER_REACHED";
-  case CGAL::ALL_VERTICES_FROZEN: return "ALL_VERTICES_FROZEN";
-  default: return "MESH_OPTIMIZATION_UNKNOWN_ERROR";
-  }
 }
 
 // The parallel mode (CGAL::Parallel_tag) is measured when the program is linked with TBB.
@@ -243,32 +206,12 @@ CGAL::Mesh_optimization_return_code backtrack_in_parallel(Mesh& mesh, const Name
 #endif
 }
 
+// The statistics of a run: `bt_` and the name of each field (MB::for_each_statistic()), and
+// `bt_regions_refused`, their sum over the reasons.
 inline void add_statistics(Record& r, const MB::Backtracking_statistics& s)
 {
-  r.add("bt_scanned", s.number_of_elements_scanned)
-    .add("bt_ill_before", s.number_of_ill_shaped_elements)
-    .add("bt_ill_after", s.number_of_ill_shaped_elements_after)
-    .add("bt_already_removed", s.number_of_elements_already_removed)
-    .add("bt_regions_tried", s.number_of_regions_tried)
-    .add("bt_regions_postponed", s.number_of_regions_postponed)
-    .add("bt_regions_accepted", s.number_of_regions_remeshed)
-    .add("bt_regions_accepted_without_new_vertex", s.number_of_regions_remeshed_without_new_vertex)
-    .add("bt_vertex_relocations", s.number_of_vertex_relocations)
-    .add("bt_regions_refused", s.number_of_regions_refused())
-    .add("bt_refused_step_cap", s.number_of_regions_refused_step_cap)
-    .add("bt_refused_constraints", s.number_of_regions_refused_constraints)
-    .add("bt_refused_not_a_ball", s.number_of_regions_refused_not_a_ball)
-    .add("bt_refused_not_better", s.number_of_regions_refused_not_better)
-    .add("bt_cells_deleted", s.number_of_elements_deleted)
-    .add("bt_cells_created", s.number_of_elements_created)
-    .add("bt_vertices_created", s.number_of_vertices_created)
-    .add("bt_vertices_removed", s.number_of_vertices_removed)
-    .add("bt_passes", s.number_of_passes)
-    .add("bt_largest_cavity", s.largest_cavity)
-    .add("bt_worst_before", s.worst_quality_before)
-    .add("bt_worst_after", s.worst_quality_after)
-    .add("bt_time", s.time)
-    .add("bt_scan_time", s.scan_time);
+  MB::for_each_statistic(s, [&r](const char* name, auto value) { r.add(std::string("bt_") + name, value); });
+  r.add("bt_regions_refused", s.number_of_regions_refused());
 }
 
 // ---------------------------------------------------------------------------------------------

@@ -147,7 +147,7 @@ void run_step(const std::string& step, C3T3& c3t3, const Domain& domain, const O
     has_code = false;
   else
     throw std::runtime_error("unknown step " + step);
-  if(has_code) rec.add("return_code", to_string(code));
+  if(has_code) rec.add("return_code", MB::IO::return_code_name(code));
 }
 
 // The configurations, as a tree of steps: a node's configuration is the chain of steps from

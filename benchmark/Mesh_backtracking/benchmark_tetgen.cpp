@@ -244,7 +244,7 @@ void run_backtracking(Medit_tr& mt, const Context& ctx, int mode)
     const double t = now() - t0;
     rec.add("cpu_step", cpu_time() - c0);
     mem.stop();
-    rec.add("return_code", to_string(code));
+    rec.add("return_code", MB::IO::return_code_name(code));
     add_statistics(rec, st);
     rec.add("valid", mt.triangulation().is_valid());
     finish_record(rec, ctx, soup_of(mt), t, &mem);

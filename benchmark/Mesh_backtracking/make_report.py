@@ -29,6 +29,33 @@ BT_CONFIGS = {"backtrack (paper settings)", "backtrack (defaults)", "perturb+exu
               "backtrack+backtrack (dihedral)", "backtrack (defaults, parallel)", RECIPE}
 
 
+# The statistics of a record are `bt_` and the name of each field of Backtracking_statistics
+# (CGAL::Mesh_backtracking::for_each_statistic()), and `bt_regions_refused`. Records written before
+# the benchmark used that list had short names of their own: they are renamed when read.
+OLD_STATISTICS_KEYS = {
+    "bt_scanned": "bt_number_of_elements_scanned",
+    "bt_ill_before": "bt_number_of_ill_shaped_elements",
+    "bt_ill_after": "bt_number_of_ill_shaped_elements_after",
+    "bt_already_removed": "bt_number_of_elements_already_removed",
+    "bt_regions_tried": "bt_number_of_regions_tried",
+    "bt_regions_postponed": "bt_number_of_regions_postponed",
+    "bt_regions_accepted": "bt_number_of_regions_remeshed",
+    "bt_regions_accepted_without_new_vertex": "bt_number_of_regions_remeshed_without_new_vertex",
+    "bt_vertex_relocations": "bt_number_of_vertex_relocations",
+    "bt_refused_step_cap": "bt_number_of_regions_refused_step_cap",
+    "bt_refused_constraints": "bt_number_of_regions_refused_constraints",
+    "bt_refused_not_a_ball": "bt_number_of_regions_refused_not_a_ball",
+    "bt_refused_not_better": "bt_number_of_regions_refused_not_better",
+    "bt_cells_deleted": "bt_number_of_elements_deleted",
+    "bt_cells_created": "bt_number_of_elements_created",
+    "bt_vertices_created": "bt_number_of_vertices_created",
+    "bt_vertices_removed": "bt_number_of_vertices_removed",
+    "bt_passes": "bt_number_of_passes",
+    "bt_worst_before": "bt_worst_quality_before",
+    "bt_worst_after": "bt_worst_quality_after",
+}
+
+
 def load(results):
     records = []
     for name in sorted(os.listdir(os.path.join(results, "raw"))):
@@ -37,7 +64,8 @@ def load(results):
                 for line in f:
                     line = line.strip()
                     if line:
-                        records.append(json.loads(line))
+                        r = json.loads(line)
+                        records.append({OLD_STATISTICS_KEYS.get(k, k): v for k, v in r.items()})
     return records
 
 
@@ -330,8 +358,8 @@ def main():
             r = recs.get(c)
             if r is None or not r.get("ok") or c == "none":
                 continue
-            if "bt_regions_tried" in r:
-                ent = f"{r['bt_regions_tried']} regions tried ({r['bt_cells_deleted']} tetrahedra deleted)"
+            if "bt_number_of_regions_tried" in r:
+                ent = f"{r['bt_number_of_regions_tried']} regions tried ({r['bt_number_of_elements_deleted']} tetrahedra deleted)"
             else:
                 ent = "-"
             t2.append([c, ent, fmt(r.get("time_step"), 3), fmt(r.get("time_chain"), 3)])
@@ -350,8 +378,8 @@ def main():
                 continue
             f = flat(r)
             reg = "-"
-            if "bt_regions_tried" in r:
-                reg = f"{r['bt_regions_tried']} / {r['bt_regions_accepted']} / {r['bt_regions_refused']}"
+            if "bt_number_of_regions_tried" in r:
+                reg = f"{r['bt_number_of_regions_tried']} / {r['bt_number_of_regions_remeshed']} / {r['bt_regions_refused']}"
             t3.append([c + (" (intermediate)" if c in MESH3_EXTRA else ""), f["cells"],
                        fmt(f["percent_alpha_below_0.1"], 3), fmt(f["min_dihedral_deg"], 2), fmt(f["max_dihedral_deg"], 2),
                        f["dihedral_below_10"], f["dihedral_below_15"], f["dihedral_below_20"], reg,
@@ -406,10 +434,10 @@ def main():
                       verdicts.append((inp, tag(f"faster than {peer} with fewer cells α<0.1"), ok,
                                        f"CPU {fmt(cpu(bt), 2)} s vs {fmt(cpu(p), 2)} s (wall {fmt(bt['time_step'], 2)} vs {fmt(p['time_step'], 2)}); "
                                        f"α<0.1: {fb['alpha_below_0.1']} vs {fp['alpha_below_0.1']}{tie}"))
-              if bt.get("bt_regions_tried") and cfg_name == "defaults":
-                  per = cpu(bt) / bt["bt_regions_tried"]
+              if bt.get("bt_number_of_regions_tried") and cfg_name == "defaults":
+                  per = cpu(bt) / bt["bt_number_of_regions_tried"]
                   verdicts.append((inp, tag("≤ 80 µs per region (1000× faster than the paper's 80 ms)"), per <= 80e-6,
-                                   f"{per * 1e6:.0f} µs CPU per region tried ({bt['time_step'] / bt['bt_regions_tried'] * 1e6:.0f} µs wall)"))
+                                   f"{per * 1e6:.0f} µs CPU per region tried ({bt['time_step'] / bt['bt_number_of_regions_tried'] * 1e6:.0f} µs wall)"))
 
     if volume_checks:
         worst = max(volume_checks, key=lambda x: x[2])
@@ -445,8 +473,8 @@ def main():
                     continue
                 f = flat(r)
                 reg = "-"
-                if "bt_regions_tried" in r:
-                    reg = f"{r['bt_regions_tried']} / {r['bt_regions_accepted']} / {r['bt_regions_refused']}"
+                if "bt_number_of_regions_tried" in r:
+                    reg = f"{r['bt_number_of_regions_tried']} / {r['bt_number_of_regions_remeshed']} / {r['bt_regions_refused']}"
                 rows_.append([c, f["cells"], fmt(f["radius_ratio_avg"], 4), fmt(f["radius_ratio_min"], 4), fmt(f["radius_ratio_max"], 4),
                               fmt(f["percent_alpha_below_0.1"], 2), fmt(f["min_dihedral_deg"], 2), fmt(f["max_dihedral_deg"], 2),
                               f"{f['dihedral_below_15']} ({r.get('dihedral_below_15_with_boundary_facet', '-')} / {r.get('dihedral_below_15_all_vertices_on_boundary', '-')})",
@@ -508,7 +536,7 @@ def main():
             ex = recs.get("exude", {})
             cells = fl.get("input_cells") or bt.get("input_cells")
             ft = fl.get("time_step")
-            tried = bt.get("bt_regions_tried") or 0
+            tried = bt.get("bt_number_of_regions_tried") or 0
             bound = 2 * ft + 20e-6 * tried if ft is not None else None
             per_region = (bt["time_step"] - bt.get("bt_scan_time", 0)) / tried if tried else None
             rows_.append([cells, fmt(fl.get("generation_time"), 1), fmt(ft, 4), fmt(cells / ft if ft else None, 0),
@@ -525,7 +553,7 @@ def main():
                     series[name].append((cells, r.get("cpu_step") or r["time_step"]))
             grown = (q(bt, "number_of_elements") or 0) - (bt.get("input_cells") or 0)
             mem_rows.append((cells, bt.get("peak_delta_kb"), bt.get("bt_largest_cavity"), fl.get("mesh_rss_kb"),
-                             grown, bt.get("bt_ill_before")))
+                             grown, bt.get("bt_number_of_ill_shaped_elements")))
             if bound is not None and bt.get("ok"):
                 btc = bt.get("cpu_step", bt["time_step"])
                 verdicts.append((inp, "back-tracking ≤ 2 × floor + 20 µs/region (CPU)", btc <= bound,
@@ -570,8 +598,8 @@ def main():
         speedup = seq["time_step"] / par["time_step"] if par.get("time_step") else None
         par_rows.append([group, inp, threads.group(1) if threads else "-",
                          fmt(seq.get("time_step"), 3), fmt(par.get("time_step"), 3), f"{speedup:.2f}×" if speedup else "-",
-                         fmt(seq.get("cpu_step"), 3), fmt(par.get("cpu_step"), 3), par.get("bt_regions_postponed", "-"),
-                         f"{seq.get('bt_regions_tried', '-')} / {par.get('bt_regions_tried', '-')}",
+                         fmt(seq.get("cpu_step"), 3), fmt(par.get("cpu_step"), 3), par.get("bt_number_of_regions_postponed", "-"),
+                         f"{seq.get('bt_number_of_regions_tried', '-')} / {par.get('bt_number_of_regions_tried', '-')}",
                          f"{fs_['cells']} / {fp_['cells']}",
                          f"{fmt(fs_['min_dihedral_deg'], 2)} / {fmt(fp_['min_dihedral_deg'], 2)}",
                          f"{fs_['dihedral_below_20']} / {fp_['dihedral_below_20']}",

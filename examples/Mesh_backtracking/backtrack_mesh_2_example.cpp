@@ -14,6 +14,7 @@
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/version.h>
 
+#include <CGAL/Mesh_backtracking/IO/report_output.h>
 #include <CGAL/Mesh_backtracking/Quality_report.h>
 #include <CGAL/backtrack_optimize_mesh_2.h>
 
@@ -76,7 +77,7 @@ int main(int argc, char* argv[])
   // no refine_Delaunay_mesh_2() on it.
   const MB::Quality_report after = report(cdt);
 
-  MB::Quality_report::print_side_by_side(std::cout, before, after);
+  MB::IO::print_side_by_side(std::cout, before, after);
   std::cout << "\n";
   statistics.print(std::cout);
   return EXIT_SUCCESS;

@@ -16,6 +16,7 @@
 #include <CGAL/boost/graph/IO/polygon_mesh_io.h>
 #include <CGAL/make_mesh_3.h>
 
+#include <CGAL/Mesh_backtracking/IO/report_output.h>
 #include <CGAL/Mesh_backtracking/Quality_report.h>
 #include <CGAL/backtrack_optimize_mesh_3.h>
 
@@ -61,7 +62,7 @@ int main(int argc, char* argv[])
   const MB::Quality_report before = MB::compute_quality_report(c3t3);
   CGAL::backtrack_optimize_mesh_3(c3t3); // the recommended settings
   const MB::Quality_report after = MB::compute_quality_report(c3t3);
-  MB::Quality_report::print_side_by_side(std::cout, before, after);
+  MB::IO::print_side_by_side(std::cout, before, after);
 
   std::ofstream out(output);
   c3t3.output_to_medit(out);

@@ -11,6 +11,7 @@
 #include <CGAL/Surface_mesh.h>
 #include <CGAL/boost/graph/IO/polygon_mesh_io.h>
 
+#include <CGAL/Mesh_backtracking/IO/report_output.h>
 #include <CGAL/Mesh_backtracking/Quality_report.h>
 #include <CGAL/backtrack_optimize_surface_mesh.h>
 
@@ -56,7 +57,7 @@ int main(int argc, char* argv[])
   mesh.collect_garbage(); // the removed elements were only marked as removed
   const MB::Quality_report after = MB::compute_quality_report_face_graph(mesh);
 
-  MB::Quality_report::print_side_by_side(std::cout, before, after);
+  MB::IO::print_side_by_side(std::cout, before, after);
   std::cout << "\n" << number_of_sharp_edges << " sharp edges kept\n";
   statistics.print(std::cout);
 

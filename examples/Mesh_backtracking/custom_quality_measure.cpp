@@ -15,6 +15,7 @@
 #include <CGAL/Tetrahedral_remeshing/Remeshing_vertex_base_3.h>
 #include <CGAL/Triangulation_data_structure_3.h>
 
+#include <CGAL/Mesh_backtracking/IO/report_output.h>
 #include <CGAL/Mesh_backtracking/Quality_report.h>
 #include <CGAL/backtrack_optimize_mesh_3.h>
 
@@ -97,7 +98,7 @@ int main(int argc, char* argv[])
   // remove() on it.
 
   const MB::Quality_report after = MB::compute_quality_report_triangulation_3(tr);
-  MB::Quality_report::print_side_by_side(std::cout, before, after);
+  MB::IO::print_side_by_side(std::cout, before, after);
   std::cout << "\ncells with a dihedral angle above 160 degrees: " << statistics.number_of_ill_shaped_elements
             << " before, " << statistics.number_of_ill_shaped_elements_after << " after\n";
   return EXIT_SUCCESS;

@@ -17,6 +17,7 @@
 #include <CGAL/Timer.h>
 #include <CGAL/make_mesh_3.h>
 
+#include <CGAL/Mesh_backtracking/IO/report_output.h>
 #include <CGAL/Mesh_backtracking/Quality_report.h>
 
 #include <cmath>
@@ -32,6 +33,8 @@ typedef CGAL::Labeled_mesh_domain_3<K> Mesh_domain;
 typedef CGAL::Mesh_triangulation_3<Mesh_domain>::type Tr;
 typedef CGAL::Mesh_complex_3_in_triangulation_3<Tr> C3t3;
 typedef CGAL::Mesh_criteria_3<Tr> Mesh_criteria;
+
+namespace MB = CGAL::Mesh_backtracking;
 
 // Labeling functions: the subdomain index of a point, 0 outside.
 int torus(const Point& p)
@@ -52,10 +55,10 @@ int nested_spheres(const Point& p)
   return r2 < 0.25 ? 2 : (r2 < 1. ? 1 : 0);
 }
 
-bool write_to(const std::string& file, const CGAL::Mesh_backtracking::Quality_report& report, bool json)
+bool write_to(const std::string& file, const MB::Quality_report& report, bool json)
 {
   if(file == "-") {
-    json ? report.write_json(std::cout) : report.write_csv(std::cout);
+    json ? MB::IO::write_quality_report_json(std::cout, report) : MB::IO::write_quality_report_csv(std::cout, report);
     return true;
   }
   std::ofstream os(file);
@@ -63,7 +66,7 @@ bool write_to(const std::string& file, const CGAL::Mesh_backtracking::Quality_re
     std::cerr << "Error: cannot write " << file << std::endl;
     return false;
   }
-  json ? report.write_json(os) : report.write_csv(os);
+  json ? MB::IO::write_quality_report_json(os, report) : MB::IO::write_quality_report_csv(os, report);
   std::cout << "report written to " << file << std::endl;
   return true;
 }
@@ -130,9 +133,9 @@ int main(int argc, char* argv[])
             << timer.time() << " s\n"
             << std::endl;
 
-  const CGAL::Mesh_backtracking::Quality_report report =
-    CGAL::Mesh_backtracking::compute_quality_report(c3t3);
-  report.print(std::cout);
+  const MB::Quality_report report =
+    MB::compute_quality_report(c3t3);
+  MB::IO::print_quality_report(std::cout, report);
 
   bool ok = true;
   if(!csv_file.empty())

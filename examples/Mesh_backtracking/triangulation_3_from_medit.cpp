@@ -9,6 +9,7 @@
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 
 #include <CGAL/Mesh_backtracking/IO/medit.h>
+#include <CGAL/Mesh_backtracking/IO/report_output.h>
 #include <CGAL/Mesh_backtracking/Quality_report.h>
 #include <CGAL/backtrack_optimize_mesh_3.h>
 
@@ -46,11 +47,11 @@ int main(int argc, char* argv[])
                                           .statistics(&statistics));
 
     const MB::Quality_report after = MB::compute_quality_report_triangulation_3(tr);
-    MB::Quality_report::print_side_by_side(std::cout, before, after);
+    MB::IO::print_side_by_side(std::cout, before, after);
     std::cout << "\n";
     statistics.print(std::cout);
 
-    // The current mesh with the file's references; written to a temporary file, then renamed.
+    // The current mesh with the file's references (removed if it cannot be written whole).
     MB::IO::write_mesh_file(output, mesh.to_medit());
     std::cout << "Wrote " << output << "\n";
   } catch(const MB::IO::Medit_error& e) {

@@ -7,11 +7,14 @@
 //
 // Author(s)     : The Mesh_backtracking developers
 
-// Tests of <CGAL/Mesh_backtracking/Quality_report.h>: every figure of the reports of a Mesh_3
-// mesh (two nested spheres, no perturbation, no exudation), of the triangulations made from it
-// (`convert_to_triangulation_3`, a remeshing triangulation with bare points), of its boundary
-// surface and of small ranges is compared with a recomputation done here with CGAL's own
-// constructions; the CSV and JSON outputs are parsed back.
+// Tests of <CGAL/Mesh_backtracking/Quality_report.h> and <CGAL/Mesh_backtracking/IO/report_output.h>:
+// every figure of the reports of a Mesh_3 mesh (two nested spheres, no perturbation, no
+// exudation), of the triangulations made from it (`convert_to_triangulation_3`, a remeshing
+// triangulation with bare points), of its boundary surface and of small ranges is compared with a
+// recomputation done here with CGAL's own constructions; the CSV and JSON outputs are parsed back.
+// The JSON strings (control characters escaped), the list of the statistics (for_each_statistic,
+// every field of Backtracking_statistics) and their JSON and CSV output, and the names of the
+// return codes are checked too.
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 
@@ -27,15 +30,21 @@
 #include <CGAL/facets_in_complex_3_to_triangle_mesh.h>
 #include <CGAL/tetrahedral_remeshing.h>
 
+#include <CGAL/Mesh_backtracking/IO/report_output.h>
 #include <CGAL/Mesh_backtracking/Quality_report.h>
+#include <CGAL/Mesh_backtracking/Statistics.h>
 
 #include <reference_quality.h>
 #include <test_check.h>
 
+#include <algorithm>
 #include <array>
 #include <cctype>
 #include <cmath>
 #include <cstdlib>
+#include <cstring>
+#include <limits>
+#include <type_traits>
 #include <functional>
 #include <iostream>
 #include <map>
@@ -274,7 +283,7 @@ std::string threshold_key(double t)
 void check_csv(const Quality_report& r)
 {
   std::ostringstream os;
-  r.write_csv(os);
+  MB::IO::write_quality_report_csv(os, r);
   const std::map<std::string, std::string> rows = parse_csv(os.str());
   MB_CHECK_EQUAL(rows.at("element_kind,"), r.element_name());
   MB_CHECK_EQUAL(number(rows.at("number_of_elements,")), double(r.number_of_elements));
@@ -362,14 +371,38 @@ private:
     }
     return false;
   }
+  // A JSON string, decoded: no raw control character (below 0x20) may appear in it, and only the
+  // escapes of JSON (\uXXXX below 0x80 here).
   std::string parse_string()
   {
     expect('"');
     std::string out;
     while(m_i < m_s.size() && m_s[m_i] != '"') {
-      if(m_s[m_i] == '\\') ++m_i;
+      const char c = m_s[m_i++];
+      MB_CHECK_MSG(static_cast<unsigned char>(c) >= 0x20, "JSON: raw control character " << int(c) << " in a string at " << m_i - 1);
+      if(c != '\\') {
+        out += c;
+        continue;
+      }
       MB_CHECK(m_i < m_s.size());
-      out += m_s[m_i++];
+      const char e = m_s[m_i++];
+      switch(e) {
+      case '"': case '\\': case '/': out += e; break;
+      case 'b': out += '\b'; break;
+      case 'f': out += '\f'; break;
+      case 'n': out += '\n'; break;
+      case 'r': out += '\r'; break;
+      case 't': out += '\t'; break;
+      case 'u': {
+        MB_CHECK_MSG(m_i + 4 <= m_s.size(), "JSON: truncated \\u escape");
+        const unsigned long code = std::stoul(m_s.substr(m_i, 4), nullptr, 16);
+        MB_CHECK_MSG(code < 0x80, "JSON: \\u escape beyond ASCII in a test string");
+        out += static_cast<char>(code);
+        m_i += 4;
+        break;
+      }
+      default: MB_CHECK_MSG(false, "JSON: bad escape \\" << e);
+      }
     }
     expect('"');
     return out;
@@ -437,7 +470,7 @@ private:
 void check_json(const Quality_report& r)
 {
   std::ostringstream os;
-  r.write_json(os);
+  MB::IO::write_quality_report_json(os, r);
   const std::string text = os.str();
   const Json j = Json_parser(text).parse_document();
   MB_CHECK(j.type == Json::OBJECT);
@@ -477,7 +510,7 @@ void check_outputs(const Quality_report& r)
   check_csv(r);
   check_json(r);
   std::ostringstream os;
-  r.print(os);
+  MB::IO::print_quality_report(os, r);
   const std::string text = os.str();
   MB_CHECK(text.find("Mesh quality report: " + std::to_string(r.number_of_elements) + " " +
                      r.element_name()) == 0);
@@ -535,7 +568,7 @@ void test_c3t3(const C3t3& c3t3, Quality_report& report)
   MB_CHECK(cells.size() >= 5000 && cells.size() <= 20000);
 
   report = MB::compute_quality_report(c3t3);
-  report.print(std::cout);
+  MB::IO::print_quality_report(std::cout, report);
   const Reference ref = reference_of_tetrahedra(cells);
   check_report(report, ref, Quality_report_options(), tetrahedron_keys);
   check_outputs(report);
@@ -667,7 +700,7 @@ void test_face_graphs(const C3t3& c3t3)
   MB_CHECK(triangles.size() > 1000);
 
   const Quality_report report = MB::compute_quality_report_face_graph(sm);
-  report.print(std::cout);
+  MB::IO::print_quality_report(std::cout, report);
   check_report(report, reference_of_triangles(triangles), Quality_report_options(), triangle_keys);
   check_outputs(report);
   MB_CHECK(report.element_kind == MB::Element_kind::TRIANGLES);
@@ -721,7 +754,7 @@ void test_small_ranges()
   const std::vector<Tet> tets = {regular, inverted, flat, corner};
   const std::vector<int> ids = {3, 3, 5, 7};
   const Quality_report r = MB::compute_quality_report_tetrahedra(tets, ids);
-  r.print(std::cout);
+  MB::IO::print_quality_report(std::cout, r);
   std::vector<std::pair<Tet, int> > cells;
   for(std::size_t i = 0; i < tets.size(); ++i)
     cells.push_back(std::make_pair(tets[i], ids[i]));
@@ -788,7 +821,7 @@ void test_side_by_side(const Quality_report& a, const Quality_report& b, const Q
 {
   std::cout << "== side by side" << std::endl;
   std::ostringstream os;
-  Quality_report::print_side_by_side(os, a, b);
+  MB::IO::print_side_by_side(os, a, b);
   const std::string two = os.str();
   std::cout << two;
   MB_CHECK(two.find("before") != std::string::npos && two.find("after") != std::string::npos);
@@ -807,7 +840,7 @@ void test_side_by_side(const Quality_report& a, const Quality_report& b, const Q
   MB_CHECK(lines > 30);
 
   std::ostringstream os3;
-  Quality_report::print_side_by_side(os3, {a, b, tri}, {"c3t3", "triangulation", "surface"});
+  MB::IO::print_side_by_side(os3, {a, b, tri}, {"c3t3", "triangulation", "surface"});
   const std::string three = os3.str();
   MB_CHECK(three.find("c3t3") != std::string::npos && three.find("surface") != std::string::npos);
   MB_CHECK(three.find("change") == std::string::npos);
@@ -817,8 +850,107 @@ void test_side_by_side(const Quality_report& a, const Quality_report& b, const Q
   MB_CHECK(three.find(" -") != std::string::npos);
 
   std::ostringstream unnamed;
-  Quality_report::print_side_by_side(unnamed, {a});
+  MB::IO::print_side_by_side(unnamed, {a});
   MB_CHECK(unnamed.str().find("report 1") != std::string::npos);
+}
+
+void test_json_strings_and_statistics(const Quality_report& r)
+{
+  std::cout << "== JSON strings, statistics, return codes" << std::endl;
+  // Every control character is escaped: the short escapes of JSON where there is one, \u00XX for
+  // the others; quotes and backslashes too; other bytes (UTF-8) are copied.
+  MB_CHECK_EQUAL(MB::IO::json_string("plain"), std::string("\"plain\""));
+  MB_CHECK_EQUAL(MB::IO::json_string("a\"b\\c"), std::string("\"a\\\"b\\\\c\""));
+  MB_CHECK_EQUAL(MB::IO::json_string("\b\f\n\r\t"), std::string("\"\\b\\f\\n\\r\\t\""));
+  MB_CHECK_EQUAL(MB::IO::json_string(std::string("\x01\x1f\x7f", 3)), std::string("\"\\u0001\\u001f\x7f\""));
+  MB_CHECK_EQUAL(MB::IO::json_string(std::string(1, '\0')), std::string("\"\\u0000\""));
+  MB_CHECK_EQUAL(MB::IO::json_string("\xc3\xa9t\xc3\xa9"), std::string("\"\xc3\xa9t\xc3\xa9\""));
+  for(int c = 0; c < 0x20; ++c) {
+    const std::string text = MB::IO::json_string(std::string(1, char(c)));
+    for(char d : text) MB_CHECK_MSG(static_cast<unsigned char>(d) >= 0x20, "control character " << c);
+  }
+  MB_CHECK_EQUAL(MB::IO::json_number(0.1), std::string("0.10000000000000001"));
+  MB_CHECK_EQUAL(MB::IO::json_number(std::nan("")), std::string("null"));
+  MB_CHECK_EQUAL(MB::IO::json_number(-std::numeric_limits<double>::infinity()), std::string("null"));
+
+  // A measure whose name carries text of any kind (e.g. a user's): the report is still valid JSON,
+  // and the name reads back as it was.
+  Quality_report named = r;
+  MB_CHECK(!named.measures.empty());
+  const std::string name = "tab\there, line\nbreak \"quoted\" back\\slash \x01\x1f";
+  named.measures[0].name = name;
+  std::ostringstream os;
+  MB::IO::write_quality_report_json(os, named);
+  const Json j = Json_parser(os.str()).parse_document();
+  MB_CHECK_EQUAL(j["measures"].obj.count(name), std::size_t(1));
+  MB_CHECK_EQUAL(j["measures"][name]["min"].number(), named.measures[0].min);
+
+  // The statistics: every field of Backtracking_statistics once (the bytes visited are the size of
+  // the struct, which has no other member), with distinct names, number_of_regions_postponed among
+  // them; the JSON and CSV outputs give each value back.
+  MB::Backtracking_statistics st;
+  std::size_t next = 1;
+  std::size_t bytes = 0;
+  std::vector<std::string> names;
+  auto fill = [&](const char* field, auto value) {
+    names.push_back(field);
+    bytes += sizeof(value);
+  };
+  MB::for_each_statistic(st, fill);
+  MB_CHECK_EQUAL(bytes, sizeof(MB::Backtracking_statistics));
+  std::vector<std::string> sorted = names;
+  std::sort(sorted.begin(), sorted.end());
+  MB_CHECK(std::adjacent_find(sorted.begin(), sorted.end()) == sorted.end());
+  MB_CHECK(std::find(names.begin(), names.end(), "number_of_regions_postponed") != names.end());
+  MB_CHECK(std::find(names.begin(), names.end(), "number_of_regions_refused_faces_not_paired") != names.end());
+  // Distinct values, set through the fields' addresses in the order of the visit (the order of the
+  // declaration): the counts 1, 2, ..., the doubles k + 0.25.
+  {
+    unsigned char* base = reinterpret_cast<unsigned char*>(&st);
+    std::size_t offset = 0;
+    MB::for_each_statistic(MB::Backtracking_statistics(), [&](const char*, auto value) {
+      typedef decltype(value) T;
+      const T v = std::is_integral<T>::value ? T(next) : T(double(next) + 0.25);
+      std::memcpy(base + offset, &v, sizeof(T));
+      offset += sizeof(T);
+      ++next;
+    });
+  }
+  MB_CHECK_EQUAL(st.number_of_elements_scanned, std::size_t(1));
+  MB_CHECK_EQUAL(st.scan_time, double(names.size()) + 0.25);
+  std::ostringstream sj;
+  MB::IO::write_statistics_json(sj, st);
+  const Json js = Json_parser(sj.str()).parse_document();
+  MB_CHECK_EQUAL(js.obj.size(), names.size());
+  std::ostringstream sc;
+  MB::IO::write_statistics_csv(sc, st);
+  const std::map<std::string, std::string> rows = parse_csv(sc.str());
+  MB_CHECK_EQUAL(rows.size(), names.size());
+  std::size_t k = 0;
+  MB::for_each_statistic(st, [&](const char* field, auto value) {
+    MB_CHECK_EQUAL(js[field].number(), double(value));
+    MB_CHECK_EQUAL(number(rows.at(std::string(field) + ",")), double(value));
+    MB_CHECK_EQUAL(std::string(field), names[k]);
+    ++k;
+  });
+  std::cout << "  " << names.size() << " statistics:\n" << sj.str() << std::endl;
+  // Indented as a member of an object: the closing brace by the indentation, the members by two
+  // more spaces.
+  std::ostringstream indented;
+  MB::IO::write_statistics_json(indented, st, 2);
+  MB_CHECK(indented.str().find("\n    \"number_of_regions_postponed\": 5,\n") != std::string::npos);
+  MB_CHECK(indented.str().size() > 3 && indented.str().compare(indented.str().size() - 4, 4, "\n  }") == 0);
+
+  // The names of the return codes.
+  MB_CHECK_EQUAL(std::string(MB::IO::return_code_name(CGAL::BOUND_REACHED)), std::string("BOUND_REACHED"));
+  MB_CHECK_EQUAL(std::string(MB::IO::return_code_name(CGAL::TIME_LIMIT_REACHED)), std::string("TIME_LIMIT_REACHED"));
+  MB_CHECK_EQUAL(std::string(MB::IO::return_code_name(CGAL::CANT_IMPROVE_ANYMORE)), std::string("CANT_IMPROVE_ANYMORE"));
+  MB_CHECK_EQUAL(std::string(MB::IO::return_code_name(CGAL::CONVERGENCE_REACHED)), std::string("CONVERGENCE_REACHED"));
+  MB_CHECK_EQUAL(std::string(MB::IO::return_code_name(CGAL::MAX_ITERATION_NUMBER_REACHED)),
+                 std::string("MAX_ITERATION_NUMBER_REACHED"));
+  MB_CHECK_EQUAL(std::string(MB::IO::return_code_name(CGAL::ALL_VERTICES_FROZEN)), std::string("ALL_VERTICES_FROZEN"));
+  MB_CHECK_EQUAL(std::string(MB::IO::return_code_name(CGAL::MESH_OPTIMIZATION_UNKNOWN_ERROR)),
+                 std::string("MESH_OPTIMIZATION_UNKNOWN_ERROR"));
 }
 
 int main()
@@ -837,6 +969,7 @@ int main()
     std::vector<std::array<Point_3, 3> >{{Point_3(0, 0, 0), Point_3(1, 0, 0), Point_3(0, 1, 0)}});
   test_side_by_side(c3t3_report, MB::compute_quality_report_triangulation_3(
                                    CGAL::convert_to_triangulation_3(c3t3)), tri);
+  test_json_strings_and_statistics(c3t3_report);
 
   std::cout << "test_quality_report: all checks passed" << std::endl;
   return EXIT_SUCCESS;

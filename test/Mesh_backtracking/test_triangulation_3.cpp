@@ -65,10 +65,6 @@
 #include <string>
 #include <vector>
 
-#ifdef CGAL_MESH_BACKTRACKING_POSIX
-#include <sys/resource.h>
-#include <unistd.h>
-#endif
 // AddressSanitizer reserves terabytes of address space: no limit on it then.
 #if defined(__SANITIZE_ADDRESS__)
 #define MB_TEST_ADDRESS_SANITIZER 1
@@ -929,7 +925,7 @@ void test_embedding_checks()
     }
     MB_CHECK_MSG(refused_dimension, "a file without Dimension accepted");
   }
-#if defined(CGAL_MESH_BACKTRACKING_POSIX) && !defined(MB_TEST_ADDRESS_SANITIZER)
+#if defined(MB_TEST_HAS_FORK) && !defined(MB_TEST_ADDRESS_SANITIZER)
   // A count that the file's length allows (a long comment) but memory does not: the reader's
   // error, not std::bad_alloc, with the address space limited to 512 MB more than in use.
   {

@@ -3,12 +3,13 @@
 #
 # The command-line program `backtrack_mesh` (added by ../CMakeLists.txt with add_subdirectory):
 # reads a MEDIT .mesh file, improves it with CGAL::backtrack_optimize_mesh_3() and writes .mesh
-# or .vtu. Installed into the `bin` folder of the prefix.
+# or .vtu. Installed into the `bin` folder of the prefix. atomic_output.h, its output files written
+# whole or not at all, is the program's own (not installed with the library's headers).
 
 if(COMMAND mesh_backtracking_add_example)
-  mesh_backtracking_add_example(backtrack_mesh backtrack_mesh.cpp)
+  mesh_backtracking_add_example(backtrack_mesh backtrack_mesh.cpp atomic_output.h)
 else()
-  add_executable(backtrack_mesh backtrack_mesh.cpp)
+  add_executable(backtrack_mesh backtrack_mesh.cpp atomic_output.h)
   target_link_libraries(backtrack_mesh PRIVATE CGAL::Mesh_backtracking)
 endif()
 

@@ -16,7 +16,11 @@
 
 #include <CGAL/backtrack_optimize_mesh_3.h>
 #include <CGAL/Mesh_backtracking/IO/medit.h>
+#include <CGAL/Mesh_backtracking/IO/report_output.h>
 #include <CGAL/Mesh_backtracking/Quality_report.h>
+#include <CGAL/Mesh_backtracking/parameters.h>
+
+#include "atomic_output.h"
 
 #ifdef CGAL_LINKED_WITH_TBB
 #  include <tbb/global_control.h>
@@ -55,6 +59,7 @@ namespace MB = CGAL::Mesh_backtracking;
 namespace MIO = CGAL::Mesh_backtracking::IO;
 namespace params = CGAL::Mesh_backtracking::parameters;
 typedef MIO::Medit_triangulation_3<K> Medit_tr;
+using backtrack_mesh::Atomic_output_file;
 
 namespace {
 
@@ -66,10 +71,11 @@ const char* const program = "backtrack_mesh";
 
 enum class Measure { DIHEDRAL_ALPHA, GAMMA, ALPHA, DIHEDRAL, MEAN_RATIO };
 
-// The optimizer's settings. Every value is passed to the library explicitly; the two presets are
-// the library's defaults (the documented defaults of backtrack_optimize_mesh_3()) and the paper's
-// settings (parameters::paper_settings()). The tests check that both give the same meshes as the
-// library's own defaults and paper_settings(), so that a change of the library shows up there.
+// The optimizer's settings. The two presets are read from the library's table of settings
+// (parameters.h): Default_settings, the defaults of backtrack_optimize_mesh_3(), and
+// Paper_settings, those of parameters::paper_settings(). They are printed (--help, the options
+// of a run, the JSON report) and passed to the library for the options not given; the tests check
+// that both presets give the same meshes as the library's own defaults and paper_settings().
 struct Settings
 {
   Measure measure;
@@ -84,16 +90,24 @@ struct Settings
   bool relocate_vertices;
 };
 
+// The measure of each preset is the measure type the library uses: Dihedral_and_radius_ratio_3 by
+// default (backtrack_optimize_mesh_3()), Normalized_gamma_3 in parameters::paper_settings().
 Settings library_defaults()
 {
-  return Settings{Measure::DIHEDRAL_ALPHA, 40, 2, MB::Vertex_placement::OPTIMIZED,
-                  MB::Initial_region::FACET_NEIGHBORS, true, true, true, true, true};
+  typedef MB::Default_settings D;
+  return Settings{Measure::DIHEDRAL_ALPHA, D::maximum_number_of_expansions_3, D::number_of_iterations,
+                  D::vertex_placement, D::initial_region, D::do_requeue_new_elements,
+                  D::do_remesh_from_boundary_vertex, D::do_expand_when_not_better,
+                  D::do_retry_other_initial_regions, D::do_relocate_vertices};
 }
 
 Settings paper_settings()
 {
-  return Settings{Measure::GAMMA, 10, 1, MB::Vertex_placement::CENTROID,
-                  MB::Initial_region::FACET_AND_EDGE_NEIGHBORS, false, false, false, false, false};
+  typedef MB::Paper_settings P;
+  return Settings{Measure::GAMMA, P::maximum_number_of_expansions, P::number_of_iterations,
+                  P::vertex_placement, P::initial_region_3, P::do_requeue_new_elements,
+                  P::do_remesh_from_boundary_vertex, P::do_expand_when_not_better,
+                  P::do_retry_other_initial_regions, P::do_relocate_vertices};
 }
 
 // The default threshold of a measure: the library's (the measure's default_threshold()).
@@ -129,7 +143,7 @@ struct Options
   Given<double> threshold;
   Given<double> final_threshold; // not given: the threshold (no raise), with either preset
   Given<std::size_t> max_expansions, passes;
-  double time_limit = 0.;
+  Given<double> time_limit;
   Given<MB::Vertex_placement> placement;
   Given<MB::Initial_region> initial_region;
   Given<bool> requeue, from_boundary_vertex, expand_when_not_better, retry_other_regions, relocate_vertices;
@@ -152,6 +166,7 @@ struct Options
   }
   double run_threshold() const { return threshold.or_default(default_threshold(settings().measure)); }
   double run_final_threshold() const { return final_threshold.or_default(run_threshold()); }
+  double run_time_limit() const { return time_limit.or_default(MB::Default_settings::maximum_running_time); }
 };
 
 struct Usage_error : std::runtime_error
@@ -230,14 +245,16 @@ void print_help(std::ostream& os)
      << "  --threshold T          a tetrahedron is ill-shaped when its quality is below T, T >= 0\n"
      << "                         (default: the measure's: " << thresholds.str() << ")\n"
      << "  --final-threshold T    after the passes at the threshold, run further rounds of passes (up\n"
-     << "                         to --passes each) at thresholds raised by 0.05 up to T, as long as\n"
+     << "                         to --passes each) at thresholds raised by " << MB::Default_settings::threshold_step
+     << " up to T, as long as\n"
      << "                         each raised round re-meshes something; T must not be below the\n"
      << "                         threshold (default, and with --paper: the threshold, no raise)\n"
      << "  --max-expansions N     step cap: cells added to a cavity before it is given up\n"
      << "                         " << both(std::to_string(d.max_expansions), std::to_string(p.max_expansions)) << "\n"
      << "  --passes N             maximum number of passes (in each round of --final-threshold),\n"
      << "                         N >= 1 " << both(std::to_string(d.passes), std::to_string(p.passes)) << "\n"
-     << "  --time-limit S         stop after S seconds, 0 for none (default: 0)\n"
+     << "  --time-limit S         stop after S seconds, 0 for none (default: "
+     << MB::Default_settings::maximum_running_time << ")\n"
      << "  --placement P          new vertex: centroid or optimized "
      << both(placement_name(d.placement), placement_name(p.placement)) << "\n"
      << "  --initial-region R     cell, facet (and its facet neighbours) or edge (and its facet and\n"
@@ -322,6 +339,25 @@ bool program_on_path(const std::string& name)
 #endif
 }
 
+// The options --NAME and --no-NAME: the setting they set, or nullptr; `on` tells which form it is.
+Given<bool>* on_off_option(Options& o, const std::string& arg, bool& on)
+{
+  static const std::pair<const char*, Given<bool> Options::*> options[] = {
+    {"requeue", &Options::requeue},
+    {"from-boundary-vertex", &Options::from_boundary_vertex},
+    {"expand-when-not-better", &Options::expand_when_not_better},
+    {"retry-other-regions", &Options::retry_other_regions},
+    {"relocate-vertices", &Options::relocate_vertices}};
+  for(const auto& option : options) {
+    const std::string name = option.first;
+    if(arg == "--" + name || arg == "--no-" + name) {
+      on = arg == "--" + name;
+      return &(o.*option.second);
+    }
+  }
+  return nullptr;
+}
+
 Options parse_options(int argc, char** argv, bool& help)
 {
   Options o;
@@ -347,6 +383,7 @@ Options parse_options(int argc, char** argv, bool& help)
     auto no_value = [&]() {
       if(has_value) throw Usage_error("option " + arg + " takes no value");
     };
+    bool on = false;
 
     if(arg == "-h" || arg == "--help") { no_value(); help = true; return o; }
     else if(arg == "--demo") { no_value(); o.demo = true; }
@@ -364,15 +401,11 @@ Options parse_options(int argc, char** argv, bool& help)
       else if(m == "mean-ratio") o.measure.set(Measure::MEAN_RATIO);
       else throw Usage_error("--measure: unknown measure '" + m + "' (dihedral-alpha, gamma, alpha, dihedral or mean-ratio)");
     }
-    else if(arg == "--threshold") {
+    else if(arg == "--threshold" || arg == "--final-threshold") {
       const std::string v = need_value();
-      o.threshold.set(parse_number(arg, v));
-      if(o.threshold.value < 0.) throw Usage_error("--threshold: negative value '" + v + "'");
-    }
-    else if(arg == "--final-threshold") {
-      const std::string v = need_value();
-      o.final_threshold.set(parse_number(arg, v));
-      if(o.final_threshold.value < 0.) throw Usage_error("--final-threshold: negative value '" + v + "'");
+      Given<double>& t = arg == "--threshold" ? o.threshold : o.final_threshold;
+      t.set(parse_number(arg, v));
+      if(t.value < 0.) throw Usage_error(arg + ": negative value '" + v + "'");
     }
     else if(arg == "--max-expansions") o.max_expansions.set(parse_count(arg, need_value()));
     else if(arg == "--passes") {
@@ -380,8 +413,8 @@ Options parse_options(int argc, char** argv, bool& help)
       if(o.passes.value == 0) throw Usage_error("--passes: must be at least 1");
     }
     else if(arg == "--time-limit") {
-      o.time_limit = parse_number(arg, need_value());
-      if(o.time_limit < 0.) throw Usage_error("--time-limit: negative value");
+      o.time_limit.set(parse_number(arg, need_value()));
+      if(o.time_limit.value < 0.) throw Usage_error("--time-limit: negative value");
     }
     else if(arg == "--placement") {
       const std::string p = need_value();
@@ -396,16 +429,7 @@ Options parse_options(int argc, char** argv, bool& help)
       else if(r == "edge") o.initial_region.set(MB::Initial_region::FACET_AND_EDGE_NEIGHBORS);
       else throw Usage_error("--initial-region: unknown region '" + r + "' (cell, facet or edge)");
     }
-    else if(arg == "--requeue") { no_value(); o.requeue.set(true); }
-    else if(arg == "--no-requeue") { no_value(); o.requeue.set(false); }
-    else if(arg == "--from-boundary-vertex") { no_value(); o.from_boundary_vertex.set(true); }
-    else if(arg == "--no-from-boundary-vertex") { no_value(); o.from_boundary_vertex.set(false); }
-    else if(arg == "--expand-when-not-better") { no_value(); o.expand_when_not_better.set(true); }
-    else if(arg == "--no-expand-when-not-better") { no_value(); o.expand_when_not_better.set(false); }
-    else if(arg == "--retry-other-regions") { no_value(); o.retry_other_regions.set(true); }
-    else if(arg == "--no-retry-other-regions") { no_value(); o.retry_other_regions.set(false); }
-    else if(arg == "--relocate-vertices") { no_value(); o.relocate_vertices.set(true); }
-    else if(arg == "--no-relocate-vertices") { no_value(); o.relocate_vertices.set(false); }
+    else if(Given<bool>* flag = on_off_option(o, arg, on)) { no_value(); flag->set(on); }
     else if(arg == "--threads") {
       o.threads = parse_count(arg, need_value());
 #ifndef CGAL_LINKED_WITH_TBB
@@ -510,68 +534,6 @@ MB::Quality_report report_of(const Medit_tr& mt)
   return MB::compute_quality_report_tetrahedra(tets, refs);
 }
 
-const char* code_name(CGAL::Mesh_optimization_return_code c)
-{
-  switch(c) {
-  case CGAL::BOUND_REACHED: return "BOUND_REACHED";
-  case CGAL::TIME_LIMIT_REACHED: return "TIME_LIMIT_REACHED";
-  case CGAL::CANT_IMPROVE_ANYMORE: return "CANT_IMPROVE_ANYMORE";
-  case CGAL::CONVERGENCE_REACHED: return "CONVERGENCE_REACHED";
-  case CGAL::MAX_ITERATION_NUMBER_REACHED: return "MAX_ITERATION_NUMBER_REACHED";
-  case CGAL::ALL_VERTICES_FROZEN: return "ALL_VERTICES_FROZEN";
-  default: return "UNKNOWN";
-  }
-}
-
-std::vector<std::pair<std::string, double>> statistics_fields(const MB::Backtracking_statistics& s)
-{
-  return {{"number_of_elements_scanned", double(s.number_of_elements_scanned)},
-          {"number_of_ill_shaped_elements", double(s.number_of_ill_shaped_elements)},
-          {"number_of_ill_shaped_elements_after", double(s.number_of_ill_shaped_elements_after)},
-          {"number_of_elements_already_removed", double(s.number_of_elements_already_removed)},
-          {"number_of_regions_tried", double(s.number_of_regions_tried)},
-          {"number_of_regions_remeshed", double(s.number_of_regions_remeshed)},
-          {"number_of_regions_remeshed_without_new_vertex", double(s.number_of_regions_remeshed_without_new_vertex)},
-          {"number_of_vertex_relocations", double(s.number_of_vertex_relocations)},
-          {"number_of_regions_refused_step_cap", double(s.number_of_regions_refused_step_cap)},
-          {"number_of_regions_refused_constraints", double(s.number_of_regions_refused_constraints)},
-          {"number_of_regions_refused_not_a_ball", double(s.number_of_regions_refused_not_a_ball)},
-          {"number_of_regions_refused_not_better", double(s.number_of_regions_refused_not_better)},
-          {"number_of_elements_deleted", double(s.number_of_elements_deleted)},
-          {"number_of_elements_created", double(s.number_of_elements_created)},
-          {"number_of_vertices_created", double(s.number_of_vertices_created)},
-          {"number_of_vertices_removed", double(s.number_of_vertices_removed)},
-          {"number_of_passes", double(s.number_of_passes)},
-          {"largest_cavity", double(s.largest_cavity)},
-          {"worst_quality_before", s.worst_quality_before},
-          {"worst_quality_after", s.worst_quality_after},
-          {"time", s.time},
-          {"scan_time", s.scan_time}};
-}
-
-std::string json_escape(const std::string& s)
-{
-  std::string r = "\"";
-  for(char c : s) {
-    if(c == '"' || c == '\\') { r += '\\'; r += c; }
-    else if(static_cast<unsigned char>(c) < 0x20) {
-      char buf[8];
-      std::snprintf(buf, sizeof(buf), "\\u%04x", static_cast<unsigned>(static_cast<unsigned char>(c)));
-      r += buf;
-    } else r += c;
-  }
-  return r + "\"";
-}
-
-std::string number(double v)
-{
-  if(!std::isfinite(v)) return "null";
-  std::ostringstream os;
-  os.precision(17);
-  os << v;
-  return os.str();
-}
-
 std::string short_number(double v)
 {
   std::ostringstream os;
@@ -579,13 +541,17 @@ std::string short_number(double v)
   return os.str();
 }
 
+// The JSON report: the input, the options of the run, its result, the statistics and the quality
+// reports before and after.
 void write_json(std::ostream& os, const Options& o, const std::string& input_name, const char* result,
                 const MB::Quality_report& before, const MB::Quality_report& after,
                 const MB::Backtracking_statistics& st)
 {
+  using MIO::json_number;
+  using MIO::json_string;
   auto indent = [](const MB::Quality_report& r) {
     std::ostringstream s;
-    r.write_json(s);
+    MIO::write_quality_report_json(s, r);
     std::string text = s.str(), out;
     while(!text.empty() && text.back() == '\n') text.pop_back();
     for(char c : text) {
@@ -594,53 +560,54 @@ void write_json(std::ostream& os, const Options& o, const std::string& input_nam
     }
     return out;
   };
+  auto boolean = [](bool b) { return b ? "true" : "false"; };
   const Settings x = o.settings();
   os << "{\n"
-     << "  \"input\": " << json_escape(input_name) << ",\n"
-     << "  \"output\": " << (o.output.empty() ? std::string("null") : json_escape(o.output)) << ",\n"
-     << "  \"options\": {\"paper\": " << (o.paper ? "true" : "false")
-     << ", \"measure\": " << json_escape(measure_name(x.measure))
-     << ", \"threshold\": " << number(o.run_threshold())
-     << ", \"final_threshold\": " << number(o.run_final_threshold()) << ", \"max_expansions\": " << x.max_expansions
-     << ", \"passes\": " << x.passes << ", \"time_limit\": " << number(o.time_limit)
-     << ", \"placement\": " << json_escape(placement_name(x.placement))
-     << ", \"initial_region\": " << json_escape(region_name(x.initial_region))
-     << ", \"requeue\": " << (x.requeue ? "true" : "false")
-     << ", \"from_boundary_vertex\": " << (x.from_boundary_vertex ? "true" : "false")
-     << ", \"expand_when_not_better\": " << (x.expand_when_not_better ? "true" : "false")
-     << ", \"retry_other_regions\": " << (x.retry_other_regions ? "true" : "false")
-     << ", \"relocate_vertices\": " << (x.relocate_vertices ? "true" : "false")
+     << "  \"input\": " << json_string(input_name) << ",\n"
+     << "  \"output\": " << (o.output.empty() ? std::string("null") : json_string(o.output)) << ",\n"
+     << "  \"options\": {\"paper\": " << boolean(o.paper)
+     << ", \"measure\": " << json_string(measure_name(x.measure))
+     << ", \"threshold\": " << json_number(o.run_threshold())
+     << ", \"final_threshold\": " << json_number(o.run_final_threshold()) << ", \"max_expansions\": " << x.max_expansions
+     << ", \"passes\": " << x.passes << ", \"time_limit\": " << json_number(o.run_time_limit())
+     << ", \"placement\": " << json_string(placement_name(x.placement))
+     << ", \"initial_region\": " << json_string(region_name(x.initial_region))
+     << ", \"requeue\": " << boolean(x.requeue)
+     << ", \"from_boundary_vertex\": " << boolean(x.from_boundary_vertex)
+     << ", \"expand_when_not_better\": " << boolean(x.expand_when_not_better)
+     << ", \"retry_other_regions\": " << boolean(x.retry_other_regions)
+     << ", \"relocate_vertices\": " << boolean(x.relocate_vertices)
      << ", \"threads\": " << o.threads
-     << ", \"reorient\": " << (o.reorient ? "true" : "false") << "},\n"
-     << "  \"result\": " << json_escape(result) << ",\n"
-     << "  \"statistics\": {";
-  bool first = true;
-  for(const auto& f : statistics_fields(st)) {
-    os << (first ? "\n" : ",\n") << "    " << json_escape(f.first) << ": " << number(f.second);
-    first = false;
-  }
-  os << "\n  },\n"
+     << ", \"reorient\": " << boolean(o.reorient) << "},\n"
+     << "  \"result\": " << json_string(result) << ",\n"
+     << "  \"statistics\": ";
+  MIO::write_statistics_json(os, st, 2);
+  os << ",\n"
      << "  \"before\": " << indent(before) << ",\n"
      << "  \"after\": " << indent(after) << "\n"
      << "}\n";
 }
 
+// The CSV report: the lines of the quality reports before and after and of the statistics, each
+// after its stage.
 void write_csv(std::ostream& os, const MB::Quality_report& before, const MB::Quality_report& after,
                const MB::Backtracking_statistics& st)
 {
   os << "stage,quantity,key,value\n";
-  auto lines = [&os](const char* stage, const MB::Quality_report& r) {
-    std::ostringstream s;
-    r.write_csv(s);
-    std::istringstream in(s.str());
+  auto lines = [&os](const char* stage, const std::string& csv) {
+    std::istringstream in(csv);
     std::string line;
     std::getline(in, line); // header
     while(std::getline(in, line))
       if(!line.empty()) os << stage << "," << line << "\n";
   };
-  lines("before", before);
-  lines("after", after);
-  for(const auto& f : statistics_fields(st)) os << "statistics," << f.first << ",," << number(f.second) << "\n";
+  std::ostringstream b, a, s;
+  MIO::write_quality_report_csv(b, before);
+  MIO::write_quality_report_csv(a, after);
+  MIO::write_statistics_csv(s, st);
+  lines("before", b.str());
+  lines("after", a.str());
+  lines("statistics", s.str());
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -685,12 +652,12 @@ int run_gnuplot(const std::string& script, const std::string& log, std::string& 
   return status;
 }
 
-void draw_histogram(MIO::Atomic_output_file& out, const std::string& title, const MB::Quality_report& before,
+void draw_histogram(Atomic_output_file& out, const std::string& title, const MB::Quality_report& before,
                     const MB::Quality_report& after)
 {
   out.close_stream();
   const bool png = lower_extension(out.path()) == ".png";
-  MIO::Atomic_output_file script_file(out.path() + ".gp");
+  Atomic_output_file script_file(out.path() + ".gp");
   std::ostream& gp = script_file.stream();
   if(png)
     gp << "if (strstrt(GPVAL_TERMINALS, 'pngcairo') > 0) {\n"
@@ -722,14 +689,13 @@ void draw_histogram(MIO::Atomic_output_file& out, const std::string& title, cons
      << "plot $data using 2:xtic(1) title 'before (" << before.number_of_elements << " tetrahedra)' lc rgb '#c0392b', \\\n"
      << "     '' using 3 title 'after (" << after.number_of_elements << " tetrahedra)' lc rgb '#2471a3'\n";
   script_file.close_stream();
-  MIO::Atomic_output_file log_file(out.path() + ".log");
+  Atomic_output_file log_file(out.path() + ".log");
   log_file.close_stream();
   std::string message;
   const int status = run_gnuplot(script_file.temporary_path(), log_file.temporary_path(), message);
   std::error_code ec;
   if(status != 0 || std::filesystem::file_size(out.temporary_path(), ec) == 0)
-    throw MIO::Medit_error(MIO::Medit_error::CANNOT_WRITE, out.path(), 0,
-                           "gnuplot failed" + (message.empty() ? std::string() : ": " + message));
+    throw backtrack_mesh::Output_file_error(out.path(), "gnuplot failed" + (message.empty() ? std::string() : ": " + message));
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -745,7 +711,7 @@ extern "C" void on_signal(int sig)
     g_interrupted = sig; // the visitor stops the run; nothing is written
     return;
   }
-  MIO::remove_temporary_files();
+  backtrack_mesh::remove_temporary_files();
   std::_Exit(128 + sig);
 }
 
@@ -815,7 +781,7 @@ CGAL::Mesh_optimization_return_code optimize(Medit_tr& mt, const Options& o, con
       .final_quality_threshold(o.run_final_threshold())
       .maximum_number_of_expansions(x.max_expansions)
       .number_of_iterations(x.passes)
-      .maximum_running_time(o.time_limit)
+      .maximum_running_time(o.run_time_limit())
       .vertex_placement(x.placement)
       .initial_region(x.initial_region)
       .do_requeue_new_elements(x.requeue)
@@ -845,7 +811,7 @@ std::string settings_line(const Options& o)
   std::ostringstream os;
   os << "--measure " << measure_name(x.measure) << " --threshold " << o.run_threshold() << " --final-threshold "
      << o.run_final_threshold() << " --max-expansions "
-     << x.max_expansions << " --passes " << x.passes << " --time-limit " << o.time_limit << " --placement "
+     << x.max_expansions << " --passes " << x.passes << " --time-limit " << o.run_time_limit() << " --placement "
      << placement_name(x.placement) << " --initial-region " << region_name(x.initial_region)
      << (x.requeue ? " --requeue" : " --no-requeue")
      << (x.from_boundary_vertex ? " --from-boundary-vertex" : " --no-from-boundary-vertex")
@@ -866,11 +832,11 @@ int run(const Options& o)
                              "package gnuplot-nox, or drop --histogram)");
   // The output files are created first (as temporary files), so that a file that cannot be
   // written is found before the work; they are renamed at the end, all together.
-  std::unique_ptr<MIO::Atomic_output_file> mesh_file, json_file, csv_file, histogram_file;
-  if(!o.output.empty()) mesh_file = std::make_unique<MIO::Atomic_output_file>(o.output);
-  if(!o.report_json.empty()) json_file = std::make_unique<MIO::Atomic_output_file>(o.report_json);
-  if(!o.report_csv.empty()) csv_file = std::make_unique<MIO::Atomic_output_file>(o.report_csv);
-  if(!o.histogram.empty()) histogram_file = std::make_unique<MIO::Atomic_output_file>(o.histogram);
+  std::unique_ptr<Atomic_output_file> mesh_file, json_file, csv_file, histogram_file;
+  if(!o.output.empty()) mesh_file = std::make_unique<Atomic_output_file>(o.output);
+  if(!o.report_json.empty()) json_file = std::make_unique<Atomic_output_file>(o.report_json);
+  if(!o.report_csv.empty()) csv_file = std::make_unique<Atomic_output_file>(o.report_csv);
+  if(!o.histogram.empty()) histogram_file = std::make_unique<Atomic_output_file>(o.histogram);
 
   MIO::Medit_mesh input;
   const std::string input_name = o.demo ? std::string("demo") : o.input;
@@ -921,15 +887,15 @@ int run(const Options& o)
   const MB::Quality_report after = report_of(mt);
 
   if(verbose) {
-    MB::Quality_report::print_side_by_side(out, before, after, "before", "after");
-    out << "\nback-tracking (" << code_name(code) << "):\n";
+    MIO::print_side_by_side(out, before, after, "before", "after");
+    out << "\nback-tracking (" << MIO::return_code_name(code) << "):\n";
     st.print(out);
     out << std::flush;
   }
 
-  if(mesh_file) MIO::write_mesh_file(*mesh_file, mt.to_medit());
+  if(mesh_file) backtrack_mesh::write_mesh_file(*mesh_file, mt.to_medit());
   if(json_file) {
-    write_json(json_file->stream(), o, input_name, code_name(code), before, after, st);
+    write_json(json_file->stream(), o, input_name, MIO::return_code_name(code), before, after, st);
     json_file->close_stream();
   }
   if(csv_file) {
@@ -942,7 +908,7 @@ int run(const Options& o)
                                       measure_name(o.settings().measure) + " --threshold " +
                                       short_number(o.run_threshold()),
                    before, after);
-  for(MIO::Atomic_output_file* f : {mesh_file.get(), json_file.get(), csv_file.get(), histogram_file.get()})
+  for(Atomic_output_file* f : {mesh_file.get(), json_file.get(), csv_file.get(), histogram_file.get()})
     if(f != nullptr) {
       f->commit();
       if(verbose) out << "wrote " << f->path() << "\n";

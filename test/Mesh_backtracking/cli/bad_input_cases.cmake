@@ -24,7 +24,7 @@ set(MB_CLI_BAD_INPUT_CASES
   no_gnuplot output_directory_missing
   final_threshold_negative final_threshold_not_a_number final_threshold_nan final_threshold_below_threshold)
 # Runs that must succeed.
-set(MB_CLI_GOOD_CASES valid_cube reorient gmsh_style cgal_style help
+set(MB_CLI_GOOD_CASES valid_cube control_characters reorient gmsh_style cgal_style help
   final_threshold final_threshold_demo no_relocate_vertices paper_relocate_vertices)
 # The parallel mode, when the program is built with TBB (without it, --threads 2 is refused).
 if(TARGET CGAL::TBB_support)

@@ -3,6 +3,7 @@
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Mesh_backtracking/quality_measures.h>
+#include <CGAL/Mesh_backtracking/IO/report_output.h>
 #include <CGAL/Mesh_backtracking/Quality_report.h>
 
 #include <array>
@@ -28,7 +29,7 @@ int main()
   const std::vector<std::array<Point, 4> > tets(1, tet);
   const CGAL::Mesh_backtracking::Quality_report report =
     CGAL::Mesh_backtracking::compute_quality_report_tetrahedra(tets);
-  report.print(std::cout);
+  CGAL::Mesh_backtracking::IO::print_quality_report(std::cout, report);
 
   const bool ok = std::abs(alpha - 1.) < 1e-12 && report.number_of_elements == 1;
   return ok ? EXIT_SUCCESS : EXIT_FAILURE;

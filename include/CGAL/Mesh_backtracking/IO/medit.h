@@ -28,7 +28,6 @@
 #include <cerrno>
 #include <charconv>
 #include <cmath>
-#include <csignal>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
@@ -47,12 +46,6 @@
 #include <unordered_map>
 #include <utility>
 #include <vector>
-
-#if defined(__unix__) || defined(__APPLE__)
-#include <sys/stat.h>
-#include <unistd.h>
-#define CGAL_MESH_BACKTRACKING_POSIX 1
-#endif
 
 /// \file medit.h
 /// Reading and writing MEDIT `.mesh` files (and writing VTK `.vtu` files) of tetrahedral meshes,
@@ -699,182 +692,6 @@ inline void write_vtu(std::ostream& os, const Medit_mesh& mesh)
   os.write(out.data(), static_cast<std::streamsize>(out.size()));
 }
 
-// ---------------------------------------------------------------------------------------------
-// Output files that appear whole or not at all
-// ---------------------------------------------------------------------------------------------
-
-namespace internal {
-
-// The temporary files being written, so that a signal handler can remove them
-// (`remove_temporary_files()` only calls async-signal-safe functions).
-struct Temporary_file_registry
-{
-  static constexpr int capacity = 16;
-  static constexpr std::size_t path_size = 4096;
-  char paths[capacity][path_size];
-  volatile std::sig_atomic_t used[capacity];
-};
-
-inline Temporary_file_registry& temporary_file_registry()
-{
-  static Temporary_file_registry r{};
-  return r;
-}
-
-inline int register_temporary_file(const std::string& path)
-{
-  Temporary_file_registry& r = temporary_file_registry();
-  if(path.size() >= Temporary_file_registry::path_size) return -1;
-  for(int i = 0; i < Temporary_file_registry::capacity; ++i)
-    if(!r.used[i]) {
-      std::memcpy(r.paths[i], path.c_str(), path.size() + 1);
-      r.used[i] = 1;
-      return i;
-    }
-  return -1;
-}
-
-inline void unregister_temporary_file(int slot)
-{
-  if(slot >= 0) temporary_file_registry().used[slot] = 0;
-}
-
-} // namespace internal
-
-/*!
-\ingroup PkgMeshBacktrackingIO
-removes the temporary files of the `Atomic_output_file` objects not yet committed. It only calls
-async-signal-safe functions, so a signal handler may call it before `_exit()`.
-*/
-inline void remove_temporary_files()
-{
-  internal::Temporary_file_registry& r = internal::temporary_file_registry();
-  for(int i = 0; i < internal::Temporary_file_registry::capacity; ++i)
-    if(r.used[i]) {
-#ifdef CGAL_MESH_BACKTRACKING_POSIX
-      ::unlink(r.paths[i]);
-#else
-      std::remove(r.paths[i]);
-#endif
-      r.used[i] = 0;
-    }
-}
-
-/*!
-\ingroup PkgMeshBacktrackingIO
-
-An output file written to a temporary file in the same directory and renamed to its name by
-`commit()`: a failure or an interruption never leaves a partial file under the final name. The
-temporary file is removed by the destructor if `commit()` was not called (and by
-`remove_temporary_files()`).
-*/
-class Atomic_output_file
-{
-public:
-  /// Creates the temporary file `DIR/.NAME.tmpXXXXXX` (the extension of `path` is kept at the
-  /// end, for programs that choose a format by extension).
-  explicit Atomic_output_file(const std::string& path) : m_path(path)
-  {
-    namespace fs = std::filesystem;
-    const fs::path p(path);
-    if(p.filename().empty() || p.filename() == "." || p.filename() == "..")
-      throw Medit_error(Medit_error::CANNOT_WRITE, path, 0, "not a file name");
-    std::error_code ec;
-    if(fs::is_directory(p, ec)) throw Medit_error(Medit_error::CANNOT_WRITE, path, 0, "cannot write: is a directory");
-    const fs::path dir = p.parent_path();
-    const std::string ext = p.extension().string();
-    const std::string base = "." + p.filename().string() + ".tmp";
-#ifdef CGAL_MESH_BACKTRACKING_POSIX
-    std::string templ = (dir.empty() ? fs::path(base) : dir / base).string() + "XXXXXX" + ext;
-    std::vector<char> buf(templ.begin(), templ.end());
-    buf.push_back('\0');
-    errno = 0;
-    const int fd = ::mkstemps(buf.data(), static_cast<int>(ext.size()));
-    if(fd < 0) {
-      const int e = errno;
-      throw Medit_error(Medit_error::CANNOT_WRITE, path, 0, std::string("cannot create a temporary file: ") + std::strerror(e));
-    }
-    // mkstemps creates the file with mode 0600: give it the usual mode of a new file.
-    const mode_t mask = ::umask(0);
-    ::umask(mask);
-    ::fchmod(fd, static_cast<mode_t>(0666 & ~mask));
-    ::close(fd);
-    m_temporary.assign(buf.data());
-#else
-    for(int k = 0;; ++k) {
-      const std::string name = (dir.empty() ? fs::path(base) : dir / base).string() + std::to_string(std::rand()) + ext;
-      if(!fs::exists(name, ec)) { m_temporary = name; break; }
-      if(k > 100) throw Medit_error(Medit_error::CANNOT_WRITE, path, 0, "cannot create a temporary file");
-    }
-#endif
-    m_slot = internal::register_temporary_file(m_temporary);
-    m_stream.open(m_temporary, std::ios::binary | std::ios::trunc);
-    if(!m_stream) {
-      discard();
-      throw Medit_error(Medit_error::CANNOT_WRITE, path, 0, "cannot open a temporary file for writing");
-    }
-  }
-
-  Atomic_output_file(const Atomic_output_file&) = delete;
-  Atomic_output_file& operator=(const Atomic_output_file&) = delete;
-
-  ~Atomic_output_file() { discard(); }
-
-  /// the stream to write to (the temporary file)
-  std::ostream& stream() { return m_stream; }
-  /// the name of the temporary file (for programs that write it themselves; close `stream()` first
-  /// with `close_stream()`)
-  const std::string& temporary_path() const { return m_temporary; }
-  const std::string& path() const { return m_path; }
-
-  /// closes the stream, checking that everything was written
-  void close_stream()
-  {
-    if(!m_stream.is_open()) return;
-    m_stream.flush();
-    const bool ok = static_cast<bool>(m_stream);
-    m_stream.close();
-    if(!ok || m_stream.fail()) {
-      discard();
-      throw Medit_error(Medit_error::CANNOT_WRITE, m_path, 0, "write error (disk full?)");
-    }
-  }
-
-  /// closes the temporary file and renames it to the final name
-  void commit()
-  {
-    close_stream();
-    namespace fs = std::filesystem;
-    std::error_code ec;
-    fs::rename(m_temporary, m_path, ec);
-    if(ec) {
-      discard();
-      throw Medit_error(Medit_error::CANNOT_WRITE, m_path, 0, "cannot rename the temporary file: " + ec.message());
-    }
-    internal::unregister_temporary_file(m_slot);
-    m_slot = -1;
-    m_temporary.clear();
-  }
-
-  /// removes the temporary file
-  void discard()
-  {
-    if(m_stream.is_open()) m_stream.close();
-    if(!m_temporary.empty()) {
-      std::error_code ec;
-      std::filesystem::remove(m_temporary, ec);
-      m_temporary.clear();
-    }
-    internal::unregister_temporary_file(m_slot);
-    m_slot = -1;
-  }
-
-private:
-  std::string m_path, m_temporary;
-  std::ofstream m_stream;
-  int m_slot = -1;
-};
-
 /// \ingroup PkgMeshBacktrackingIO
 /// The output formats, chosen by the extension of the file name.
 enum class Mesh_file_format { MEDIT, VTU, UNKNOWN };
@@ -889,33 +706,55 @@ inline Mesh_file_format mesh_file_format(const std::string& path)
   return Mesh_file_format::UNKNOWN;
 }
 
-/// \ingroup PkgMeshBacktrackingIO
-/// Writes `mesh` to the temporary file of `file` as `.mesh` or `.vtu` (chosen by the extension
-/// of `file.path()`) and closes it; the caller commits `file`.
-inline void write_mesh_file(Atomic_output_file& file, const Medit_mesh& mesh)
+namespace internal {
+
+inline Medit_error unknown_output_format(const std::string& path)
 {
-  switch(mesh_file_format(file.path())) {
-  case Mesh_file_format::MEDIT: write_medit(file.stream(), mesh); break;
-  case Mesh_file_format::VTU: write_vtu(file.stream(), mesh); break;
-  default:
-    throw Medit_error(Medit_error::UNKNOWN_FORMAT, file.path(), 0,
-                      "unknown output format '" + std::filesystem::path(file.path()).extension().string() +
-                        "' (expected .mesh or .vtu)");
+  return Medit_error(Medit_error::UNKNOWN_FORMAT, path, 0,
+                     "unknown output format '" + std::filesystem::path(path).extension().string() +
+                       "' (expected .mesh or .vtu)");
+}
+
+} // namespace internal
+
+/// \ingroup PkgMeshBacktrackingIO
+/// Writes `mesh` to `os` as `.mesh` (`write_medit()`) or `.vtu` (`write_vtu()`), the format that
+/// the extension of `path`, the name of the file `os` writes to, selects (`mesh_file_format()`).
+/// Nothing is written when the extension is neither.
+/// \throws Medit_error (`UNKNOWN_FORMAT`) when the extension is neither `.mesh` nor `.vtu`
+inline void write_mesh(std::ostream& os, const std::string& path, const Medit_mesh& mesh)
+{
+  switch(mesh_file_format(path)) {
+  case Mesh_file_format::MEDIT: write_medit(os, mesh); break;
+  case Mesh_file_format::VTU: write_vtu(os, mesh); break;
+  default: throw internal::unknown_output_format(path);
   }
-  file.close_stream();
 }
 
 /// \ingroup PkgMeshBacktrackingIO
-/// Writes `mesh` to the file `path` (`.mesh` or `.vtu`), whole or not at all.
+/// Writes `mesh` to the file `path` as `.mesh` or `.vtu`, chosen by its extension (see
+/// `write_mesh()`). When the file cannot be written whole, it is removed.
+/// \throws Medit_error (`UNKNOWN_FORMAT` for another extension, before the file is created;
+/// `CANNOT_WRITE` when the file cannot be created or written)
 inline void write_mesh_file(const std::string& path, const Medit_mesh& mesh)
 {
-  if(mesh_file_format(path) == Mesh_file_format::UNKNOWN)
-    throw Medit_error(Medit_error::UNKNOWN_FORMAT, path, 0,
-                      "unknown output format '" + std::filesystem::path(path).extension().string() +
-                        "' (expected .mesh or .vtu)");
-  Atomic_output_file file(path);
-  write_mesh_file(file, mesh);
-  file.commit();
+  if(mesh_file_format(path) == Mesh_file_format::UNKNOWN) throw internal::unknown_output_format(path);
+  errno = 0;
+  std::ofstream os(path, std::ios::binary | std::ios::trunc);
+  if(!os) {
+    const int e = errno;
+    throw Medit_error(Medit_error::CANNOT_WRITE, path, 0,
+                      std::string("cannot open for writing: ") + (e != 0 ? std::strerror(e) : "unknown error"));
+  }
+  write_mesh(os, path, mesh);
+  os.flush();
+  const bool ok = static_cast<bool>(os);
+  os.close();
+  if(!ok || os.fail()) {
+    std::error_code ec;
+    std::filesystem::remove(path, ec);
+    throw Medit_error(Medit_error::CANNOT_WRITE, path, 0, "write error (disk full?)");
+  }
 }
 
 // ---------------------------------------------------------------------------------------------
