@@ -41,6 +41,8 @@
 #include <iostream>
 #include <memory>
 #include <sstream>
+#include <optional>
+#include <type_traits>
 #include <string>
 #include <vector>
 
@@ -775,20 +777,27 @@ CGAL::Mesh_optimization_return_code optimize(Medit_tr& mt, const Options& o, con
     if(c->subdomain_index() != 0 &&
        measure(c->vertex(0)->point(), c->vertex(1)->point(), c->vertex(2)->point(), c->vertex(3)->point()) < threshold)
       ++visitor.total;
+  // Only what the user gave (and, with --paper, the preset) is passed on: an empty optional leaves
+  // the option to the library's default.
+  auto passed = [&](const auto& given, const auto& value) {
+    typedef std::decay_t<decltype(value)> T;
+    return given.given || o.paper ? std::optional<T>(value) : std::optional<T>();
+  };
   const auto np =
     params::quality_measure(measure)
-      .quality_threshold(threshold)
-      .final_quality_threshold(o.run_final_threshold())
-      .maximum_number_of_expansions(x.max_expansions)
-      .number_of_iterations(x.passes)
-      .maximum_running_time(o.run_time_limit())
-      .vertex_placement(x.placement)
-      .initial_region(x.initial_region)
-      .do_requeue_new_elements(x.requeue)
-      .do_remesh_from_boundary_vertex(x.from_boundary_vertex)
-      .do_expand_when_not_better(x.expand_when_not_better)
-      .do_retry_other_initial_regions(x.retry_other_regions)
-      .do_relocate_vertices(x.relocate_vertices)
+      .quality_threshold(o.threshold.given ? std::optional<double>(threshold) : std::optional<double>())
+      .final_quality_threshold(o.final_threshold.given ? std::optional<double>(o.run_final_threshold())
+                                                       : std::optional<double>())
+      .maximum_number_of_expansions(passed(o.max_expansions, x.max_expansions))
+      .number_of_iterations(passed(o.passes, x.passes))
+      .maximum_running_time(o.time_limit.given ? std::optional<double>(o.run_time_limit()) : std::optional<double>())
+      .vertex_placement(passed(o.placement, x.placement))
+      .initial_region(passed(o.initial_region, x.initial_region))
+      .do_requeue_new_elements(passed(o.requeue, x.requeue))
+      .do_remesh_from_boundary_vertex(passed(o.from_boundary_vertex, x.from_boundary_vertex))
+      .do_expand_when_not_better(passed(o.expand_when_not_better, x.expand_when_not_better))
+      .do_retry_other_initial_regions(passed(o.retry_other_regions, x.retry_other_regions))
+      .do_relocate_vertices(passed(o.relocate_vertices, x.relocate_vertices))
       .visitor(std::ref(visitor))
       .statistics(&st)
       .facet_is_constrained_map(mt.facet_is_constrained_map())

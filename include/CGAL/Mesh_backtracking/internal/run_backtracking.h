@@ -20,6 +20,7 @@
 #include <CGAL/Named_function_parameters.h>
 #include <CGAL/tags.h>
 
+#include <optional>
 #include <type_traits>
 
 namespace CGAL {
@@ -73,6 +74,25 @@ struct Run_concurrency<CGAL::Parallel_if_available_tag>
 #endif
 };
 
+// The value of a named parameter, or `d` when it is not given. A parameter given as an empty
+// `std::optional` is not given either: a caller that forwards options of its own (the
+// command-line program) passes on only those its user gave, and the others take the defaults.
+template <class D>
+D value_or(CGAL::internal_np::Param_not_found, const D& d)
+{
+  return d;
+}
+template <class U, class D>
+D value_or(const std::optional<U>& v, const D& d)
+{
+  return v ? static_cast<D>(*v) : d;
+}
+template <class T, class D>
+D value_or(const T& v, const D&)
+{
+  return static_cast<D>(v);
+}
+
 /*
   The shared entry of the three entry points: reads the named parameters once (the defaults from
   `Default_settings`), builds the engine on the adaptor of the mesh kind, and runs it with the
@@ -94,28 +114,28 @@ Mesh_optimization_return_code run_backtracking(Adaptor& adaptor, const NamedPara
   const Measure measure = choose_parameter<Default_measure_type>(get_parameter(np, mnp::quality_measure));
 
   Driver_options dopt;
-  dopt.threshold = choose_parameter(get_parameter(np, mnp::quality_threshold), default_threshold_of(measure, dimension));
-  dopt.final_threshold = choose_parameter(get_parameter(np, mnp::final_quality_threshold), dopt.threshold);
+  dopt.threshold = value_or(get_parameter(np, mnp::quality_threshold), default_threshold_of(measure, dimension));
+  dopt.final_threshold = value_or(get_parameter(np, mnp::final_quality_threshold), dopt.threshold);
   dopt.threshold_step = S::threshold_step;
-  dopt.maximum_number_of_passes = choose_parameter(get_parameter(np, cnp::number_of_iterations), S::number_of_iterations);
-  dopt.maximum_running_time = choose_parameter(get_parameter(np, cnp::maximum_running_time), S::maximum_running_time);
-  dopt.requeue_new_elements = choose_parameter(get_parameter(np, mnp::do_requeue_new_elements), S::do_requeue_new_elements);
-  dopt.verbose = choose_parameter(get_parameter(np, cnp::verbose), false);
+  dopt.maximum_number_of_passes = value_or(get_parameter(np, cnp::number_of_iterations), S::number_of_iterations);
+  dopt.maximum_running_time = value_or(get_parameter(np, cnp::maximum_running_time), S::maximum_running_time);
+  dopt.requeue_new_elements = value_or(get_parameter(np, mnp::do_requeue_new_elements), S::do_requeue_new_elements);
+  dopt.verbose = value_or(get_parameter(np, cnp::verbose), false);
 
   Cavity_options copt;
   copt.threshold = dopt.threshold;
   copt.maximum_number_of_expansions =
-    choose_parameter(get_parameter(np, mnp::maximum_number_of_expansions),
+    value_or(get_parameter(np, mnp::maximum_number_of_expansions),
                      dimension == 3 ? S::maximum_number_of_expansions_3 : S::maximum_number_of_expansions_triangles);
-  copt.initial_region = choose_parameter(get_parameter(np, mnp::initial_region), S::initial_region);
-  copt.vertex_placement = choose_parameter(get_parameter(np, mnp::vertex_placement), S::vertex_placement);
+  copt.initial_region = value_or(get_parameter(np, mnp::initial_region), S::initial_region);
+  copt.vertex_placement = value_or(get_parameter(np, mnp::vertex_placement), S::vertex_placement);
   copt.remesh_from_boundary_vertex =
-    choose_parameter(get_parameter(np, mnp::do_remesh_from_boundary_vertex), S::do_remesh_from_boundary_vertex);
+    value_or(get_parameter(np, mnp::do_remesh_from_boundary_vertex), S::do_remesh_from_boundary_vertex);
   copt.expand_when_not_better =
-    choose_parameter(get_parameter(np, mnp::do_expand_when_not_better), S::do_expand_when_not_better);
+    value_or(get_parameter(np, mnp::do_expand_when_not_better), S::do_expand_when_not_better);
   copt.retry_other_initial_regions =
-    choose_parameter(get_parameter(np, mnp::do_retry_other_initial_regions), S::do_retry_other_initial_regions);
-  copt.relocate_vertices = choose_parameter(get_parameter(np, mnp::do_relocate_vertices), S::do_relocate_vertices);
+    value_or(get_parameter(np, mnp::do_retry_other_initial_regions), S::do_retry_other_initial_regions);
+  copt.relocate_vertices = value_or(get_parameter(np, mnp::do_relocate_vertices), S::do_relocate_vertices);
 
   typedef typename CGAL::internal_np::Lookup_named_param_def<cnp::visitor_t, NamedParameters, Default_visitor>::type
     Visitor_param;
