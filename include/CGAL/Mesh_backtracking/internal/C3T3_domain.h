@@ -10,6 +10,8 @@
 #ifndef CGAL_MESH_BACKTRACKING_INTERNAL_C3T3_DOMAIN_H
 #define CGAL_MESH_BACKTRACKING_INTERNAL_C3T3_DOMAIN_H
 
+#include <CGAL/property_map.h>
+
 #include <vector>
 
 namespace CGAL {
@@ -18,10 +20,11 @@ namespace internal {
 
 
 /*
-  What the cells of a `Mesh_complex_3_in_triangulation_3` mean, for `Tetrahedra_adaptor`: the changeable cells are the cells in the
-  complex (and selected); a region is a subdomain; facets in the complex (boundary, interfaces and
-  internal surfaces), edges in the complex (features) are constraints; a vertex may be removed
-  only if it lies in a volume (dimension 3) and is not a corner.
+  What the cells of a `Mesh_complex_3_in_triangulation_3` mean, for `Tetrahedra_adaptor`: the
+  changeable cells are the cells in the complex (and selected); a region is a subdomain; facets
+  in the complex (boundary, interfaces and internal surfaces), edges in the complex (features)
+  are constraints; a vertex may be removed only if it lies in a volume (dimension 3) and is not a
+  corner. It also keeps the complex's bookkeeping when a cavity is rebuilt.
 */
 template <class C3T3, class CellSelector>
 class C3T3_domain

@@ -25,6 +25,7 @@
 namespace CGAL {
 namespace Mesh_backtracking {
 namespace internal {
+
 // Does the cell type carry surface patch indices (`surface_patch_index(i)` and
 // `set_surface_patch_index(i, index)`, as `Tetrahedral_remeshing::Remeshing_cell_base_3` and
 // Mesh_3's cells do)?
@@ -58,8 +59,8 @@ struct Vertex_triple_hash
 };
 
 /*
-  What the cells of a plain `Triangulation_3` mean, for `Tetrahedra_adaptor`: cells carry a subdomain index (`subdomain_index()`,
-  as `Tetrahedral_remeshing::Remeshing_cell_base_3` does). Cells of index `Subdomain_index()`
+  What the cells of a plain `Triangulation_3` mean, for `Tetrahedra_adaptor`: cells carry a
+  subdomain index (`subdomain_index()`, as `Tetrahedral_remeshing::Remeshing_cell_base_3` does). Cells of index `Subdomain_index()`
   (0) are outside the domain. Constrained facets: those the user's map marks (read once, as
   vertex triples, since cell handles change) and, always, facets between different subdomains
   and facets on the convex hull. When the cells carry surface patch indices, a new cell takes
