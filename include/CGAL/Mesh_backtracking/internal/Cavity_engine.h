@@ -167,6 +167,7 @@ bool star_faces_pair_up(const Adaptor& ad, const std::vector<Facet>& boundary, V
   written once; what depends on the mesh is asked of the `Adaptor` (one per mesh kind):
 
     static constexpr int dimension;            // 3: tetrahedra, 2: triangles (2D or surfaces)
+    static constexpr int number_of_ridges;     // 6 (the edges of a tetrahedron), 3 (the vertices of a triangle)
     typedef Element; Vertex; Point (the mesh's); Plane_point (where visibility is decided);
     typedef Region_index; Frame (a region's plane); Topology (the topology check's buffers);
     typedef Element_hash;
