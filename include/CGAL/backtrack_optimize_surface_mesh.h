@@ -219,7 +219,10 @@ Property maps other than the ones below are not updated for new elements.
                           a surface patch, and vertices of `vertex_is_constrained_map`, are never moved; a
                           moved vertex is put on the input surface}
     \cgalParamType{`bool`}
-    \cgalParamDefault{`true`}
+    \cgalParamDefault{`false`: the closest point of the input surface can be on the other side of a
+                      thin part, and the surface then self-intersects (CGAL's `rotor.off`, its sharp
+                      edges kept); on surfaces without thin parts it repairs more of the worst
+                      triangles (cow.off: 1 of 33 under a radius ratio of 0.1 left, man.off: 57 of 459)}
   \cgalParamNEnd
   \cgalParamNBegin{number_of_iterations}
     \cgalParamDescription{the maximum number of passes at each threshold; after the first, every triangle still

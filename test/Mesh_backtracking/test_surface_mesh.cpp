@@ -672,6 +672,9 @@ int main(int argc, char** argv)
   run_file<SM>("cow.off", thr, 0., true);
   if(!small) run_file<SM>("man.off", thr, 0., true);
   if(!small) run_file<SM>("hand.off", thr, 0., true);
+  // A CAD part with thin blades, its sharp edges kept: no self-intersection (relocated vertices,
+  // moved onto the closest point of the input, landed on the other side of a blade).
+  run_file<SM>("rotor.off", thr, 60., false);
   run_file<Polyhedron>("cow.off", thr, 0., true);
 #ifdef CGAL_LINKED_WITH_TBB
   {

@@ -71,6 +71,10 @@ struct Default_settings
   static constexpr bool do_expand_when_not_better = true;
   static constexpr bool do_retry_other_initial_regions = true;
   static constexpr bool do_relocate_vertices = true;
+  /// on triangle surface meshes: a relocated vertex, moved onto the closest point of the input
+  /// surface, can land on the other side of a thin part (CGAL's `rotor.off`, its sharp edges
+  /// kept, then self-intersects)
+  static constexpr bool do_relocate_vertices_on_surfaces = false;
   /// the step between the thresholds of the raised rounds (`final_quality_threshold`)
   static constexpr double threshold_step = 0.05;
   /// the threshold of a measure without `default_threshold()`
@@ -222,6 +226,29 @@ CGAL_MESH_BACKTRACKING_NP_FREE(CGAL::internal_np::face_patch_t, face_patch_map)
 CGAL_MESH_BACKTRACKING_NP_FREE(CGAL::internal_np::vertex_point_t, vertex_point_map)
 #undef CGAL_MESH_BACKTRACKING_NP_FREE
 
+} // namespace parameters
+
+namespace internal {
+
+// The settings of `Paper_settings` shared by both presets, from the initial region of the kind.
+inline auto paper_procedure(Initial_region initial_region)
+{
+  return parameters::default_values()
+    .maximum_number_of_expansions(Paper_settings::maximum_number_of_expansions)
+    .initial_region(initial_region)
+    .vertex_placement(Paper_settings::vertex_placement)
+    .number_of_iterations(Paper_settings::number_of_iterations)
+    .do_requeue_new_elements(Paper_settings::do_requeue_new_elements)
+    .do_expand_when_not_better(Paper_settings::do_expand_when_not_better)
+    .do_retry_other_initial_regions(Paper_settings::do_retry_other_initial_regions)
+    .do_relocate_vertices(Paper_settings::do_relocate_vertices)
+    .do_remesh_from_boundary_vertex(Paper_settings::do_remesh_from_boundary_vertex);
+}
+
+} // namespace internal
+
+namespace parameters {
+
 /*!
 The paper's settings, as close as the package's procedure allows: the normalized gamma measure
 with the threshold `8.5*30` on raw gamma, a step cap of 10, the initial region made of the element
@@ -257,18 +284,9 @@ package's own, with no named parameter to turn them into the paper's:
 */
 inline auto paper_settings()
 {
-  return default_values()
+  return internal::paper_procedure(Paper_settings::initial_region_3)
     .quality_measure(Normalized_gamma_3())
-    .quality_threshold(Normalized_gamma_3::default_threshold())
-    .maximum_number_of_expansions(Paper_settings::maximum_number_of_expansions)
-    .initial_region(Paper_settings::initial_region_3)
-    .vertex_placement(Paper_settings::vertex_placement)
-    .number_of_iterations(Paper_settings::number_of_iterations)
-    .do_requeue_new_elements(Paper_settings::do_requeue_new_elements)
-    .do_expand_when_not_better(Paper_settings::do_expand_when_not_better)
-    .do_retry_other_initial_regions(Paper_settings::do_retry_other_initial_regions)
-    .do_relocate_vertices(Paper_settings::do_relocate_vertices)
-    .do_remesh_from_boundary_vertex(Paper_settings::do_remesh_from_boundary_vertex);
+    .quality_threshold(Normalized_gamma_3::default_threshold());
 }
 
 } // namespace parameters
@@ -325,16 +343,7 @@ These settings do not make the procedure the paper's exactly; as for tetrahedra 
 */
 inline auto triangle_paper_settings()
 {
-  return default_values()
-    .maximum_number_of_expansions(Paper_settings::maximum_number_of_expansions)
-    .initial_region(Paper_settings::initial_region_triangles)
-    .vertex_placement(Paper_settings::vertex_placement)
-    .number_of_iterations(Paper_settings::number_of_iterations)
-    .do_requeue_new_elements(Paper_settings::do_requeue_new_elements)
-    .do_expand_when_not_better(Paper_settings::do_expand_when_not_better)
-    .do_retry_other_initial_regions(Paper_settings::do_retry_other_initial_regions)
-    .do_relocate_vertices(Paper_settings::do_relocate_vertices)
-    .do_remesh_from_boundary_vertex(Paper_settings::do_remesh_from_boundary_vertex);
+  return internal::paper_procedure(Paper_settings::initial_region_triangles);
 }
 
 } // namespace parameters

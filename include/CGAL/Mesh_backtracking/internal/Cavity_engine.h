@@ -706,9 +706,11 @@ public:
     class Star
     {
     public:
+      // (The facets are listed in a buffer of the grower, reused from one candidate to the next.)
       Star(const Region_grower& g, const Point& p, const Plane_point& pp, Vertex apex)
-        : m_g(g), m_p(p), m_pp(pp)
+        : m_g(g), m_p(p), m_pp(pp), m_facets(g.m_star_facets)
       {
+        m_facets.clear();
         const bool any = apex == g.m_ad->null_vertex();
         for(std::size_t b = 0; b < g.m_boundary.size(); ++b)
           if(any || !g.is_incident(b, apex)) m_facets.push_back(b);
@@ -735,7 +737,7 @@ public:
       const Region_grower& m_g;
       Point m_p;
       Plane_point m_pp;
-      std::vector<std::size_t> m_facets;
+      std::vector<std::size_t>& m_facets;
     };
 
   private:
@@ -1065,6 +1067,7 @@ public:
     std::vector<std::pair<double, std::size_t>> m_order;
     std::vector<std::size_t> m_ill_old, m_ill_new; // counts below each threshold of the run
     mutable std::size_t m_worst_facet = 0;         // where worst_new_quality() starts (a hint)
+    mutable std::vector<std::size_t> m_star_facets; // the buffer of `Star`
     Frame m_frame;
     Topology m_topology;
     Vertex m_apex = Vertex();
