@@ -21,3 +21,17 @@ mesh_backtracking_add_test(test_surface_mesh LABELS optimizer triangles NEEDS_DA
                            ARGS ${_mb_surface_args} LIBRARIES ${_mb_tbb_library})
 add_test(NAME test_mesh_2_random COMMAND test_mesh_2 random 1000 1)
 set_tests_properties(test_mesh_2_random PROPERTIES TIMEOUT 600 LABELS "Mesh_backtracking;optimizer;triangles;robustness")
+
+# The command-line program backtrack_mesh on triangle meshes (.off, .obj, .ply, .stl: surfaces and
+# 2D meshes), one test per case of cli/triangle_mesh_cases.cmake; skipped when the program is not
+# built (its path is in the file that examples/Mesh_backtracking/backtrack_mesh writes) or, for the
+# real surfaces, without the data files.
+include("${CMAKE_CURRENT_LIST_DIR}/cli/triangle_mesh_cases.cmake")
+foreach(case IN LISTS MB_CLI_TRIANGLE_GOOD_CASES MB_CLI_TRIANGLE_BAD_CASES)
+  add_test(NAME backtrack_mesh_triangles_${case}
+    COMMAND "${CMAKE_COMMAND}" "-DTOOL_PATH_FILE=${CMAKE_BINARY_DIR}/mesh_backtracking_tool_path_$<CONFIG>.txt"
+            "-DDATA_DIR=${MESH_BACKTRACKING_DATA_DIR}" "-DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/triangle_meshes_cli"
+            "-DCASE=${case}" -P "${CMAKE_CURRENT_LIST_DIR}/cli/triangle_meshes.cmake")
+  set_tests_properties(backtrack_mesh_triangles_${case} PROPERTIES
+    SKIP_REGULAR_EXPRESSION "SKIPPED: " TIMEOUT 120 LABELS "Mesh_backtracking;tool;cli;triangles")
+endforeach()

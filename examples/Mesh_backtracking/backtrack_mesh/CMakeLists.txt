@@ -7,9 +7,9 @@
 # whole or not at all, is the program's own (not installed with the library's headers).
 
 if(COMMAND mesh_backtracking_add_example)
-  mesh_backtracking_add_example(backtrack_mesh backtrack_mesh.cpp atomic_output.h)
+  mesh_backtracking_add_example(backtrack_mesh backtrack_mesh.cpp atomic_output.h triangle_meshes.h)
 else()
-  add_executable(backtrack_mesh backtrack_mesh.cpp atomic_output.h)
+  add_executable(backtrack_mesh backtrack_mesh.cpp atomic_output.h triangle_meshes.h)
   target_link_libraries(backtrack_mesh PRIVATE CGAL::Mesh_backtracking)
 endif()
 

@@ -21,6 +21,7 @@
 #include <CGAL/Mesh_backtracking/parameters.h>
 
 #include "atomic_output.h"
+#include "triangle_meshes.h"
 
 #ifdef CGAL_LINKED_WITH_TBB
 #  include <tbb/global_control.h>
@@ -153,6 +154,7 @@ struct Options
   bool quiet = false;
   std::size_t threads = 1; // 1: sequential; otherwise the parallel mode on that many threads (0: all)
   std::string report_json, report_csv, histogram;
+  backtrack_mesh::Triangle_options triangles; // surfaces and 2D meshes (triangle_meshes.h)
 
   // The settings of the run: the preset, then the options given.
   Settings settings() const
@@ -284,7 +286,9 @@ void print_help(std::ostream& os)
      << " (not in\n                         this build: it needs TBB)"
 #endif
      << "\n"
-     << "\n"
+     << "\n";
+  backtrack_mesh::print_triangle_help(os);
+  os << "\n"
      << "Exit status: 0 on success, 1 on a bad input or a failed output, 2 on a bad command line,\n"
      << "128 + the signal number when interrupted (130 for SIGINT, 143 for SIGTERM). A failure or an\n"
      << "interruption never leaves a partial output file.\n";
@@ -445,6 +449,8 @@ Options parse_options(int argc, char** argv, bool& help)
     else if(arg == "--report-json") o.report_json = need_value();
     else if(arg == "--report-csv") o.report_csv = need_value();
     else if(arg == "--histogram") o.histogram = need_value();
+    else if(backtrack_mesh::parse_triangle_option(o.triangles, arg, need_value,
+                                                  [](const std::string& m) { throw Usage_error(m); })) {}
     else if(arg.size() > 1 && arg[0] == '-') throw Usage_error("unknown option " + arg);
     else inputs.push_back(arg);
   }
@@ -466,8 +472,10 @@ Options parse_options(int argc, char** argv, bool& help)
     if(!o.threshold.given) m += std::string(", the default threshold of --measure ") + measure_name(o.settings().measure);
     throw Usage_error(m + ")");
   }
-  if(!o.output.empty() && MIO::mesh_file_format(o.output) == MIO::Mesh_file_format::UNKNOWN)
-    throw Usage_error(o.output + ": unknown output format '" + lower_extension(o.output) + "' (expected .mesh or .vtu)");
+  if(!o.output.empty() && MIO::mesh_file_format(o.output) == MIO::Mesh_file_format::UNKNOWN &&
+     !backtrack_mesh::is_triangle_mesh_file(o.output))
+    throw Usage_error(o.output + ": unknown output format '" + lower_extension(o.output) +
+                      "' (expected .mesh or .vtu; .off, .obj, .ply or .stl for triangle meshes)");
   if(!o.histogram.empty()) {
     const std::string e = lower_extension(o.histogram);
     if(e != ".png" && e != ".svg")
@@ -834,6 +842,14 @@ int run(const Options& o)
 {
   std::ostream& out = std::cout;
   const bool verbose = !o.quiet;
+
+  // Surfaces and 2D meshes (.off, .obj, .ply, .stl): triangle_meshes.h.
+  if(backtrack_mesh::is_triangle_mesh_file(o.input) || backtrack_mesh::is_triangle_mesh_file(o.output)) {
+    Progress_visitor visitor;
+    visitor.draw = verbose && stderr_is_terminal();
+    return backtrack_mesh::run_triangle_mesh(o, visitor, g_optimizing, g_interrupted,
+                                             [](const std::string& m) { throw Usage_error(m); });
+  }
 
   // Read (or make) the mesh; every check happens before anything is written.
   if(!o.histogram.empty() && !program_on_path("gnuplot"))
