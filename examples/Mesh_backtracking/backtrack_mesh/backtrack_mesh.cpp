@@ -844,7 +844,7 @@ int run(const Options& o)
   const bool verbose = !o.quiet;
 
   // Surfaces and 2D meshes (.off, .obj, .ply, .stl): triangle_meshes.h.
-  if(backtrack_mesh::is_triangle_mesh_file(o.input) || backtrack_mesh::is_triangle_mesh_file(o.output)) {
+  if(backtrack_mesh::is_triangle_run(o)) {
     Progress_visitor visitor;
     visitor.draw = verbose && stderr_is_terminal();
     return backtrack_mesh::run_triangle_mesh(o, visitor, g_optimizing, g_interrupted,

@@ -120,6 +120,15 @@ inline bool is_triangle_mesh_file(const std::string& path)
   return e == ".off" || e == ".obj" || e == ".ply" || e == ".stl";
 }
 
+// True if the run is this file's: the input or the output is a triangle mesh file, or an option of
+// this file is given (which a tetrahedral run refuses, in run_triangle_mesh()).
+template <class Options>
+bool is_triangle_run(const Options& o)
+{
+  return is_triangle_mesh_file(o.input) || is_triangle_mesh_file(o.output) || o.triangles.sharp_angle.has_value() ||
+         o.triangles.measure.has_value();
+}
+
 // Reads the option `arg` if it is one of this file's; `need_value()` returns its value (or throws
 // the program's usage error). `usage_error(message)` throws the program's usage error.
 template <class NeedValue, class UsageError>
@@ -564,6 +573,9 @@ int run_triangle_mesh(const Options& o, Visitor& visitor, volatile std::sig_atom
   const bool verbose = !o.quiet;
   const std::string kinds = "a triangle mesh (.off, .obj, .ply, .stl)";
 
+  if((o.demo || !is_triangle_mesh_file(o.input)) && !is_triangle_mesh_file(o.output))
+    usage_error(std::string(o.triangles.sharp_angle ? "--sharp-angle" : "--triangle-measure") +
+                " is for triangle meshes (" + (o.demo ? std::string("--demo") : o.input) + " is a tetrahedral mesh)");
   if(o.demo || !is_triangle_mesh_file(o.input))
     usage_error((o.demo ? std::string("--demo") : o.input) +
                              ": a tetrahedral mesh cannot be written as " + lower_extension(o.output) +

@@ -12,5 +12,5 @@ endif()
 # Bad files and bad command lines.
 set(MB_CLI_TRIANGLE_BAD_CASES missing_file not_a_mesh empty_mesh quadrilaterals nan_coordinate
   degenerate_triangle non_manifold_edge non_manifold_vertex real_non_manifold_stl planar_overlap planar_same_point
-  output_directory_missing tetrahedra_to_off surface_to_mesh tetrahedron_measure
+  output_directory_missing tetrahedra_to_off sharp_angle_on_tetrahedra surface_to_mesh tetrahedron_measure
   unknown_triangle_measure bad_sharp_angle sharp_angle_on_2d)
