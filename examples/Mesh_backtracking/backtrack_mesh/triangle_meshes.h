@@ -594,6 +594,16 @@ int run_triangle_mesh(const Options& o, Visitor& visitor, volatile std::sig_atom
   if(!o.report_json.empty()) json_file = std::make_unique<Atomic_output_file>(o.report_json);
   if(!o.report_csv.empty()) csv_file = std::make_unique<Atomic_output_file>(o.report_csv);
 
+  {
+    const Triangle_run<Options> r{o, true};
+    if(r.final_threshold() < r.threshold()) {
+      std::ostringstream m;
+      m << "--final-threshold must not be below the threshold (" << r.final_threshold() << " < " << r.threshold()
+        << (o.threshold.given ? ")" : ", the default threshold of the triangle optimizers)");
+      usage_error(m.str());
+    }
+  }
+
   bool planar = false;
   std::size_t isolated = 0;
   Surface mesh = read_triangle_mesh(o.input, planar, isolated);

@@ -13,4 +13,4 @@ endif()
 set(MB_CLI_TRIANGLE_BAD_CASES missing_file not_a_mesh empty_mesh quadrilaterals nan_coordinate
   degenerate_triangle non_manifold_edge non_manifold_vertex real_non_manifold_stl planar_overlap planar_same_point
   output_directory_missing tetrahedra_to_off sharp_angle_on_tetrahedra surface_to_mesh tetrahedron_measure
-  unknown_triangle_measure bad_sharp_angle sharp_angle_on_2d)
+  unknown_triangle_measure bad_sharp_angle sharp_angle_on_2d final_threshold_below_threshold)
