@@ -299,9 +299,10 @@ if(good)
       message(FATAL_ERROR "${CASE}: no ${f}")
     endif()
   endforeach()
-  # The output read back as an input: a second run without output.
+  # The output read back as an input: a second run without output, stopped at once (its report
+  # "before" is the output's).
   set(report2 "${dir}/r2.json")
-  execute_process(COMMAND "${tool}" "${out}" --report-json "${report2}" --passes 1 --quiet
+  execute_process(COMMAND "${tool}" "${out}" --report-json "${report2}" --passes 1 --time-limit 1e-6 --quiet
                   RESULT_VARIABLE status2 OUTPUT_VARIABLE stdout2 ERROR_VARIABLE stderr2)
   if(NOT status2 EQUAL 0)
     message(FATAL_ERROR "${CASE}: the output cannot be read back (${status2}):\n${stderr2}")
