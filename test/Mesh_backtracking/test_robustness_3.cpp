@@ -30,6 +30,7 @@
 #include <array>
 #include <cmath>
 #include <cstdlib>
+#include <functional>
 #include <iostream>
 #include <random>
 #include <string>
@@ -945,10 +946,106 @@ int test_engine_boundaries()
   return EXIT_SUCCESS;
 }
 
+// ---------------------------------------------------------------------------------------------
+// The driver's queue when the mesh reuses the handle of a deleted element
+// ---------------------------------------------------------------------------------------------
+
+// A scripted engine: elements are slots (handles are slot numbers, reused as a compact container
+// reuses its free cells), each with a quality; a region grown from a seed deletes the elements the
+// script names and creates elements in the freed slots, with the qualities the script gives.
+struct Scripted_engine
+{
+  typedef int Element_handle;
+  typedef std::hash<int> Element_hash;
+  static constexpr int number_of_neighbors = 1;
+  struct Region_grower {};
+  struct Step
+  {
+    int seed;
+    std::vector<int> deleted;                      // besides the seed
+    std::vector<std::pair<int, double>> created;   // slot, quality
+  };
+
+  std::vector<double> quality_of; // < 0: free slot
+  std::vector<Step> script;
+  std::vector<int> tried;         // the seeds, in the order the driver tried them
+  std::size_t deleted = 0, created = 0;
+
+  template <class F> void for_each_element(F f)
+  {
+    for(int i = 0; i < int(quality_of.size()); ++i)
+      if(quality_of[i] >= 0) f(i, quality_of[i]);
+  }
+  template <class F> void for_each_changeable_element(F f)
+  {
+    for(int i = 0; i < int(quality_of.size()); ++i)
+      if(quality_of[i] >= 0) f(i);
+  }
+  double quality(int h) const { return quality_of[h]; }
+  int neighbor(int h, int) const { return h; }
+  void set_threshold(double) {}
+  template <class OnRemoved, class OnCreated>
+  std::pair<bool, MB::Refusal_reason> try_region(int seed, MB::Region_info&, OnRemoved on_removed, OnCreated on_created)
+  {
+    tried.push_back(seed);
+    for(const Step& s : script)
+      if(s.seed == seed && quality_of[seed] >= 0) {
+        std::vector<int> gone = s.deleted;
+        gone.push_back(seed);
+        for(int h : gone) {
+          on_removed(h);
+          quality_of[h] = -1;
+          ++deleted;
+        }
+        for(const auto& c : s.created) {
+          quality_of[c.first] = c.second;
+          ++created;
+          on_created(c.first, c.second);
+        }
+        return std::make_pair(true, MB::Refusal_reason::NOT_BETTER);
+      }
+    return std::make_pair(false, MB::Refusal_reason::NOT_BETTER);
+  }
+  std::size_t number_of_elements_deleted() const { return deleted; }
+  std::size_t number_of_elements_created() const { return created; }
+  std::size_t number_of_vertices_created() const { return 0; }
+  std::size_t number_of_vertices_removed() const { return 0; }
+  std::size_t number_of_regions_without_new_vertex() const { return 0; }
+  std::size_t number_of_relocations() const { return 0; }
+};
+
+// Worst first, whatever the memory layout: the region of element 0 (0.01) deletes element 1
+// (0.02) and creates, in the freed slots 0 and 1, a good element and an ill-shaped one (0.2). The
+// driver must then take element 2 (0.05) before the new element 1 (0.2): the entry queued for the
+// deleted element 1, at 0.02, is stale. (It took the new element first, at the place of the one
+// it replaced, before the entries were numbered.)
+int test_driver_reused_handles()
+{
+  MB::test::failure_context() = "driver: reused handles";
+  Scripted_engine engine;
+  engine.quality_of = {0.01, 0.02, 0.05, 0.9};
+  engine.script.push_back(Scripted_engine::Step{0, {1}, {{0, 0.8}, {1, 0.2}}});
+  MB::Default_visitor visitor;
+  MBI::Driver_options o;
+  o.threshold = 0.3;
+  o.maximum_number_of_passes = 1;
+  MBI::Driver<Scripted_engine, MB::Default_visitor> driver(engine, visitor, o);
+  MB::Backtracking_statistics st;
+  driver.run(st);
+  const std::vector<int> expected = {0, 2, 1};
+  MB_CHECK_MSG(engine.tried == expected, "the driver tried " << engine.tried.size() << " regions, in the order "
+                                            << (engine.tried.size() > 1 ? engine.tried[1] : -1) << " second");
+  MB_CHECK_EQUAL(st.number_of_regions_tried, std::size_t(3));
+  MB_CHECK_EQUAL(st.number_of_elements_already_removed, std::size_t(1));
+  std::cout << "driver: a reused handle is taken at its own quality (regions tried in the order 0, 2, 1)" << std::endl;
+  return EXIT_SUCCESS;
+}
+
 int test_engine()
 {
   if(test_engine_sliver() != EXIT_SUCCESS) return EXIT_FAILURE;
   if(test_engine_boundaries() != EXIT_SUCCESS) return EXIT_FAILURE;
+  if(test_driver_reused_handles() != EXIT_SUCCESS) return EXIT_FAILURE;
   MB::test::failure_context().clear();
   return EXIT_SUCCESS;
 }

@@ -28,6 +28,7 @@
 #include <limits>
 #include <queue>
 #include <type_traits>
+#include <unordered_map>
 #include <unordered_set>
 #include <utility>
 #include <vector>
@@ -149,10 +150,7 @@ public:
     scan([&](Element_handle h, double q) {
       ++stats.number_of_elements_scanned;
       stats.worst_quality_before = (std::min)(stats.worst_quality_before, q);
-      if(q < m_options.threshold) {
-        queue.emplace_back(q, h);
-        m_pending.insert(h);
-      }
+      if(q < m_options.threshold) queue.emplace_back(q, h);
     });
     if(stats.number_of_elements_scanned == 0) stats.worst_quality_before = 0.;
     stats.number_of_ill_shaped_elements = queue.size();
@@ -169,17 +167,14 @@ public:
     // number), so that runs are deterministic.
     Heap heap;
     std::size_t seq = 0;
-    for(const auto& e : queue) heap.push(Entry(std::make_pair(e.first, seq++), e.second));
+    for(const auto& e : queue) push(heap, e.first, seq, e.second);
     queue.clear();
     queue.shrink_to_fit();
 
     auto on_removed = [&](Element_handle h) { m_pending.erase(h); };
     auto on_created = [&](Element_handle h, double q) {
       if constexpr(is_parallel) m_created.insert(h);
-      if(m_options.requeue_new_elements && q < m_options.threshold) {
-        heap.push(Entry(std::make_pair(q, seq++), h));
-        m_pending.insert(h);
-      }
+      if(m_options.requeue_new_elements && q < m_options.threshold) push(heap, q, seq, h);
     };
 
     // Rounds of passes: the first at the threshold, then, while the final threshold is above it,
@@ -292,14 +287,26 @@ private:
   };
   typedef std::priority_queue<Entry, std::vector<Entry>, Entry_greater> Heap;
 
-  // Pops the top of the queue; true if it is still pending and ill-shaped, with its quality (the
-  // handle may denote an element created later at the same place: its own quality is used).
+  // Queues `h` with the quality `q`: its entry is the one with the sequence number `seq`, the
+  // others that name `h` are stale.
+  void push(Heap& heap, double q, std::size_t& seq, Element_handle h)
+  {
+    m_pending[h] = seq;
+    heap.push(Entry(std::make_pair(q, seq++), h));
+  }
+
+  // Pops the top of the queue; true if it is the current entry of a pending element, and that
+  // element is ill-shaped, with its quality. A handle may be reused by the mesh for an element
+  // created later: the entries queued for the deleted element are stale, so that every element
+  // is taken at the place its own quality gives it in the queue, whatever the memory layout of
+  // the mesh.
   bool pop_ill_shaped(Heap& heap, Backtracking_statistics& stats, Element_handle& h, double& q)
   {
     h = heap.top().second;
+    const std::size_t entry = heap.top().first.second;
     heap.pop();
     auto it = m_pending.find(h);
-    if(it == m_pending.end()) {
+    if(it == m_pending.end() || it->second != entry) {
       ++stats.number_of_elements_already_removed;
       return false;
     }
@@ -315,10 +322,7 @@ private:
     m_pending.clear();
     seq = 0;
     scan([&](Element_handle h, double q) {
-      if(q < m_options.threshold) {
-        heap.push(Entry(std::make_pair(q, seq++), h));
-        m_pending.insert(h);
-      }
+      if(q < m_options.threshold) push(heap, q, seq, h);
     });
   }
 
@@ -399,8 +403,7 @@ private:
       }
       if(is_stale_region(m_engine, m_growers[i], m_results[i].first, m_deleted, m_created)) {
         ++stats.number_of_regions_postponed;
-        heap.push(Entry(std::make_pair(m_batch[i].second, seq++), seed));
-        m_pending.insert(seed);
+        push(heap, m_batch[i].second, seq, seed);
         continue;
       }
       if(!m_visitor.region_attempted(m_infos[i])) return false;
@@ -417,7 +420,8 @@ private:
   Engine& m_engine;
   Visitor& m_visitor;
   Driver_options m_options;
-  std::unordered_set<Element_handle, typename Engine::Element_hash> m_pending;
+  // The pending elements, each with the sequence number of its current entry in the queue.
+  std::unordered_map<Element_handle, std::size_t, typename Engine::Element_hash> m_pending;
 
   // The parallel mode's buffers.
   std::vector<std::pair<Element_handle, double>> m_batch;
