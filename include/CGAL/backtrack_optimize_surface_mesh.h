@@ -104,8 +104,10 @@ cavity's vertices orthogonal to its area-weighted average normal. The points are
 it in double precision and the exact `Orientation_2` of the traits decides on the projected
 coordinates. The new vertex is the area centroid of the projected cavity (or, with the default
 `Vertex_placement::OPTIMIZED`, the best point of a compass search from it), lifted back to 3D and
-moved to the closest point of the input surface (an AABB tree of a copy of the input); it is
-tested again after the move, on the projection of its final coordinates. Moreover the normal of
+moved to the closest point of the input surface (an AABB tree of a copy of the input), which is
+used only where the input triangle faces the way the cavity does (within the angle below: the
+closest point may be on the other side of a thin part); it is tested again after the move, on the
+projection of its final coordinates. Moreover the normal of
 every new triangle must be within `CGAL::Mesh_backtracking::surface_maximum_normal_deviation` (30
 degrees) of the local plane's normal and of the average normal of the replaced triangles it
 overlaps in the plane (weighted by the overlapping area), and a cavity whose normals are too spread
@@ -217,12 +219,11 @@ Property maps other than the ones below are not updated for new elements.
                           vertices, which collapses an edge); the first relocation accepted is kept. A
                           relocation keeps the number of triangles (or lowers it). Vertices on a border, on a constrained edge or on the border of
                           a surface patch, and vertices of `vertex_is_constrained_map`, are never moved; a
-                          moved vertex is put on the input surface}
+                          moved vertex is put on the closest point of the input surface, where the input
+                          triangle faces the way the region does (within
+                          `CGAL::Mesh_backtracking::surface_maximum_normal_deviation`)}
     \cgalParamType{`bool`}
-    \cgalParamDefault{`false`: the closest point of the input surface can be on the other side of a
-                      thin part, and the surface then self-intersects (CGAL's `rotor.off`, its sharp
-                      edges kept); on surfaces without thin parts it repairs more of the worst
-                      triangles (cow.off: 1 of 33 under a radius ratio of 0.1 left, man.off: 57 of 459)}
+    \cgalParamDefault{`true`}
   \cgalParamNEnd
   \cgalParamNBegin{number_of_iterations}
     \cgalParamDescription{the maximum number of passes at each threshold; after the first, every triangle still

@@ -673,7 +673,8 @@ int main(int argc, char** argv)
   if(!small) run_file<SM>("man.off", thr, 0., true);
   if(!small) run_file<SM>("hand.off", thr, 0., true);
   // A CAD part with thin blades, its sharp edges kept: no self-intersection (relocated vertices,
-  // moved onto the closest point of the input, landed on the other side of a blade).
+  // moved onto the closest point of the input, landed on the other side of a blade, before the
+  // input triangle there had to face the way the region does).
   run_file<SM>("rotor.off", thr, 60., false);
   run_file<Polyhedron>("cow.off", thr, 0., true);
 #ifdef CGAL_LINKED_WITH_TBB

@@ -71,10 +71,6 @@ struct Default_settings
   static constexpr bool do_expand_when_not_better = true;
   static constexpr bool do_retry_other_initial_regions = true;
   static constexpr bool do_relocate_vertices = true;
-  /// on triangle surface meshes: a relocated vertex, moved onto the closest point of the input
-  /// surface, can land on the other side of a thin part (CGAL's `rotor.off`, its sharp edges
-  /// kept, then self-intersects)
-  static constexpr bool do_relocate_vertices_on_surfaces = false;
   /// the step between the thresholds of the raised rounds (`final_quality_threshold`)
   static constexpr double threshold_step = 0.05;
   /// the threshold of a measure without `default_threshold()`

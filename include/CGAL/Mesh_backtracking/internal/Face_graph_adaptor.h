@@ -81,8 +81,9 @@ std::uint64_t descriptor_key(const D& d)
   shorter than cos(max angle) times the area). Points are projected onto that plane in double and
   the exact `Orientation_2` of the kernel decides on the projected doubles. The new vertex is the
   point of the plane lifted to 3D and moved to the closest point of the input surface (an AABB
-  tree of a copy of the input triangles); its image in the plane is computed again from its final
-  coordinates. Each new triangle's normal must be within the maximum angle of the plane's normal
+  tree of a copy of the input triangles), unless the input triangle there faces away from the
+  plane by more than the maximum angle (the closest point may be on another sheet of the surface,
+  across a thin part); its image in the plane is computed again from its final coordinates. Each new triangle's normal must be within the maximum angle of the plane's normal
   and of the average normal of the replaced triangles it overlaps in the plane (weighted by the
   overlapping area), so that the star neither folds over nor tilts away from the surface; the star
   must turn once around its apex; and the centroid of each new triangle and the midpoint of each
@@ -284,7 +285,15 @@ public:
     const double x = CGAL::to_double(c.x()), y = CGAL::to_double(c.y());
     const Point lifted(fr.o.x + x * fr.u.x + y * fr.v.x, fr.o.y + x * fr.u.y + y * fr.v.y,
                        fr.o.z + x * fr.u.z + y * fr.v.z);
-    p = m_tree.closest_point(lifted);
+    const auto closest = m_tree.closest_point_and_primitive(lifted);
+    // The input triangle the point lands on must face the way the region does: the closest point
+    // may lie on another sheet of the surface (the other side of a thin blade), where a vertex
+    // would make the surface cross itself.
+    const Triangle_3& t = *closest.second;
+    const V3 nt = cross(sub(v3(t[1]), v3(t[0])), sub(v3(t[2]), v3(t[0])));
+    const double lt = norm(nt);
+    if(!(lt > 0) || dot(nt, fr.n) < m_cos_max * lt) return false;
+    p = closest.first;
     c2 = to_plane(fr, p);
     return true;
   }

@@ -135,8 +135,7 @@ Mesh_optimization_return_code run_backtracking(Adaptor& adaptor, const NamedPara
     value_or(get_parameter(np, mnp::do_expand_when_not_better), S::do_expand_when_not_better);
   copt.retry_other_initial_regions =
     value_or(get_parameter(np, mnp::do_retry_other_initial_regions), S::do_retry_other_initial_regions);
-  copt.relocate_vertices = value_or(get_parameter(np, mnp::do_relocate_vertices),
-                                    Adaptor::has_plane_map ? S::do_relocate_vertices_on_surfaces : S::do_relocate_vertices);
+  copt.relocate_vertices = value_or(get_parameter(np, mnp::do_relocate_vertices), S::do_relocate_vertices);
 
   typedef typename CGAL::internal_np::Lookup_named_param_def<cnp::visitor_t, NamedParameters, Default_visitor>::type
     Visitor_param;
