@@ -33,6 +33,8 @@ set(CMAKE_CXX_EXTENSIONS OFF)
 
 option(MESH_BACKTRACKING_BUILD_TESTS "Build the tests of Mesh_backtracking" ${MESH_BACKTRACKING_IS_TOP_LEVEL})
 option(MESH_BACKTRACKING_BUILD_EXAMPLES "Build the examples of Mesh_backtracking" ${MESH_BACKTRACKING_IS_TOP_LEVEL})
+option(MESH_BACKTRACKING_BUILD_PYTHON
+  "Build the Python module mesh_backtracking when Python's headers, numpy and pybind11 are found" ${MESH_BACKTRACKING_IS_TOP_LEVEL})
 option(MESH_BACKTRACKING_BUILD_BENCHMARK "Build the benchmarks of Mesh_backtracking" OFF)
 option(MESH_BACKTRACKING_BUILD_FUZZERS
   "Build the libFuzzer programs of the tests (needs Clang; see test/Mesh_backtracking/fuzz)" OFF)
@@ -142,6 +144,10 @@ endif()
 
 if(MESH_BACKTRACKING_BUILD_EXAMPLES AND EXISTS "${PROJECT_SOURCE_DIR}/examples/Mesh_backtracking/CMakeLists.txt")
   add_subdirectory(examples/Mesh_backtracking)
+endif()
+
+if(MESH_BACKTRACKING_BUILD_PYTHON AND EXISTS "${PROJECT_SOURCE_DIR}/python/CMakeLists.txt")
+  add_subdirectory(python)
 endif()
 
 if(MESH_BACKTRACKING_BUILD_BENCHMARK AND EXISTS "${PROJECT_SOURCE_DIR}/benchmark/Mesh_backtracking/CMakeLists.txt")
