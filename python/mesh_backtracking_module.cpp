@@ -361,7 +361,14 @@ py::dict optimize_tetrahedra(const Double_array& points, const Index_array& cell
 // 2D: a constrained triangulation that holds exactly the input triangles, in the domain
 // ---------------------------------------------------------------------------------------------
 
-typedef CGAL::Triangulation_vertex_base_with_info_2<std::size_t, K> Vb2;
+// The index of a vertex in the input; a vertex that the optimizer creates gets `none` (a plain
+// std::size_t would be left uninitialized, and a vertex created in the memory of a removed one
+// would look like it).
+struct Input_index
+{
+  std::size_t i = none;
+};
+typedef CGAL::Triangulation_vertex_base_with_info_2<Input_index, K> Vb2;
 typedef CGAL::Delaunay_mesh_face_base_2<K> Fb2;
 typedef CGAL::Triangulation_data_structure_2<Vb2, Fb2> Tds2;
 typedef CGAL::Constrained_triangulation_2<K, Tds2, CGAL::No_constraint_intersection_tag> CT;
@@ -415,9 +422,9 @@ py::dict optimize_triangles_2(const std::vector<std::array<double, 3>>& p,
       const std::size_t before = ct.number_of_vertices();
       const CT::Vertex_handle v = ct.insert(K::Point_2(p[i][0], p[i][1]), hint);
       if(ct.number_of_vertices() == before)
-        throw std::invalid_argument("points[" + std::to_string(i) + "] and points[" + std::to_string(v->info()) +
+        throw std::invalid_argument("points[" + std::to_string(i) + "] and points[" + std::to_string(v->info().i) +
                                     "] are the same point");
-      v->info() = i;
+      v->info().i = i;
       vh[i] = v;
       hint = v->face();
     }
@@ -441,7 +448,7 @@ py::dict optimize_triangles_2(const std::vector<std::array<double, 3>>& p,
     for(auto f : ct.all_face_handles()) {
       bool in = false;
       if(!ct.is_infinite(f)) {
-        const auto it = input.find(sorted({f->vertex(0)->info(), f->vertex(1)->info(), f->vertex(2)->info()}));
+        const auto it = input.find(sorted({f->vertex(0)->info().i, f->vertex(1)->info().i, f->vertex(2)->info().i}));
         in = it != input.end();
       }
       f->set_in_domain(in);
@@ -455,7 +462,7 @@ py::dict optimize_triangles_2(const std::vector<std::array<double, 3>>& p,
     // Each constrained edge remembers the reference of the domain face on its left.
     std::unordered_map<std::pair<std::size_t, std::size_t>, int, Pair_hash> left_reference;
     auto reference_of = [&](CT::Face_handle f) {
-      return refs[input.at(sorted({f->vertex(0)->info(), f->vertex(1)->info(), f->vertex(2)->info()}))];
+      return refs[input.at(sorted({f->vertex(0)->info().i, f->vertex(1)->info().i, f->vertex(2)->info().i}))];
     };
     for(auto f : ct.all_face_handles())
       for(int i = 0; i < 3; ++i) {
@@ -465,14 +472,14 @@ py::dict optimize_triangles_2(const std::vector<std::array<double, 3>>& p,
         if(fi && ni) c = reference_of(f) != reference_of(n);
         f->set_constraint(i, c);
         if(c && fi)
-          left_reference[{f->vertex(CT::ccw(i))->info(), f->vertex(CT::cw(i))->info()}] = reference_of(f);
+          left_reference[{f->vertex(CT::ccw(i))->info().i, f->vertex(CT::cw(i))->info().i}] = reference_of(f);
       }
 
     code = CGAL::backtrack_optimize_mesh_2(ct, named_parameters(o, MB::Triangle_radius_ratio(), &st));
 
     // Output: the input vertices still in a domain face, in their order, then the new ones.
     // A vertex of the input (the optimizer's new vertices have an unset info).
-    auto is_input = [&](CT::Vertex_handle v) { return v->info() < p.size() && vh[v->info()] == v; };
+    auto is_input = [&](CT::Vertex_handle v) { return v->info().i < p.size() && vh[v->info().i] == v; };
     std::vector<CT::Vertex_handle> fresh;
     std::vector<std::size_t> index_of_input(p.size(), none);
     std::unordered_map<const void*, std::size_t> index_of_fresh;
@@ -482,20 +489,21 @@ py::dict optimize_triangles_2(const std::vector<std::array<double, 3>>& p,
     for(auto f : faces)
       for(int k = 0; k < 3; ++k) {
         const CT::Vertex_handle v = f->vertex(k);
-        if(is_input(v)) index_of_input[v->info()] = 0;
+        if(is_input(v)) index_of_input[v->info().i] = 0;
         else if(index_of_fresh.emplace(&*v, 0).second) fresh.push_back(v);
       }
+    // (A relocated vertex keeps its handle: its current point is written.)
     for(std::size_t i = 0; i < p.size(); ++i)
       if(index_of_input[i] != none) {
         index_of_input[i] = out_points.size();
-        out_points.push_back(p[i]);
+        out_points.push_back({vh[i]->point().x(), vh[i]->point().y(), 0.});
       }
     for(auto v : fresh) {
       index_of_fresh[&*v] = out_points.size();
       out_points.push_back({v->point().x(), v->point().y(), 0.});
     }
     auto index = [&](CT::Vertex_handle v) {
-      return is_input(v) ? index_of_input[v->info()] : index_of_fresh.at(&*v);
+      return is_input(v) ? index_of_input[v->info().i] : index_of_fresh.at(&*v);
     };
     // References: from the constrained edges, then across the free edges.
     std::unordered_map<const void*, std::size_t> face_index;
@@ -508,7 +516,7 @@ py::dict optimize_triangles_2(const std::vector<std::array<double, 3>>& p,
         if(faces[t]->is_constrained(i)) {
           const CT::Vertex_handle a = faces[t]->vertex(CT::ccw(i)), b = faces[t]->vertex(CT::cw(i));
           if(!is_input(a) || !is_input(b)) continue;
-          const auto it = left_reference.find({a->info(), b->info()});
+          const auto it = left_reference.find({a->info().i, b->info().i});
           if(it != left_reference.end()) {
             ref[t] = it->second;
             known[t] = 1;
@@ -596,9 +604,10 @@ py::dict optimize_surface(const std::vector<std::array<double, 3>>& p,
       else fresh.push_back(v);
     }
     std::sort(old_vertices.begin(), old_vertices.end());
-    for(const auto& [i, v] : old_vertices) {
-      index[v] = out_points.size();
-      out_points.push_back(p[i]);
+    for(const auto& iv : old_vertices) {
+      index[iv.second] = out_points.size();
+      const K::Point_3& q = sm.point(iv.second); // moved if relocated
+      out_points.push_back({q.x(), q.y(), q.z()});
     }
     for(V v : fresh) {
       index[v] = out_points.size();
