@@ -27,7 +27,9 @@ options) or ``ValueError`` (shapes, indices, non-finite coordinates, flat, inver
 or non-manifold elements), never leaves the interpreter in a bad state.
 
 Options, under the library's names (``None`` or absent: the library's default):
-``measure`` (tetrahedra: ``"dihedral_alpha"``, the default, or ``"gamma"``; see ``MEASURES``),
+``measure`` (tetrahedra: ``"dihedral_alpha"``, the default, ``"gamma"``, the paper's, and, in the
+default build, ``"alpha"``, ``"dihedral"``, ``"mean_ratio"``; see ``MEASURES``; triangles always use
+the radius ratio),
 ``quality_threshold``, ``final_quality_threshold``, ``maximum_number_of_expansions``,
 ``number_of_iterations``, ``maximum_running_time`` (seconds, 0: none), ``vertex_placement``
 (``"optimized"`` or ``"centroid"``), ``initial_region`` (``"element_only"``,
