@@ -7,6 +7,12 @@
 # MESH_BACKTRACKING_PYTHON_EXECUTABLE (Debian: python3-dev python3-numpy python3-pybind11; the
 # command-line `python3 -m mesh_backtracking` also needs python3-meshio). Skipped otherwise.
 
+if(MESH_BACKTRACKING_SANITIZE)
+  message(STATUS "Mesh_backtracking: Python module skipped in the sanitizer build (an instrumented "
+                 "extension cannot be loaded by an interpreter built without the sanitizers)")
+  return()
+endif()
+
 set(_mb_default_python "")
 if(EXISTS "/usr/bin/python3")
   set(_mb_default_python "/usr/bin/python3")

@@ -127,6 +127,8 @@ def _summary(name, before, after):
 def run(a):
     import meshio
     options = _options(a)
+    # The options are checked before the mesh is read.
+    mb._check_options("python3 -m mesh_backtracking", dict(options, measure=a.measure), mb._TETRAHEDRA_OPTIONS)
     try:
         mesh = meshio.read(a.input, file_format=a.input_format)
     except SystemExit:  # meshio 5 exits when no reader accepts the file

@@ -76,6 +76,19 @@ def main():
         check(p.returncode == 0 and set(v0) == set(v1) and all(abs(v1[k] - v0[k]) <= 1e-9 * v0[k] for k in v0),
               "a Gmsh 4.1 binary mesh: optimized, its physical volumes kept (%s)" % sorted(v0))
 
+    # A 2D mesh (z = 0) in a .vtu file: optimized in the plane.
+    from test_triangles import grid_2d
+    p2, t2, r2 = grid_2d()
+    meshio.write(j("plane.vtu"), meshio.Mesh(np.column_stack([p2, np.zeros(len(p2))]), [("triangle", t2)],
+                                           cell_data={"ref": [r2]}))
+    p = cli(j("plane.vtu"), j("plane_out.vtu"))
+    m = meshio.read(j("plane_out.vtu"))
+    q2 = mb.quality_report(m.points[:, :2], m.get_cells_type("triangle"))
+    check(p.returncode == 0 and np.all(m.points[:, 2] == 0) and q2["number_of_inverted"] == 0 and
+          worst(q2, ["radius_ratio"]) > worst(mb.quality_report(p2, t2), ["radius_ratio"]) and
+          set(np.unique(m.cell_data["ref"][0])) == {1, 2},
+          "a 2D mesh in a .vtu file: optimized in the plane, its references kept")
+
     p = cli(surface, j("s.obj"))
     m = meshio.read(j("s.obj"))
     check(p.returncode == 0 and len(m.get_cells_type("triangle")) > 0, "a surface: .off -> .obj")

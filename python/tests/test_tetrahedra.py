@@ -84,6 +84,14 @@ def run(path):
     g0 = before["measures"]["normalized_gamma"]["min"]
     g1 = mb.quality_report(q["points"], q["cells"])["measures"]["normalized_gamma"]["min"]
     check(g1 >= g0, "%s: measure='gamma': worst gamma not worse (%.4f -> %.4f)" % (name, g0, g1))
+    report_names = {"dihedral_alpha": DIHEDRAL_ALPHA, "gamma": ("normalized_gamma",), "alpha": ("radius_ratio",),
+                    "dihedral": ("minimum_dihedral_angle",), "mean_ratio": ("mean_ratio",)}
+    for measure in mb.MEASURES:
+        q = mb.optimize_tetrahedra(points, tets, measure=measure, number_of_iterations=1)
+        w0, w1 = worst(before, report_names[measure]), worst(mb.quality_report(q["points"], q["cells"]),
+                                                             report_names[measure])
+        check(w1 >= w0 and q["statistics"]["worst_quality_after"] >= q["statistics"]["worst_quality_before"],
+              "%s: measure=%r: its worst value not worse (%.4f -> %.4f)" % (name, measure, w0, w1))
     z = mb.optimize_tetrahedra(points, tets, quality_threshold=0.0)
     check(len(z["cells"]) == len(tets) and z["statistics"]["number_of_regions_remeshed"] == 0,
           name + ": quality_threshold=0 changes nothing")
