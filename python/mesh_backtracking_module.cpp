@@ -404,8 +404,12 @@ py::dict optimize_triangles_2(const std::vector<std::array<double, 3>>& p,
       throw py::value_error("triangles[" + std::to_string(t) + "] repeats triangles[" +
                             std::to_string(input[sorted(triangles[t])]) + "]");
   std::vector<char> used(p.size(), 0);
-  for(const auto& t : triangles)
-    for(std::size_t v : t) used[v] = 1;
+  for(std::size_t t = 0; t < triangles.size(); ++t) {
+    for(std::size_t v : triangles[t]) used[v] = 1;
+    auto q = [&](int k) { return K::Point_2(p[triangles[t][k]][0], p[triangles[t][k]][1]); };
+    if(CGAL::orientation(q(0), q(1), q(2)) == CGAL::COLLINEAR)
+      throw py::value_error("triangles[" + std::to_string(t) + "] is flat (its vertices are collinear)");
+  }
 
   MB::Backtracking_statistics st;
   CGAL::Mesh_optimization_return_code code = CGAL::BOUND_REACHED;

@@ -83,6 +83,7 @@ def main():
     E(ValueError, ["repeats triangles[0]"], tri, P2, [[0, 1, 2], [2, 1, 0]])
     E(ValueError, ["same point"], tri, np.vstack([P2, P2[:1]]), [[0, 1, 2], [1, 3, 2], [4, 1, 3]])
     E(ValueError, ["overlap"], tri, P2, [[0, 1, 2], [0, 1, 3]])
+    E(ValueError, ["triangles[1]", "flat"], tri, [[0., 0.], [1., 0.], [2., 0.], [1., 1.]], [[0, 1, 3], [0, 1, 2]])
     E(ValueError, ["overlap"], tri, np.array([[0., 0.], [2., 0.], [0., 2.], [1., 1.], [2., 2.]]),
       [[0, 1, 2], [1, 4, 2]] + [[0, 1, 3]])
     E(ValueError, ["triangles["], tri, np.array([[0., 0, 0], [1, 0, 0], [0, 1, 0], [0, 0, 1], [1, 1, 1]]),
