@@ -37,6 +37,8 @@
 
 #include <algorithm>
 #include <array>
+#include <chrono>
+#include <functional>
 #include <cmath>
 #include <cstdint>
 #include <limits>
@@ -266,11 +268,47 @@ Options read_options(const py::dict& o)
   return x;
 }
 
-// The named parameters of the options, followed by `more`.
+// Ctrl-C during a run (the GIL is released): every 0.1 s, a visitor call takes the GIL and runs
+// Python's signal handlers; an exception they raise (KeyboardInterrupt) stops the run and is
+// raised again when the function returns, with no result.
+struct Interrupt_visitor : MB::Default_visitor
+{
+  std::chrono::steady_clock::time_point last = std::chrono::steady_clock::now();
+  PyObject *type = nullptr, *value = nullptr, *traceback = nullptr;
+
+  bool poll()
+  {
+    if(type != nullptr) return false;
+    const auto now = std::chrono::steady_clock::now();
+    if(now - last < std::chrono::milliseconds(100)) return true;
+    last = now;
+    py::gil_scoped_acquire acquire;
+    if(PyErr_CheckSignals() == 0) return true;
+    PyErr_Fetch(&type, &value, &traceback);
+    return type == nullptr;
+  }
+  bool region_attempted(const MB::Region_info&) { return poll(); }
+  bool region_accepted(const MB::Region_info&) { return poll(); }
+  bool region_refused(const MB::Region_info&, MB::Refusal_reason) { return poll(); }
+  bool pass_done(std::size_t, std::size_t) { return poll(); }
+
+  // With the GIL held, after the run.
+  void raise_if_interrupted()
+  {
+    if(type == nullptr) return;
+    PyErr_Restore(type, value, traceback);
+    type = value = traceback = nullptr;
+    throw py::error_already_set();
+  }
+};
+
+// The named parameters of the options.
 template <class Measure>
-auto named_parameters(const Options& o, const Measure& measure, MB::Backtracking_statistics* st)
+auto named_parameters(const Options& o, const Measure& measure, MB::Backtracking_statistics* st,
+                      Interrupt_visitor& visitor)
 {
   return params::quality_measure(measure)
+    .visitor(std::ref(visitor))
     .quality_threshold(o.quality_threshold)
     .final_quality_threshold(o.final_quality_threshold)
     .maximum_number_of_expansions(o.maximum_number_of_expansions)
@@ -294,10 +332,10 @@ typedef MIO::Medit_triangulation_3<K> Medit_tr;
 
 template <class Measure>
 CGAL::Mesh_optimization_return_code optimize_3(Medit_tr& mt, const Options& o, const Measure& measure,
-                                               MB::Backtracking_statistics& st)
+                                               MB::Backtracking_statistics& st, Interrupt_visitor& visitor)
 {
   return CGAL::backtrack_optimize_mesh_3(mt.triangulation(),
-                                         named_parameters(o, measure, &st)
+                                         named_parameters(o, measure, &st, visitor)
                                            .facet_is_constrained_map(mt.facet_is_constrained_map())
                                            .edge_is_constrained_map(mt.edge_is_constrained_map())
                                            .vertex_is_constrained_map(mt.vertex_is_constrained_map()));
@@ -329,21 +367,23 @@ py::dict optimize_tetrahedra(const Double_array& points, const Index_array& cell
   CGAL::Mesh_optimization_return_code code = CGAL::BOUND_REACHED;
   MIO::Medit_mesh out;
   std::size_t reoriented = 0, unused = 0;
+  Interrupt_visitor visitor;
   {
     py::gil_scoped_release release;
     Medit_tr mt(mesh, bo);
     reoriented = mt.number_of_reoriented_tetrahedra();
     unused = mt.number_of_unused_vertices();
-    if(measure == "dihedral_alpha") code = optimize_3(mt, o, MB::Dihedral_and_radius_ratio_3(), st);
-    else if(measure == "gamma") code = optimize_3(mt, o, MB::Normalized_gamma_3(), st);
+    if(measure == "dihedral_alpha") code = optimize_3(mt, o, MB::Dihedral_and_radius_ratio_3(), st, visitor);
+    else if(measure == "gamma") code = optimize_3(mt, o, MB::Normalized_gamma_3(), st, visitor);
 #ifdef MESH_BACKTRACKING_PYTHON_ALL_MEASURES
-    else if(measure == "alpha") code = optimize_3(mt, o, MB::Radius_ratio_3(), st);
-    else if(measure == "dihedral") code = optimize_3(mt, o, MB::Minimum_dihedral_angle_3(), st);
-    else if(measure == "mean_ratio") code = optimize_3(mt, o, MB::Mean_ratio_3(), st);
+    else if(measure == "alpha") code = optimize_3(mt, o, MB::Radius_ratio_3(), st, visitor);
+    else if(measure == "dihedral") code = optimize_3(mt, o, MB::Minimum_dihedral_angle_3(), st, visitor);
+    else if(measure == "mean_ratio") code = optimize_3(mt, o, MB::Mean_ratio_3(), st, visitor);
 #endif
     else throw std::invalid_argument("measure: unknown measure '" + measure + "'");
     out = mt.to_medit();
   }
+  visitor.raise_if_interrupted();
   py::dict d;
   d["points"] = points_array(out.vertices, 3);
   d["cells"] = elements_array(out.tetrahedra);
@@ -416,6 +456,7 @@ py::dict optimize_triangles_2(const std::vector<std::array<double, 3>>& p,
   std::vector<std::array<double, 3>> out_points;
   std::vector<std::array<std::size_t, 3>> out_triangles;
   std::vector<int> out_refs;
+  Interrupt_visitor visitor;
   {
     py::gil_scoped_release release;
     CT ct;
@@ -479,7 +520,7 @@ py::dict optimize_triangles_2(const std::vector<std::array<double, 3>>& p,
           left_reference[{f->vertex(CT::ccw(i))->info().i, f->vertex(CT::cw(i))->info().i}] = reference_of(f);
       }
 
-    code = CGAL::backtrack_optimize_mesh_2(ct, named_parameters(o, MB::Triangle_radius_ratio(), &st));
+    code = CGAL::backtrack_optimize_mesh_2(ct, named_parameters(o, MB::Triangle_radius_ratio(), &st, visitor));
 
     // Output: the input vertices still in a domain face, in their order, then the new ones.
     // A vertex of the input (the optimizer's new vertices have an unset info).
@@ -544,6 +585,7 @@ py::dict optimize_triangles_2(const std::vector<std::array<double, 3>>& p,
       out_refs.push_back(ref[t]);
     }
   }
+  visitor.raise_if_interrupted();
   py::dict d;
   d["points"] = points_array(out_points, 2);
   d["triangles"] = elements_array(out_triangles);
@@ -570,6 +612,7 @@ py::dict optimize_surface(const std::vector<std::array<double, 3>>& p,
   std::vector<std::array<double, 3>> out_points;
   std::vector<std::array<std::size_t, 3>> out_triangles;
   std::vector<int> out_refs;
+  Interrupt_visitor visitor;
   {
     py::gil_scoped_release release;
     Surface sm;
@@ -595,7 +638,7 @@ py::dict optimize_surface(const std::vector<std::array<double, 3>>& p,
       if(CGAL::Polygon_mesh_processing::is_non_manifold_vertex(v, sm))
         throw std::invalid_argument("points[" + std::to_string(input_of[v]) + "] is a non-manifold vertex");
 
-    code = CGAL::backtrack_optimize_surface_mesh(sm, named_parameters(o, MB::Triangle_radius_ratio(), &st)
+    code = CGAL::backtrack_optimize_surface_mesh(sm, named_parameters(o, MB::Triangle_radius_ratio(), &st, visitor)
                                                        .face_patch_map(patch));
 
     // The vertices in surface order: the input ones first (in the order of their first use),
@@ -627,6 +670,7 @@ py::dict optimize_surface(const std::vector<std::array<double, 3>>& p,
       out_refs.push_back(get(patch, f));
     }
   }
+  visitor.raise_if_interrupted();
   py::dict d;
   d["points"] = points_array(out_points, 3);
   d["triangles"] = elements_array(out_triangles);

@@ -24,7 +24,8 @@ numpy arrays: the input points still used, in their order, then the new points; 
 their references; ``statistics`` (the library's ``Backtracking_statistics``) and ``result`` (the
 ``CGAL::Mesh_optimization_return_code``). Bad input raises ``TypeError`` (dtypes, unknown
 options) or ``ValueError`` (shapes, indices, non-finite coordinates, flat, inverted, overlapping
-or non-manifold elements), never leaves the interpreter in a bad state.
+or non-manifold elements), never leaves the interpreter in a bad state. The runs release the GIL;
+Ctrl-C stops them (within 0.1 s) with ``KeyboardInterrupt`` and no result.
 
 Options, under the library's names (``None`` or absent: the library's default):
 ``measure`` (tetrahedra: ``"dihedral_alpha"``, the default, ``"gamma"``, the paper's, and, in the

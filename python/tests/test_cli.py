@@ -114,6 +114,17 @@ def main():
     p = cli(tetgen_mesh, j("x.unknownformat"))
     check(p.returncode == 1 and not os.path.exists(j("x.unknownformat")), "an unknown output format: exit 1, no file")
     check(not [f for f in os.listdir(work) if f.startswith(".")], "no temporary file left")
+    # Interrupted: exit status 130, nothing written.
+    proc = subprocess.Popen([sys.executable, "-m", "mesh_backtracking", tetgen_mesh, j("int.vtu")],
+                            stdout=subprocess.PIPE, stderr=subprocess.PIPE, universal_newlines=True)
+    import time
+    time.sleep(1.)
+    proc.send_signal(2)
+    out, err = proc.communicate()
+    print(out + err, end="")
+    check(proc.returncode in (0, 130) and (proc.returncode == 0 or "interrupted" in err) and
+          (proc.returncode == 0) == os.path.exists(j("int.vtu")),
+          "SIGINT: exit status 130 and nothing written (or finished before it: %d)" % proc.returncode)
     p = cli(tetgen_mesh, j("y.vtu"), "--threshold", "abc")
     check(p.returncode == 2 and "--threshold" in p.stderr, "a bad option value: exit status 2")
     p = cli(tetgen_mesh)

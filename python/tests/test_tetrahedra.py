@@ -6,7 +6,9 @@ The worst quality is not worse, every cell is positively oriented, the volume of
 the boundary, the interfaces between references and the listed triangles are kept exactly."""
 
 import os
+import signal
 import sys
+import threading
 import time
 
 import numpy as np
@@ -74,6 +76,21 @@ def run(path):
     listed = {key(points, tris[i]) for i in chosen}
     check(all(out_tris.get(k) == 9 for k in listed), name + ": the listed interior triangles of reference 9 kept")
     check(set(out_tris) >= set(b0), name + ": boundary_triangles holds the boundary and the interface")
+
+    # Ctrl-C during a run: KeyboardInterrupt, soon (the run took `seconds` in full).
+    if seconds > 1.:
+        timer = threading.Timer(0.2, lambda: os.kill(os.getpid(), signal.SIGINT))
+        start = time.time()
+        timer.start()
+        try:
+            mb.optimize_tetrahedra(points, tets, refs, tris, tri_refs)
+            interrupted = False
+        except KeyboardInterrupt:
+            interrupted = True
+        stopped = time.time() - start
+        timer.join()
+        check(interrupted and stopped < 0.2 + 0.5 * seconds,
+              "%s: Ctrl-C 0.2 s into a run of %.1f s: KeyboardInterrupt after %.2f s" % (name, seconds, stopped))
 
     # Options reach the library.
     q = mb.optimize_tetrahedra(points, tets, refs, measure="gamma", quality_threshold=0.05, number_of_iterations=1,
