@@ -198,7 +198,8 @@ def quality_report(points, cells, cell_references=None):
     shape (m, 4), points (n, 3)) or triangles (cells (m, 3), points (n, 2) or (n, 3)), as a dict:
     number_of_elements, measures ({name: {min, avg, max}}), min_angle, max_angle (degrees),
     number_of_inverted, number_of_flat, radius_ratio_below, min_angle_below ({threshold: count}),
-    radius_ratio_histogram (10 bins), volume_per_reference (tetrahedra) or area_per_reference.
+    radius_ratio_histogram (10 bins), volume_per_reference (tetrahedra) or area_per_reference
+    (triangles: the whole area under reference 1; their cell_references are only checked).
     """
     p = _points(points, (2, 3))
     a = _np.asarray(cells)
