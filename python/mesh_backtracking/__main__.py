@@ -179,6 +179,8 @@ def run(a):
         cell_data = {"gmsh:physical": refs, "gmsh:geometrical": refs}
     elif a.output.lower().endswith(".mesh") or (a.output_format or "") == "medit":
         cell_data = {"medit:ref": refs}
+    # 32-bit indices where they fit (PLY, for one, has no 64-bit integers).
+    cells = [(t, c.astype(np.int32) if len(out_points) < 2 ** 31 else c) for t, c in cells]
     out = meshio.Mesh(out_points, cells, cell_data=cell_data)
     output_format = a.output_format
     if output_format is None and a.output.lower().endswith(".msh"):
