@@ -95,6 +95,17 @@ target_include_directories(Mesh_backtracking INTERFACE
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(Mesh_backtracking INTERFACE CGAL::CGAL)
 target_compile_features(Mesh_backtracking INTERFACE cxx_std_17)
+# zlib (Debian: zlib1g-dev), optional: the .vtu reader inflates zlib-compressed arrays (meshio's
+# default) and the binary .vtu writer compresses with it. Without it such files are refused clearly.
+find_package(ZLIB QUIET)
+if(ZLIB_FOUND)
+  target_link_libraries(Mesh_backtracking INTERFACE ZLIB::ZLIB)
+  target_compile_definitions(Mesh_backtracking INTERFACE CGAL_MESH_BACKTRACKING_HAS_ZLIB)
+  set(MESH_BACKTRACKING_HAS_ZLIB ON)
+else()
+  set(MESH_BACKTRACKING_HAS_ZLIB OFF)
+  message(STATUS "Mesh_backtracking: zlib not found (Debian: zlib1g-dev), compressed .vtu files are refused")
+endif()
 
 # ----------------------------------------------------------------------------------------------
 # Installation: headers and a CMake package configuration, so that an outside project can call

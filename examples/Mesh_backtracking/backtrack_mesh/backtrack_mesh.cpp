@@ -1,6 +1,6 @@
-// backtrack_mesh: improves the quality of a tetrahedral mesh read from a MEDIT .mesh file (as
-// written by CGAL, TetGen or Gmsh) with CGAL::backtrack_optimize_mesh_3(), and writes the result
-// as .mesh or .vtu. The boundary, the interfaces between subdomains, the listed triangles of
+// backtrack_mesh: improves the quality of a tetrahedral mesh read from a MEDIT .mesh, VTK .vtu,
+// Gmsh .msh or TetGen .node/.ele/.face file with CGAL::backtrack_optimize_mesh_3(), and writes the
+// result as .mesh, .vtu, .msh or .node/.ele/.face (by the extension of -o). The boundary, the interfaces between subdomains, the listed triangles of
 // non-zero reference, the listed edges and the corners are kept exactly.
 //
 //   backtrack_mesh INPUT.mesh -o OUTPUT.mesh [options]     (backtrack_mesh --help lists them)
@@ -218,15 +218,21 @@ void print_help(std::ostream& os)
      << "star-shaped from its centre and re-meshed from it; a change is kept only if every new\n"
      << "tetrahedron is better than the worst old one. The boundary, the interfaces between\n"
      << "references, the listed triangles of non-zero reference, the listed edges and the corners\n"
-     << "are kept exactly. INPUT is a MEDIT .mesh file (CGAL, TetGen -g, Gmsh).\n"
+     << "are kept exactly. INPUT is a MEDIT .mesh (CGAL, TetGen -g, Gmsh), VTK .vtu (ASCII, base64 or\n"
+     << "appended raw, zlib-compressed or not: meshio, ParaView), Gmsh .msh (2.2 or 4.1, ASCII or binary,\n"
+     << "physical groups as references) or TetGen .node/.ele/.face file (any of the three or their\n"
+     << "base name; the attributes as references); the format is found from the content, else the\n"
+     << "extension.\n"
      << "\n"
      << "Input and output:\n"
-     << "  INPUT                  the mesh to improve (MEDIT .mesh, ASCII)\n"
+     << "  INPUT                  the mesh to improve (.mesh, .vtu, .msh, .node/.ele/.face)\n"
      << "  --demo                 instead of INPUT, mesh a built-in implicit domain with CGAL Mesh_3\n"
      << "                         (a ball holding a torus, two subdomains, no perturbation or\n"
      << "                         exudation, fixed seed, about 35k tetrahedra)\n"
      << "  -o, --output FILE      write the improved mesh: .mesh (MEDIT, with the input's\n"
-     << "                         references) or .vtu (VTK, subdomain as cell data);\n"
+     << "                         references), .vtu (VTK, subdomain as cell data), .msh (Gmsh 4.1\n"
+     << "                         ASCII, references as physical groups) or .node/.ele (TetGen:\n"
+     << "                         FILE's .node, .ele and .face);\n"
      << "                         without it nothing is written\n"
      << "  --reorient             reorient the inverted (negatively oriented) input tetrahedra\n"
      << "                         instead of refusing the input\n"
@@ -467,7 +473,7 @@ Options parse_options(int argc, char** argv, bool& help)
     throw Usage_error(m + ")");
   }
   if(!o.output.empty() && MIO::mesh_file_format(o.output) == MIO::Mesh_file_format::UNKNOWN)
-    throw Usage_error(o.output + ": unknown output format '" + lower_extension(o.output) + "' (expected .mesh or .vtu)");
+    throw Usage_error(o.output + ": unknown output format '" + lower_extension(o.output) + "' (expected .mesh, .vtu, .msh, .node or .ele)");
   if(!o.histogram.empty()) {
     const std::string e = lower_extension(o.histogram);
     if(e != ".png" && e != ".svg")
@@ -830,6 +836,14 @@ std::string settings_line(const Options& o)
   return os.str();
 }
 
+// A file with triangles and no tetrahedron (a surface or a 2D mesh): not handled here.
+[[noreturn]] void refuse_triangles_only(const MIO::Medit_mesh& input)
+{
+  throw MIO::Medit_error(MIO::Medit_error::EMPTY, input.name, 0,
+                         "no tetrahedra (" + std::to_string(input.triangles.size()) +
+                           " triangles): only tetrahedral meshes are supported");
+}
+
 int run(const Options& o)
 {
   std::ostream& out = std::cout;
@@ -841,8 +855,10 @@ int run(const Options& o)
                              "package gnuplot-nox, or drop --histogram)");
   // The output files are created first (as temporary files), so that a file that cannot be
   // written is found before the work; they are renamed at the end, all together.
-  std::unique_ptr<Atomic_output_file> mesh_file, json_file, csv_file, histogram_file;
-  if(!o.output.empty()) mesh_file = std::make_unique<Atomic_output_file>(o.output);
+  std::unique_ptr<Atomic_output_file> json_file, csv_file, histogram_file;
+  std::vector<std::unique_ptr<Atomic_output_file>> mesh_files; // one, or TetGen's three
+  if(!o.output.empty())
+    for(const std::string& path : MIO::mesh_output_files(o.output)) mesh_files.push_back(std::make_unique<Atomic_output_file>(path));
   if(!o.report_json.empty()) json_file = std::make_unique<Atomic_output_file>(o.report_json);
   if(!o.report_csv.empty()) csv_file = std::make_unique<Atomic_output_file>(o.report_csv);
   if(!o.histogram.empty()) histogram_file = std::make_unique<Atomic_output_file>(o.histogram);
@@ -853,7 +869,8 @@ int run(const Options& o)
     if(verbose) out << "meshing the built-in domain with CGAL Mesh_3 (no perturbation, no exudation)..." << std::endl;
     input = MIO::read_medit_text(demo_mesh_medit(), input_name);
   } else {
-    input = MIO::read_medit_file(o.input);
+    input = MIO::read_mesh_file(o.input);
+    if(input.tetrahedra.empty() && !input.triangles.empty()) refuse_triangles_only(input);
   }
   MIO::Medit_build_options bo;
   bo.reorient = o.reorient;
@@ -902,7 +919,7 @@ int run(const Options& o)
     out << std::flush;
   }
 
-  if(mesh_file) backtrack_mesh::write_mesh_file(*mesh_file, mt.to_medit());
+  if(!mesh_files.empty()) backtrack_mesh::write_mesh_files(mesh_files, mt.to_medit());
   if(json_file) {
     write_json(json_file->stream(), o, input_name, MIO::return_code_name(code), before, after, st);
     json_file->close_stream();
@@ -917,7 +934,10 @@ int run(const Options& o)
                                       measure_name(o.settings().measure) + " --threshold " +
                                       short_number(o.run_threshold()),
                    before, after);
-  for(Atomic_output_file* f : {mesh_file.get(), json_file.get(), csv_file.get(), histogram_file.get()})
+  std::vector<Atomic_output_file*> outputs;
+  for(const auto& f : mesh_files) outputs.push_back(f.get());
+  for(Atomic_output_file* f : {json_file.get(), csv_file.get(), histogram_file.get()}) outputs.push_back(f);
+  for(Atomic_output_file* f : outputs)
     if(f != nullptr) {
       f->commit();
       if(verbose) out << "wrote " << f->path() << "\n";

@@ -692,18 +692,107 @@ inline void write_vtu(std::ostream& os, const Medit_mesh& mesh)
   os.write(out.data(), static_cast<std::streamsize>(out.size()));
 }
 
-/// \ingroup PkgMeshBacktrackingIO
-/// The output formats, chosen by the extension of the file name.
-enum class Mesh_file_format { MEDIT, VTU, UNKNOWN };
+} // namespace IO
+} // namespace Mesh_backtracking
+} // namespace CGAL
+
+// The other formats (each includes this file first, and finds the above declared).
+#include <CGAL/Mesh_backtracking/IO/format_helpers.h>
+#include <CGAL/Mesh_backtracking/IO/gmsh.h>
+#include <CGAL/Mesh_backtracking/IO/tetgen.h>
+#include <CGAL/Mesh_backtracking/IO/vtu.h>
+
+namespace CGAL {
+namespace Mesh_backtracking {
+namespace IO {
 
 /// \ingroup PkgMeshBacktrackingIO
-/// `.mesh` (MEDIT) or `.vtu` (VTK XML), case-insensitive.
+/// The mesh file formats: MEDIT `.mesh`, VTK XML `.vtu`, Gmsh `.msh`, TetGen `.node`/`.ele`/`.face`.
+enum class Mesh_file_format { MEDIT, VTU, GMSH, TETGEN, UNKNOWN };
+
+/// \ingroup PkgMeshBacktrackingIO
+/// The format of a file name's extension (case-insensitive): `.mesh`, `.vtu`, `.msh`, or
+/// `.node`, `.ele` and `.face` (TetGen); `UNKNOWN` for another.
 inline Mesh_file_format mesh_file_format(const std::string& path)
 {
   const std::string ext = internal::lower(std::filesystem::path(path).extension().string());
   if(ext == ".mesh") return Mesh_file_format::MEDIT;
   if(ext == ".vtu") return Mesh_file_format::VTU;
+  if(ext == ".msh") return Mesh_file_format::GMSH;
+  if(ext == ".node" || ext == ".ele" || ext == ".face") return Mesh_file_format::TETGEN;
   return Mesh_file_format::UNKNOWN;
+}
+
+/// \ingroup PkgMeshBacktrackingIO
+/// The format of a file from the start of its content: `MeshVersionFormatted` (MEDIT), `<?xml`
+/// or `<VTKFile` (VTK), `$MeshFormat` (Gmsh); `UNKNOWN` otherwise (TetGen files have no
+/// signature).
+inline Mesh_file_format mesh_content_format(std::string_view text)
+{
+  std::size_t i = 0;
+  if(text.substr(0, 3) == "\xEF\xBB\xBF") i = 3; // UTF-8 byte order mark
+  while(i < text.size() && internal::Byte_cursor::is_space(text[i])) ++i;
+  text.remove_prefix(i);
+  auto starts = [&](std::string_view s) {
+    return text.size() >= s.size() && internal::lower(text.substr(0, s.size())) == internal::lower(s);
+  };
+  if(starts("MeshVersionFormatted")) return Mesh_file_format::MEDIT;
+  if(starts("$MeshFormat")) return Mesh_file_format::GMSH;
+  if(starts("<?xml") || starts("<VTKFile")) return Mesh_file_format::VTU;
+  return Mesh_file_format::UNKNOWN;
+}
+
+/*!
+\ingroup PkgMeshBacktrackingIO
+
+reads a mesh of any of the formats of `Mesh_file_format` from its bytes, in the format `format`
+(`UNKNOWN`: the content's, `mesh_content_format()`, else MEDIT). A TetGen mesh is given as its
+`.node`, `.ele` and `.face` texts separated by a byte 0x1E (record separator), `name` being its
+base name.
+\throws Medit_error on any problem
+*/
+inline Medit_mesh read_mesh_text(const std::string& text, const std::string& name,
+                                 Mesh_file_format format = Mesh_file_format::UNKNOWN)
+{
+  if(format == Mesh_file_format::UNKNOWN) format = mesh_content_format(text);
+  switch(format) {
+  case Mesh_file_format::VTU: return read_vtu_text(text, name);
+  case Mesh_file_format::GMSH: return read_gmsh_text(text, name);
+  case Mesh_file_format::TETGEN: {
+    const std::size_t a = text.find('\x1e');
+    const std::size_t b = a == std::string::npos ? std::string::npos : text.find('\x1e', a + 1);
+    const std::string node = text.substr(0, a);
+    const std::string ele = a == std::string::npos ? std::string() : text.substr(a + 1, b == std::string::npos ? std::string::npos : b - a - 1);
+    const std::string face = b == std::string::npos ? std::string() : text.substr(b + 1);
+    return read_tetgen_text(node, ele, face, name);
+  }
+  default: return read_medit_text(text, name);
+  }
+}
+
+/*!
+\ingroup PkgMeshBacktrackingIO
+
+reads the mesh file `path` of any format of `Mesh_file_format`: the format the content says
+(`mesh_content_format()`), else the extension's (`mesh_file_format()`), else TetGen when
+`path.node` exists, else MEDIT (whose reader then says what the file starts with). A TetGen mesh
+may be named by any of its files or by its base name.
+\throws Medit_error on any problem
+*/
+inline Medit_mesh read_mesh_file(const std::string& path)
+{
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  Mesh_file_format by_name = mesh_file_format(path);
+  if(by_name == Mesh_file_format::UNKNOWN && !fs::exists(path, ec) && fs::exists(path + ".node", ec))
+    by_name = Mesh_file_format::TETGEN;
+  if(by_name == Mesh_file_format::TETGEN) return read_tetgen_files(path);
+  if(internal::lower(fs::path(path).extension().string()) == ".meshb")
+    throw Medit_error(Medit_error::UNKNOWN_FORMAT, path, 0, "binary MEDIT files (.meshb) are not supported");
+  const std::string text = internal::read_whole_file(path);
+  Mesh_file_format format = mesh_content_format(text);
+  if(format == Mesh_file_format::UNKNOWN) format = by_name;
+  return read_mesh_text(text, path, format == Mesh_file_format::UNKNOWN ? Mesh_file_format::MEDIT : format);
 }
 
 namespace internal {
@@ -712,48 +801,82 @@ inline Medit_error unknown_output_format(const std::string& path)
 {
   return Medit_error(Medit_error::UNKNOWN_FORMAT, path, 0,
                      "unknown output format '" + std::filesystem::path(path).extension().string() +
-                       "' (expected .mesh or .vtu)");
+                       "' (expected .mesh, .vtu, .msh, .node or .ele)");
 }
 
 } // namespace internal
 
 /// \ingroup PkgMeshBacktrackingIO
-/// Writes `mesh` to `os` as `.mesh` (`write_medit()`) or `.vtu` (`write_vtu()`), the format that
-/// the extension of `path`, the name of the file `os` writes to, selects (`mesh_file_format()`).
-/// Nothing is written when the extension is neither.
-/// \throws Medit_error (`UNKNOWN_FORMAT`) when the extension is neither `.mesh` nor `.vtu`
+/// The files a mesh written to `path` takes: `path` itself, or for TetGen the `.node`, `.ele`
+/// and `.face` files of its base name.
+inline std::vector<std::string> mesh_output_files(const std::string& path)
+{
+  if(mesh_file_format(path) != Mesh_file_format::TETGEN) return {path};
+  const std::string base = tetgen_base_name(path);
+  return {base + ".node", base + ".ele", base + ".face"};
+}
+
+/// \ingroup PkgMeshBacktrackingIO
+/// Writes `mesh` to `os` as `.mesh` (`write_medit()`), `.vtu` (`write_vtu()`, ASCII) or `.msh`
+/// (`write_gmsh()`, 4.1 ASCII), the format that the extension of `path`, the name of the file `os`
+/// writes to, selects (`mesh_file_format()`). TetGen meshes are three files:
+/// `write_tetgen()` or `write_mesh_file()` write them.
+/// \throws Medit_error (`UNKNOWN_FORMAT`) for another extension, and for TetGen's
 inline void write_mesh(std::ostream& os, const std::string& path, const Medit_mesh& mesh)
 {
   switch(mesh_file_format(path)) {
   case Mesh_file_format::MEDIT: write_medit(os, mesh); break;
   case Mesh_file_format::VTU: write_vtu(os, mesh); break;
+  case Mesh_file_format::GMSH: write_gmsh(os, mesh); break;
+  case Mesh_file_format::TETGEN:
+    throw Medit_error(Medit_error::UNKNOWN_FORMAT, path, 0, "a TetGen mesh is three files: write_tetgen() writes them");
   default: throw internal::unknown_output_format(path);
   }
 }
 
 /// \ingroup PkgMeshBacktrackingIO
-/// Writes `mesh` to the file `path` as `.mesh` or `.vtu`, chosen by its extension (see
-/// `write_mesh()`). When the file cannot be written whole, it is removed.
-/// \throws Medit_error (`UNKNOWN_FORMAT` for another extension, before the file is created;
-/// `CANNOT_WRITE` when the file cannot be created or written)
+/// Writes `mesh` to the file `path` in the format its extension selects (see `write_mesh()`);
+/// for `.node` or `.ele`, to the TetGen files `mesh_output_files(path)`. When the files cannot be
+/// written whole, they are removed.
+/// \throws Medit_error (`UNKNOWN_FORMAT` for another extension, before any file is created;
+/// `CANNOT_WRITE` when a file cannot be created or written)
 inline void write_mesh_file(const std::string& path, const Medit_mesh& mesh)
 {
-  if(mesh_file_format(path) == Mesh_file_format::UNKNOWN) throw internal::unknown_output_format(path);
-  errno = 0;
-  std::ofstream os(path, std::ios::binary | std::ios::trunc);
-  if(!os) {
-    const int e = errno;
-    throw Medit_error(Medit_error::CANNOT_WRITE, path, 0,
-                      std::string("cannot open for writing: ") + (e != 0 ? std::strerror(e) : "unknown error"));
+  const Mesh_file_format format = mesh_file_format(path);
+  if(format == Mesh_file_format::UNKNOWN) throw internal::unknown_output_format(path);
+  const std::vector<std::string> paths = mesh_output_files(path);
+  std::vector<std::ofstream> streams(paths.size());
+  auto remove_all = [&]() {
+    for(std::size_t i = 0; i < paths.size(); ++i) {
+      streams[i].close();
+      std::error_code ec;
+      std::filesystem::remove(paths[i], ec);
+    }
+  };
+  for(std::size_t i = 0; i < paths.size(); ++i) {
+    errno = 0;
+    streams[i].open(paths[i], std::ios::binary | std::ios::trunc);
+    if(!streams[i]) {
+      const int e = errno;
+      for(std::size_t j = 0; j < i; ++j) {
+        streams[j].close();
+        std::error_code ec;
+        std::filesystem::remove(paths[j], ec);
+      }
+      throw Medit_error(Medit_error::CANNOT_WRITE, paths[i], 0,
+                        std::string("cannot open for writing: ") + (e != 0 ? std::strerror(e) : "unknown error"));
+    }
   }
-  write_mesh(os, path, mesh);
-  os.flush();
-  const bool ok = static_cast<bool>(os);
-  os.close();
-  if(!ok || os.fail()) {
-    std::error_code ec;
-    std::filesystem::remove(path, ec);
-    throw Medit_error(Medit_error::CANNOT_WRITE, path, 0, "write error (disk full?)");
+  if(format == Mesh_file_format::TETGEN) write_tetgen(streams[0], streams[1], streams[2], mesh);
+  else write_mesh(streams[0], path, mesh);
+  for(std::size_t i = 0; i < paths.size(); ++i) {
+    streams[i].flush();
+    const bool ok = static_cast<bool>(streams[i]);
+    streams[i].close();
+    if(!ok || streams[i].fail()) {
+      remove_all();
+      throw Medit_error(Medit_error::CANNOT_WRITE, paths[i], 0, "write error (disk full?)");
+    }
   }
 }
 
