@@ -51,11 +51,23 @@ endif()
 if(NOT DEFINED MESH_BACKTRACKING_DEBIAN_FILE_TBB)
   set(MESH_BACKTRACKING_DEBIAN_FILE_TBB "/usr/include/tbb/tbb.h") # libtbb-dev
 endif()
+if(NOT DEFINED MESH_BACKTRACKING_DEBIAN_FILE_TETGEN)
+  set(MESH_BACKTRACKING_DEBIAN_FILE_TETGEN "/usr/bin/tetgen") # tetgen
+endif()
+if(NOT DEFINED MESH_BACKTRACKING_DEBIAN_FILE_GMSH)
+  set(MESH_BACKTRACKING_DEBIAN_FILE_GMSH "/usr/bin/gmsh") # gmsh
+endif()
+if(NOT DEFINED MESH_BACKTRACKING_DEBIAN_FILE_MESHIO)
+  set(MESH_BACKTRACKING_DEBIAN_FILE_MESHIO "/usr/lib/python3/dist-packages/meshio/__init__.py") # python3-meshio
+endif()
+set(_mb_debian_package_TETGEN tetgen)
+set(_mb_debian_package_GMSH gmsh)
+set(_mb_debian_package_MESHIO python3-meshio)
 set(_mb_debian_package_DATA libcgal-demo)
 set(_mb_debian_package_IMAGEIO libcgal-dev)
 set(_mb_debian_package_TBB libtbb-dev)
 
-#   mesh_backtracking_skip_tests(<test>... DEPENDENCY <DATA|IMAGEIO|TBB> REASON <text> [LABELS <label>...])
+#   mesh_backtracking_skip_tests(<test>... DEPENDENCY <DATA|IMAGEIO|TBB|TETGEN|GMSH|MESHIO> REASON <text> [LABELS <label>...])
 function(mesh_backtracking_skip_tests)
   cmake_parse_arguments(PARSE_ARGV 0 MBS "" "DEPENDENCY;REASON" "LABELS")
   set(tests ${MBS_UNPARSED_ARGUMENTS})

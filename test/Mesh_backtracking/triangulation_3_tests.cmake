@@ -72,6 +72,55 @@ foreach(case IN LISTS MB_CLI_BAD_INPUT_CASES MB_CLI_GOOD_CASES)
     SKIP_REGULAR_EXPRESSION "SKIPPED: " TIMEOUT 120 LABELS "Mesh_backtracking;tool;cli")
 endforeach()
 
+# --- The program on the files of the real programs, in every format, and its writers' round trips ---
+find_program(MESH_BACKTRACKING_GMSH gmsh)
+# Debian's python3-meshio is for /usr/bin/python3 (a `python3` earlier on the PATH may lack it).
+set(MESH_BACKTRACKING_PYTHON "/usr/bin/python3" CACHE FILEPATH "The Python interpreter of the meshio tests")
+set(_mb_has_meshio OFF)
+if(EXISTS "${MESH_BACKTRACKING_PYTHON}")
+  execute_process(COMMAND "${MESH_BACKTRACKING_PYTHON}" -c "import meshio, numpy" RESULT_VARIABLE _mb_meshio_status
+                  OUTPUT_QUIET ERROR_QUIET)
+  if(_mb_meshio_status EQUAL 0)
+    set(_mb_has_meshio ON)
+  endif()
+endif()
+set(_mb_formats_args "-DTOOL_PATH_FILE=${_mb_tool_path_file}" "-DWORK_DIR=${_mb_t3_work}/formats"
+    "-DTETGEN_DIR=${_mb_t3_work}/tetgen" "-DTETGEN=${MESH_BACKTRACKING_TETGEN}"
+    "-DPYTHON=${MESH_BACKTRACKING_PYTHON}" "-DGMSH=${MESH_BACKTRACKING_GMSH}")
+foreach(mode tetgen meshio gmsh)
+  if(mode STREQUAL "gmsh")
+    set(_mb_ready "${MESH_BACKTRACKING_GMSH}")
+    set(_mb_missing "no gmsh (Debian: gmsh)")
+    set(_mb_dependency GMSH)
+  else()
+    set(_mb_ready "${_mb_tetgen_meshes}")
+    if(NOT MESH_BACKTRACKING_DATA_DIR)
+      set(_mb_missing "no data files")
+      set(_mb_dependency DATA)
+    else()
+      set(_mb_missing "no tetgen (Debian: tetgen)")
+      set(_mb_dependency TETGEN)
+    endif()
+    if(mode STREQUAL "meshio" AND NOT _mb_has_meshio)
+      set(_mb_ready "")
+      set(_mb_missing "no meshio for ${MESH_BACKTRACKING_PYTHON} (Debian: python3-meshio)")
+      set(_mb_dependency MESHIO)
+    endif()
+  endif()
+  if(_mb_ready)
+    add_test(NAME backtrack_mesh_formats_${mode}
+      COMMAND "${CMAKE_COMMAND}" ${_mb_formats_args} "-DMODE=${mode}" -P "${_mb_t3_list_dir}/cli/formats.cmake")
+    set_tests_properties(backtrack_mesh_formats_${mode} PROPERTIES
+      SKIP_REGULAR_EXPRESSION "SKIPPED: " TIMEOUT 600 LABELS "Mesh_backtracking;tool;formats")
+    if(NOT mode STREQUAL "gmsh")
+      set_tests_properties(backtrack_mesh_formats_${mode} PROPERTIES FIXTURES_REQUIRED mb_tetgen_meshes)
+    endif()
+  else()
+    mesh_backtracking_skip_tests(backtrack_mesh_formats_${mode} DEPENDENCY ${_mb_dependency} LABELS tool formats
+      REASON "${_mb_missing}: backtrack_mesh is not tested on its files")
+  endif()
+endforeach()
+
 # --- The program on its built-in domain: runs, writes every output, twice the same bytes ---
 add_test(NAME backtrack_mesh_demo
   COMMAND "${CMAKE_COMMAND}" "-DTOOL_PATH_FILE=${_mb_tool_path_file}" "-DWORK_DIR=${_mb_t3_work}/demo"

@@ -3,10 +3,13 @@
 //
 // The fuzz targets of the package, as plain functions of the input bytes:
 //
-//   fuzz_medit_reader  the bytes are a MEDIT file: read_medit_text() either throws Medit_error or
-//                      returns a mesh; Medit_triangulation_3 either throws Medit_error or builds a
-//                      triangulation, which must then be valid; the mesh is written and read back
-//                      identically; a built mesh is optimized and every invariant checked.
+//   fuzz_medit_reader  the bytes are a mesh file: a MEDIT file, or after a first byte 0x01 a .vtu
+//                      file, 0x02 a Gmsh .msh file, 0x03 TetGen's .node, .ele and .face texts
+//                      separated by bytes 0x1E, 0x04 any of them (found from the content). Its reader
+//                      either throws Medit_error or returns a mesh; Medit_triangulation_3 either
+//                      throws Medit_error or builds a triangulation, which must then be valid; the
+//                      mesh is written in every format and read back identically; a built mesh is
+//                      optimized and every invariant checked.
 //   fuzz_optimizer     the bytes are decoded into a small mesh (the Delaunay tetrahedralization of
 //                      perturbed lattice points, subdomains, listed constraints) and a set of
 //                      options; the mesh is optimized and every invariant checked.
@@ -45,23 +48,77 @@ struct Byte_reader
   bool empty() const { return pos >= size; }
 };
 
+// Writes `mesh` in every format and reads it back: the same vertices and elements.
+inline void check_round_trips(const MB::IO::Medit_mesh& mesh)
+{
+  namespace IO = MB::IO;
+  auto same_cells = [&](const IO::Medit_mesh& back) {
+    MB_CHECK(back.vertices == mesh.vertices && back.tetrahedra == mesh.tetrahedra);
+    MB_CHECK(back.tetrahedron_references == mesh.tetrahedron_references);
+  };
+  auto same_triangles = [&](const IO::Medit_mesh& back) {
+    MB_CHECK(back.triangles == mesh.triangles && back.triangle_references == mesh.triangle_references);
+  };
+  {
+    std::ostringstream os;
+    IO::write_medit(os, mesh);
+    const IO::Medit_mesh back = IO::read_medit_text(os.str(), "written");
+    same_cells(back);
+    same_triangles(back);
+    MB_CHECK(back.edges == mesh.edges && back.corners == mesh.corners);
+  }
+  for(IO::Gmsh_version v : {IO::Gmsh_version::V2_2, IO::Gmsh_version::V4_1}) {
+    std::ostringstream os;
+    IO::write_gmsh(os, mesh, v);
+    const IO::Medit_mesh back = IO::read_gmsh_text(os.str(), "written");
+    same_cells(back);
+    same_triangles(back);
+  }
+  {
+    std::ostringstream node, ele, face;
+    IO::write_tetgen(node, ele, face, mesh);
+    const IO::Medit_mesh back = IO::read_tetgen_text(node.str(), ele.str(), face.str(), "written");
+    same_cells(back);
+    same_triangles(back);
+    MB_CHECK(back.vertex_references == mesh.vertex_references);
+  }
+  for(int encoding = 0; encoding < 3; ++encoding) {
+    std::ostringstream os;
+    if(encoding == 0) IO::write_vtu(os, mesh);
+    else IO::write_vtu_binary(os, mesh, encoding == 2);
+    same_cells(IO::read_vtu_text(os.str(), "written"));
+  }
+}
+
 inline int fuzz_medit_reader(const std::uint8_t* data, std::size_t size)
 {
+  namespace IO = MB::IO;
+  // The first byte selects another format than MEDIT.
+  IO::Mesh_file_format format = IO::Mesh_file_format::MEDIT;
+  if(size > 0 && data[0] >= 1 && data[0] <= 4) {
+    const IO::Mesh_file_format formats[] = {IO::Mesh_file_format::VTU, IO::Mesh_file_format::GMSH,
+                                            IO::Mesh_file_format::TETGEN, IO::Mesh_file_format::UNKNOWN};
+    format = formats[data[0] - 1];
+    ++data;
+    --size;
+  }
   const std::string text(reinterpret_cast<const char*>(data), size);
-  MB::IO::Medit_mesh mesh;
+  IO::Medit_mesh mesh;
   try {
-    mesh = MB::IO::read_medit_text(text, "fuzz input");
-  } catch(const MB::IO::Medit_error& e) {
+    mesh = IO::read_mesh_text(text, "fuzz input", format);
+  } catch(const IO::Medit_error& e) {
     MB_CHECK(std::string(e.what()).find("fuzz input") != std::string::npos); // names the input
     return 0;
   }
-  // Written and read back: the same mesh.
-  std::ostringstream os;
-  MB::IO::write_medit(os, mesh);
-  const MB::IO::Medit_mesh back = MB::IO::read_medit_text(os.str(), "written");
-  MB_CHECK(back.vertices == mesh.vertices && back.tetrahedra == mesh.tetrahedra);
-  MB_CHECK(back.tetrahedron_references == mesh.tetrahedron_references);
-  MB_CHECK(back.triangles == mesh.triangles && back.edges == mesh.edges && back.corners == mesh.corners);
+  // Indices in range and no repeated vertex, whatever the format (the builder relies on it).
+  for(const auto& t : mesh.tetrahedra)
+    for(std::size_t v : t) MB_CHECK(v < mesh.vertices.size());
+  for(const auto& t : mesh.triangles)
+    for(std::size_t v : t) MB_CHECK(v < mesh.vertices.size());
+  MB_CHECK(mesh.tetrahedron_references.size() == mesh.tetrahedra.size());
+  MB_CHECK(mesh.triangle_references.size() == mesh.triangles.size());
+  // Written in every format and read back: the same mesh.
+  check_round_trips(mesh);
   // Built (or refused with Medit_error), then optimized with every invariant checked. Only small
   // meshes are optimized, to keep each input fast.
   if(mesh.tetrahedra.size() > 2000) return 0;
