@@ -1,7 +1,8 @@
 // Copyright (c) 2026 The Mesh_backtracking project.
 // SPDX-License-Identifier: GPL-3.0-or-later
 //
-// libFuzzer target: the MEDIT reader, the triangulation builder and the optimizer on what they
+// libFuzzer target: the mesh file readers (MEDIT, .vtu, Gmsh, TetGen: the first byte selects one),
+// their writers, the triangulation builder and the optimizer on what they
 // accept (see fuzz_targets.h).
 #include "fuzz_targets.h"
 

@@ -272,19 +272,60 @@ inline constexpr bool has_zlib()
 inline bool inflate_zlib(const unsigned char* in, std::size_t n, std::size_t expected, std::string& out, std::string& message)
 {
 #if defined(CGAL_MESH_BACKTRACKING_HAS_ZLIB)
+  // Inflated in steps of at most 1 MiB, so that the memory taken grows with the bytes the data
+  // actually inflates to, not with the size a (possibly lying) header announces.
   const std::size_t start = out.size();
-  out.resize(start + expected);
-  uLongf got = static_cast<uLongf>(expected);
-  const int r = ::uncompress(reinterpret_cast<Bytef*>(&out[start]), &got, reinterpret_cast<const Bytef*>(in), static_cast<uLong>(n));
-  if(r != Z_OK) {
+  z_stream z;
+  std::memset(&z, 0, sizeof(z));
+  if(::inflateInit(&z) != Z_OK) {
+    message = "zlib: cannot initialize";
+    return false;
+  }
+  z.next_in = const_cast<Bytef*>(reinterpret_cast<const Bytef*>(in));
+  z.avail_in = static_cast<uInt>(n);
+  int r = Z_OK;
+  while(r == Z_OK) {
+    const std::size_t done = out.size() - start;
+    if(done >= expected) {
+      // Room for one more byte: a stream longer than announced is an error.
+      out.resize(out.size() + 1);
+      z.next_out = reinterpret_cast<Bytef*>(&out[start + done]);
+      z.avail_out = 1;
+      r = ::inflate(&z, Z_NO_FLUSH);
+      const bool more = z.avail_out == 0;
+      out.resize(start + done);
+      if(more || r != Z_STREAM_END) {
+        ::inflateEnd(&z);
+        message = more ? "zlib: the block inflates to more bytes than its header says ("
+                           + std::to_string(expected) + ")"
+                       : "zlib: corrupt compressed data";
+        return false;
+      }
+      break;
+    }
+    const std::size_t step = (std::min)(expected - done, std::size_t(1) << 20);
+    out.resize(out.size() + step);
+    z.next_out = reinterpret_cast<Bytef*>(&out[start + done]);
+    z.avail_out = static_cast<uInt>(step);
+    r = ::inflate(&z, Z_NO_FLUSH);
+    out.resize(start + done + (step - z.avail_out));
+    if(r == Z_BUF_ERROR && z.avail_in == 0) {
+      ::inflateEnd(&z);
+      message = "zlib: truncated compressed data";
+      return false;
+    }
+    if(r == Z_BUF_ERROR) r = Z_OK;
+  }
+  ::inflateEnd(&z);
+  if(r != Z_OK && r != Z_STREAM_END) {
     out.resize(start);
-    message = r == Z_BUF_ERROR ? "zlib: the block inflates to more bytes than its header says"
-              : r == Z_DATA_ERROR ? "zlib: corrupt compressed data"
+    message = r == Z_DATA_ERROR ? "zlib: corrupt compressed data"
               : r == Z_MEM_ERROR ? "zlib: out of memory"
                                  : "zlib error " + std::to_string(r);
     return false;
   }
-  if(got != expected) {
+  if(out.size() - start != expected) {
+    const std::size_t got = out.size() - start;
     out.resize(start);
     message = "zlib: the block inflates to " + std::to_string(got) + " bytes, its header says " + std::to_string(expected);
     return false;
