@@ -210,7 +210,7 @@ void print_help(std::ostream& os)
   std::ostringstream thresholds;
   for(Measure m : {Measure::DIHEDRAL_ALPHA, Measure::GAMMA, Measure::ALPHA, Measure::DIHEDRAL, Measure::MEAN_RATIO})
     thresholds << (m == Measure::DIHEDRAL_ALPHA ? "" : ", ") << measure_name(m) << " " << default_threshold(m);
-  os << "Usage: " << program << " INPUT.mesh [-o OUTPUT] [options]\n"
+  os << "Usage: " << program << " INPUT [-o OUTPUT] [options]\n"
      << "       " << program << " --demo [-o OUTPUT] [options]\n"
      << "\n"
      << "Improves the quality of a tetrahedral mesh by back-tracking (CGAL::backtrack_optimize_mesh_3):\n"
