@@ -33,6 +33,8 @@ set(CMAKE_CXX_EXTENSIONS OFF)
 
 option(MESH_BACKTRACKING_BUILD_TESTS "Build the tests of Mesh_backtracking" ${MESH_BACKTRACKING_IS_TOP_LEVEL})
 option(MESH_BACKTRACKING_BUILD_EXAMPLES "Build the examples of Mesh_backtracking" ${MESH_BACKTRACKING_IS_TOP_LEVEL})
+option(MESH_BACKTRACKING_BUILD_PYTHON
+  "Build the Python module mesh_backtracking when Python's headers, numpy and pybind11 are found" ${MESH_BACKTRACKING_IS_TOP_LEVEL})
 option(MESH_BACKTRACKING_BUILD_BENCHMARK "Build the benchmarks of Mesh_backtracking" OFF)
 option(MESH_BACKTRACKING_BUILD_FUZZERS
   "Build the libFuzzer programs of the tests (needs Clang; see test/Mesh_backtracking/fuzz)" OFF)
@@ -95,6 +97,17 @@ target_include_directories(Mesh_backtracking INTERFACE
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(Mesh_backtracking INTERFACE CGAL::CGAL)
 target_compile_features(Mesh_backtracking INTERFACE cxx_std_17)
+# zlib (Debian: zlib1g-dev), optional: the .vtu reader inflates zlib-compressed arrays (meshio's
+# default) and the binary .vtu writer compresses with it. Without it such files are refused clearly.
+find_package(ZLIB QUIET)
+if(ZLIB_FOUND)
+  target_link_libraries(Mesh_backtracking INTERFACE ZLIB::ZLIB)
+  target_compile_definitions(Mesh_backtracking INTERFACE CGAL_MESH_BACKTRACKING_HAS_ZLIB)
+  set(MESH_BACKTRACKING_HAS_ZLIB ON)
+else()
+  set(MESH_BACKTRACKING_HAS_ZLIB OFF)
+  message(STATUS "Mesh_backtracking: zlib not found (Debian: zlib1g-dev), compressed .vtu files are refused")
+endif()
 
 # ----------------------------------------------------------------------------------------------
 # Installation: headers and a CMake package configuration, so that an outside project can call
@@ -142,6 +155,10 @@ endif()
 
 if(MESH_BACKTRACKING_BUILD_EXAMPLES AND EXISTS "${PROJECT_SOURCE_DIR}/examples/Mesh_backtracking/CMakeLists.txt")
   add_subdirectory(examples/Mesh_backtracking)
+endif()
+
+if(MESH_BACKTRACKING_BUILD_PYTHON AND EXISTS "${PROJECT_SOURCE_DIR}/python/CMakeLists.txt")
+  add_subdirectory(python)
 endif()
 
 if(MESH_BACKTRACKING_BUILD_BENCHMARK AND EXISTS "${PROJECT_SOURCE_DIR}/benchmark/Mesh_backtracking/CMakeLists.txt")

@@ -180,9 +180,8 @@ inline void print_triangle_help(std::ostream& os)
      << "  triangle_paper_settings()), --threads, --report-json and --report-csv apply; their\n"
      << "  defaults are the triangle optimizers' (--max-expansions "
      << CGAL::Mesh_backtracking::Default_settings::maximum_number_of_expansions_triangles
-     << ", --initial-region facet,\n"
-     << "  --no-relocate-vertices on surfaces). --measure, --reorient, --demo and --histogram are for\n"
-     << "  tetrahedral meshes.\n";
+     << ", --initial-region facet).\n"
+     << "  --measure, --reorient, --demo and --histogram are for tetrahedral meshes.\n";
 }
 
 namespace triangles {
@@ -474,8 +473,7 @@ struct Triangle_run
   }
   bool relocate_vertices() const
   {
-    return o.relocate_vertices.or_default(
-      o.paper ? P::do_relocate_vertices : (surface ? D::do_relocate_vertices_on_surfaces : D::do_relocate_vertices));
+    return o.relocate_vertices.or_default(o.paper ? P::do_relocate_vertices : D::do_relocate_vertices);
   }
   double threshold() const { return o.threshold.or_default(D::triangle_quality_threshold); }
   double final_threshold() const { return o.final_threshold.or_default(threshold()); }
