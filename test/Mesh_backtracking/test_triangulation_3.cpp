@@ -207,7 +207,17 @@ void check_round_trip(const Medit_tr& mt, const std::string& name)
   MB_CHECK_EQUAL(again.triangulation().number_of_finite_cells(), mt.triangulation().number_of_finite_cells());
   std::ostringstream vtu;
   MIO::write_vtu(vtu, out);
-  MB_CHECK(vtu.str().find("NumberOfCells=\"" + std::to_string(out.tetrahedra.size()) + "\"") != std::string::npos);
+  MB_CHECK(vtu.str().find("NumberOfCells=\"" + std::to_string(out.tetrahedra.size() + out.triangles.size()) + "\"") !=
+           std::string::npos);
+  for(int encoding = 0; encoding < 3; ++encoding) { // ASCII, base64, base64 + zlib: tetrahedra and triangles back
+    std::ostringstream v;
+    if(encoding == 0) MIO::write_vtu(v, out);
+    else MIO::write_vtu_binary(v, out, encoding == 2);
+    const MIO::Medit_mesh w = MIO::read_vtu_text(v.str(), name + " (written as .vtu)");
+    MB_CHECK(w.vertices == out.vertices && w.tetrahedra == out.tetrahedra);
+    MB_CHECK(w.tetrahedron_references == out.tetrahedron_references);
+    MB_CHECK(w.triangles == out.triangles && w.triangle_references == out.triangle_references);
+  }
 }
 
 // ---------------------------------------------------------------------------------------------

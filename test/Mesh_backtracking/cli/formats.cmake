@@ -9,7 +9,8 @@
 #   MODE=tetgen  TetGen's elephant_q.1.{mesh,node,ele,face} (the fixture of the TetGen meshes): read
 #                from the .mesh, each of the three TetGen files and the base name, the same cell
 #                count, references and Tetrahedra section; the output written as .mesh, .msh, .vtu
-#                and .node/.ele/.face and read back: the same mesh (exact); TetGen reads the
+#                and .node/.ele/.face and read back: the same mesh, triangles and their references
+#                included (exact, the .mesh files equal); TetGen reads the
 #                .node/.ele written and its mesh has the same cells.
 #   MODE=meshio  meshio (/usr/bin/python3, convert_with_meshio.py) converts elephant_q.1.mesh into
 #                .vtu (base64+zlib, base64, ASCII, appended raw, appended raw zlib with a UInt64
@@ -114,17 +115,10 @@ if(MODE STREQUAL "tetgen")
   foreach(ext msh node vtu)
     run("${base}.node" "${dir}/out.${ext}" counts)
     run("${dir}/out.${ext}" "${dir}/back_${ext}.mesh" back_counts)
-    if(ext STREQUAL "vtu")
-      # .vtu holds the tetrahedra only: the boundary triangles come back with the reference 0.
-      same_counts("${back_counts}" "${ref_counts}" "out.vtu read back" NO_LISTED)
-      section("${dir}/back_${ext}.mesh" Vertices v)
-      section("${dir}/back_${ext}.mesh" Tetrahedra t)
-      expect_equal("${v}${t}" "${ref_vertices}${ref_tets}" "out.vtu read back and out.mesh")
-    else()
-      same_counts("${back_counts}" "${ref_counts}" "out.${ext} read back")
-      file(READ "${dir}/back_${ext}.mesh" text)
-      expect_equal("${text}" "${ref_text}" "out.${ext} read back and out.mesh")
-    endif()
+    # Each writer keeps the tetrahedra, the triangles and their references.
+    same_counts("${back_counts}" "${ref_counts}" "out.${ext} read back")
+    file(READ "${dir}/back_${ext}.mesh" text)
+    expect_equal("${text}" "${ref_text}" "out.${ext} read back and out.mesh")
   endforeach()
   foreach(ext node ele face)
     if(NOT EXISTS "${dir}/out.${ext}")

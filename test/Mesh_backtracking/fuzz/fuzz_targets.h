@@ -86,7 +86,9 @@ inline void check_round_trips(const MB::IO::Medit_mesh& mesh)
     std::ostringstream os;
     if(encoding == 0) IO::write_vtu(os, mesh);
     else IO::write_vtu_binary(os, mesh, encoding == 2);
-    same_cells(IO::read_vtu_text(os.str(), "written"));
+    const IO::Medit_mesh back = IO::read_vtu_text(os.str(), "written");
+    same_cells(back);
+    same_triangles(back);
   }
 }
 

@@ -623,23 +623,50 @@ inline void write_medit(std::ostream& os, const Medit_mesh& mesh)
   os.write(out.data(), static_cast<std::streamsize>(out.size()));
 }
 
+namespace internal {
+
+// The radius ratio 2r/R of the triangle (a, b, c) (1 for the equilateral triangle), 0 for a
+// degenerate one: the `radius_ratio` of a triangle in the `.vtu` writers.
+inline double triangle_radius_ratio(const std::array<double, 3>& a, const std::array<double, 3>& b,
+                                    const std::array<double, 3>& c)
+{
+  auto length = [](const std::array<double, 3>& p, const std::array<double, 3>& q) {
+    return std::sqrt((p[0] - q[0]) * (p[0] - q[0]) + (p[1] - q[1]) * (p[1] - q[1]) + (p[2] - q[2]) * (p[2] - q[2]));
+  };
+  const double u[3] = {b[0] - a[0], b[1] - a[1], b[2] - a[2]}, v[3] = {c[0] - a[0], c[1] - a[1], c[2] - a[2]};
+  const double n[3] = {u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2], u[0] * v[1] - u[1] * v[0]};
+  const double area2 = n[0] * n[0] + n[1] * n[1] + n[2] * n[2]; // (2A)^2
+  const double la = length(b, c), lb = length(a, c), lc = length(a, b);
+  const double s = 0.5 * (la + lb + lc), den = s * la * lb * lc;
+  if(!(area2 > 0.) || !(den > 0.)) return 0.;
+  // r = A/s, R = la lb lc/(4A): 2r/R = 8 A^2/(s la lb lc) = 2 (2A)^2/(s la lb lc)
+  const double q = 2. * area2 / den;
+  return std::isfinite(q) ? (std::min)(1., q) : 0.;
+}
+
+} // namespace internal
+
 /*!
 \ingroup PkgMeshBacktrackingIO
-writes the tetrahedra of `mesh` as a VTK XML unstructured grid (`.vtu`, ASCII), with two cell
-data arrays: `subdomain` (the MEDIT reference of each tetrahedron) and `radius_ratio`.
+writes the tetrahedra of `mesh` (VTK type 10), then its triangles (type 5), as a VTK XML
+unstructured grid (`.vtu`, ASCII), with two cell data arrays: `subdomain` (the MEDIT reference of
+each cell, tetrahedron or triangle) and `radius_ratio` (of a tetrahedron 3r/R, `Radius_ratio_3`; of a
+triangle 2r/R, `triangle_radius_ratio()`, 0 for a degenerate one). `read_vtu_file()` reads back the
+same tetrahedra, triangles and references.
 */
 inline void write_vtu(std::ostream& os, const Medit_mesh& mesh)
 {
   std::string out;
-  const std::size_t nv = mesh.vertices.size(), nt = mesh.tetrahedra.size();
-  out.reserve(64 * nv + 96 * nt + 1024);
+  const std::size_t nv = mesh.vertices.size(), nt = mesh.tetrahedra.size(), nf = mesh.triangles.size();
+  const std::size_t nc = nt + nf;
+  out.reserve(64 * nv + 96 * nc + 1024);
   out += "<?xml version=\"1.0\"?>\n"
          "<VTKFile type=\"UnstructuredGrid\" version=\"0.1\" byte_order=\"LittleEndian\">\n"
          "  <UnstructuredGrid>\n"
          "    <Piece NumberOfPoints=\"";
   internal::append_integer(out, static_cast<long long>(nv));
   out += "\" NumberOfCells=\"";
-  internal::append_integer(out, static_cast<long long>(nt));
+  internal::append_integer(out, static_cast<long long>(nc));
   out += "\">\n      <Points>\n        <DataArray type=\"Float64\" NumberOfComponents=\"3\" format=\"ascii\">\n";
   for(const auto& p : mesh.vertices) {
     out += "          ";
@@ -657,23 +684,32 @@ inline void write_vtu(std::ostream& os, const Medit_mesh& mesh)
       out += k < 3 ? ' ' : '\n';
     }
   }
+  for(const auto& t : mesh.triangles) {
+    out += "          ";
+    for(int k = 0; k < 3; ++k) {
+      internal::append_integer(out, static_cast<long long>(t[k]));
+      out += k < 2 ? ' ' : '\n';
+    }
+  }
   out += "        </DataArray>\n        <DataArray type=\"Int64\" Name=\"offsets\" format=\"ascii\">\n";
-  for(std::size_t i = 0; i < nt; ++i) {
+  for(std::size_t i = 0; i < nc; ++i) {
     out += (i % 16 == 0) ? "          " : " ";
-    internal::append_integer(out, static_cast<long long>(4 * (i + 1)));
-    if(i % 16 == 15 || i + 1 == nt) out += '\n';
+    internal::append_integer(out, static_cast<long long>(i < nt ? 4 * (i + 1) : 4 * nt + 3 * (i - nt + 1)));
+    if(i % 16 == 15 || i + 1 == nc) out += '\n';
   }
   out += "        </DataArray>\n        <DataArray type=\"UInt8\" Name=\"types\" format=\"ascii\">\n";
-  for(std::size_t i = 0; i < nt; ++i) {
-    out += (i % 32 == 0) ? "          10" : " 10";
-    if(i % 32 == 31 || i + 1 == nt) out += '\n';
+  for(std::size_t i = 0; i < nc; ++i) {
+    out += (i % 32 == 0) ? "          " : " ";
+    out += i < nt ? "10" : "5";
+    if(i % 32 == 31 || i + 1 == nc) out += '\n';
   }
   out += "        </DataArray>\n      </Cells>\n      <CellData Scalars=\"subdomain\">\n"
          "        <DataArray type=\"Int32\" Name=\"subdomain\" format=\"ascii\">\n";
-  for(std::size_t i = 0; i < nt; ++i) {
+  for(std::size_t i = 0; i < nc; ++i) {
     out += (i % 16 == 0) ? "          " : " ";
-    internal::append_integer(out, i < mesh.tetrahedron_references.size() ? mesh.tetrahedron_references[i] : 0);
-    if(i % 16 == 15 || i + 1 == nt) out += '\n';
+    if(i < nt) internal::append_integer(out, i < mesh.tetrahedron_references.size() ? mesh.tetrahedron_references[i] : 0);
+    else internal::append_integer(out, i - nt < mesh.triangle_references.size() ? mesh.triangle_references[i - nt] : 0);
+    if(i % 16 == 15 || i + 1 == nc) out += '\n';
   }
   out += "        </DataArray>\n        <DataArray type=\"Float64\" Name=\"radius_ratio\" format=\"ascii\">\n";
   const Radius_ratio_3 alpha;
@@ -686,7 +722,13 @@ inline void write_vtu(std::ostream& os, const Medit_mesh& mesh)
     for(int k = 0; k < 4; ++k) q[k] = P{(*p[k])[0], (*p[k])[1], (*p[k])[2]};
     out += (i % 8 == 0) ? "          " : " ";
     internal::append_double(out, alpha(q[0], q[1], q[2], q[3]));
-    if(i % 8 == 7 || i + 1 == nt) out += '\n';
+    if(i % 8 == 7 || i + 1 == nc) out += '\n';
+  }
+  for(std::size_t i = nt; i < nc; ++i) {
+    const auto& t = mesh.triangles[i - nt];
+    out += (i % 8 == 0) ? "          " : " ";
+    internal::append_double(out, internal::triangle_radius_ratio(mesh.vertices[t[0]], mesh.vertices[t[1]], mesh.vertices[t[2]]));
+    if(i % 8 == 7 || i + 1 == nc) out += '\n';
   }
   out += "        </DataArray>\n      </CellData>\n    </Piece>\n  </UnstructuredGrid>\n</VTKFile>\n";
   os.write(out.data(), static_cast<std::streamsize>(out.size()));

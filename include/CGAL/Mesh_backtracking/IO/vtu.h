@@ -553,17 +553,20 @@ inline Medit_mesh read_vtu_file(const std::string& filename)
 /*!
 \ingroup PkgMeshBacktrackingIO
 
-writes the tetrahedra of `mesh` as a VTK XML unstructured grid whose arrays are base64-encoded
-binary (`header_type="UInt64"`), zlib-compressed when `compress` is true (and zlib is available),
-with the same arrays as `write_vtu()`: `subdomain` (the reference of each tetrahedron) and
-`radius_ratio`. `write_vtu()` writes them as ASCII.
+writes the tetrahedra of `mesh` (VTK type 10), then its triangles (type 5), as a VTK XML
+unstructured grid whose arrays are base64-encoded binary (`header_type="UInt64"`),
+zlib-compressed when `compress` is true (and zlib is available), with the same arrays as
+`write_vtu()`: `subdomain` (the reference of each cell, tetrahedron or triangle) and
+`radius_ratio` (3r/R of a tetrahedron, 2r/R of a triangle, 0 for a degenerate triangle).
+`write_vtu()` writes them as ASCII.
 */
 inline void write_vtu_binary(std::ostream& os, const Medit_mesh& mesh, bool compress = internal::has_zlib())
 {
 #if !defined(CGAL_MESH_BACKTRACKING_HAS_ZLIB)
   compress = false;
 #endif
-  const std::size_t nv = mesh.vertices.size(), nt = mesh.tetrahedra.size();
+  const std::size_t nv = mesh.vertices.size(), nt = mesh.tetrahedra.size(), nf = mesh.triangles.size();
+  const std::size_t nc = nt + nf;
   auto array = [&](std::string& out, const std::string& type, const std::string& name, int components,
                    const std::string& bytes) {
     out += "        <DataArray type=\"" + type + "\"";
@@ -604,10 +607,10 @@ inline void write_vtu_binary(std::ostream& os, const Medit_mesh& mesh, bool comp
   std::vector<double> points(3 * nv);
   for(std::size_t i = 0; i < nv; ++i)
     for(int k = 0; k < 3; ++k) points[3 * i + k] = mesh.vertices[i][k];
-  std::vector<std::int64_t> connectivity(4 * nt), offsets(nt);
-  std::vector<std::uint8_t> types(nt, 10);
-  std::vector<std::int32_t> subdomain(nt);
-  std::vector<double> alpha(nt);
+  std::vector<std::int64_t> connectivity(4 * nt + 3 * nf), offsets(nc);
+  std::vector<std::uint8_t> types(nc, 10);
+  std::vector<std::int32_t> subdomain(nc);
+  std::vector<double> alpha(nc);
   const Radius_ratio_3 ratio;
   struct P { double a, b, c; double x() const { return a; } double y() const { return b; } double z() const { return c; } };
   for(std::size_t i = 0; i < nt; ++i) {
@@ -621,12 +624,21 @@ inline void write_vtu_binary(std::ostream& os, const Medit_mesh& mesh, bool comp
     subdomain[i] = i < mesh.tetrahedron_references.size() ? mesh.tetrahedron_references[i] : 0;
     alpha[i] = ratio(q[0], q[1], q[2], q[3]);
   }
+  for(std::size_t j = 0; j < nf; ++j) {
+    const std::size_t i = nt + j;
+    const auto& t = mesh.triangles[j];
+    for(int k = 0; k < 3; ++k) connectivity[4 * nt + 3 * j + k] = static_cast<std::int64_t>(t[k]);
+    offsets[i] = static_cast<std::int64_t>(4 * nt + 3 * (j + 1));
+    types[i] = 5;
+    subdomain[i] = j < mesh.triangle_references.size() ? mesh.triangle_references[j] : 0;
+    alpha[i] = internal::triangle_radius_ratio(mesh.vertices[t[0]], mesh.vertices[t[1]], mesh.vertices[t[2]]);
+  }
   std::string out;
   out += "<?xml version=\"1.0\"?>\n<VTKFile type=\"UnstructuredGrid\" version=\"1.0\" byte_order=\"LittleEndian\" "
          "header_type=\"UInt64\"";
   if(compress) out += " compressor=\"vtkZLibDataCompressor\"";
   out += ">\n  <UnstructuredGrid>\n    <Piece NumberOfPoints=\"" + std::to_string(nv) + "\" NumberOfCells=\"" +
-         std::to_string(nt) + "\">\n      <Points>\n";
+         std::to_string(nc) + "\">\n      <Points>\n";
   array(out, "Float64", "", 3, bytes_of(points));
   out += "      </Points>\n      <Cells>\n";
   array(out, "Int64", "connectivity", 1, bytes_of(connectivity));
