@@ -27,11 +27,17 @@ set_tests_properties(test_mesh_2_random PROPERTIES TIMEOUT 600 LABELS "Mesh_back
 # built (its path is in the file that examples/Mesh_backtracking/backtrack_mesh writes) or, for the
 # real surfaces, without the data files.
 include("${CMAKE_CURRENT_LIST_DIR}/cli/triangle_mesh_cases.cmake")
+# The meshio cases name the interpreter of Debian's python3-meshio (skipped without it).
+if(MESH_BACKTRACKING_PYTHON)
+  set(_mb_triangles_python "${MESH_BACKTRACKING_PYTHON}")
+else()
+  set(_mb_triangles_python "/usr/bin/python3")
+endif()
 foreach(case IN LISTS MB_CLI_TRIANGLE_GOOD_CASES MB_CLI_TRIANGLE_BAD_CASES)
   add_test(NAME backtrack_mesh_triangles_${case}
     COMMAND "${CMAKE_COMMAND}" "-DTOOL_PATH_FILE=${CMAKE_BINARY_DIR}/mesh_backtracking_tool_path_$<CONFIG>.txt"
             "-DDATA_DIR=${MESH_BACKTRACKING_DATA_DIR}" "-DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/triangle_meshes_cli"
-            "-DCASE=${case}" -P "${CMAKE_CURRENT_LIST_DIR}/cli/triangle_meshes.cmake")
+            "-DCASE=${case}" "-DPYTHON=${_mb_triangles_python}" -P "${CMAKE_CURRENT_LIST_DIR}/cli/triangle_meshes.cmake")
   set_tests_properties(backtrack_mesh_triangles_${case} PROPERTIES
     SKIP_REGULAR_EXPRESSION "SKIPPED: " TIMEOUT 120 LABELS "Mesh_backtracking;tool;cli;triangles")
 endforeach()

@@ -844,25 +844,26 @@ std::string settings_line(const Options& o)
   return os.str();
 }
 
-// A file with triangles and no tetrahedron (a surface or a 2D mesh): not handled here.
-[[noreturn]] void refuse_triangles_only(const MIO::Medit_mesh& input)
-{
-  throw MIO::Medit_error(MIO::Medit_error::EMPTY, input.name, 0,
-                         "no tetrahedra (" + std::to_string(input.triangles.size()) +
-                           " triangles): only tetrahedral meshes are supported");
-}
-
 int run(const Options& o)
 {
   std::ostream& out = std::cout;
   const bool verbose = !o.quiet;
 
-  // Surfaces and 2D meshes (.off, .obj, .ply, .stl): triangle_meshes.h.
-  if(backtrack_mesh::is_triangle_run(o)) {
+  // A tetrahedral mesh file (.mesh, .vtu, .msh, TetGen) is read first: one of triangles and no
+  // tetrahedron is a surface or a 2D mesh.
+  MIO::Medit_mesh input;
+  const std::string input_name = o.demo ? std::string("demo") : o.input;
+  const bool read_first = !o.demo && !backtrack_mesh::is_triangle_mesh_file(o.input);
+  if(read_first) input = MIO::read_mesh_file(o.input);
+  const bool triangles_only = read_first && input.tetrahedra.empty() && !input.triangles.empty();
+
+  // Surfaces and 2D meshes (.off, .obj, .ply, .stl, or triangles only): triangle_meshes.h.
+  if(triangles_only || backtrack_mesh::is_triangle_run(o)) {
     Progress_visitor visitor;
     visitor.draw = verbose && stderr_is_terminal();
     return backtrack_mesh::run_triangle_mesh(o, visitor, g_optimizing, g_interrupted,
-                                             [](const std::string& m) { throw Usage_error(m); });
+                                             [](const std::string& m) { throw Usage_error(m); },
+                                             triangles_only ? &input : nullptr);
   }
 
   // Read (or make) the mesh; every check happens before anything is written.
@@ -879,14 +880,9 @@ int run(const Options& o)
   if(!o.report_csv.empty()) csv_file = std::make_unique<Atomic_output_file>(o.report_csv);
   if(!o.histogram.empty()) histogram_file = std::make_unique<Atomic_output_file>(o.histogram);
 
-  MIO::Medit_mesh input;
-  const std::string input_name = o.demo ? std::string("demo") : o.input;
   if(o.demo) {
     if(verbose) out << "meshing the built-in domain with CGAL Mesh_3 (no perturbation, no exudation)..." << std::endl;
     input = MIO::read_medit_text(demo_mesh_medit(), input_name);
-  } else {
-    input = MIO::read_mesh_file(o.input);
-    if(input.tetrahedra.empty() && !input.triangles.empty()) refuse_triangles_only(input);
   }
   MIO::Medit_build_options bo;
   bo.reorient = o.reorient;

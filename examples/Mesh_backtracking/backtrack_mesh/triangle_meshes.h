@@ -4,8 +4,12 @@
 //
 // The kind of mesh is found from the file: a triangle mesh whose z coordinates are all exactly 0
 // is a 2D mesh (its faces are the triangles of a planar domain, its border the domain's
-// boundary); any other triangle mesh is a surface. The output is written in the format of the
-// extension of -o (any of the four; a 2D mesh is written with z = 0).
+// boundary); any other triangle mesh is a surface. A .vtu, .msh or MEDIT .mesh file of triangles
+// and no tetrahedron is a triangle mesh too: its triangle references are the surface's patches
+// (face_patch_map: no cavity spans two of them, new triangles take their cavity's), or in a 2D
+// mesh the regions whose interfaces stay constrained edges. The output is written in the format
+// of the extension of -o (.off, .obj, .ply, .stl, or .vtu, .msh, .mesh with the triangles'
+// references; a 2D mesh is written with z = 0).
 //
 // The program's main file calls three hooks: parse_triangle_option() for the options of this file,
 // print_triangle_help() in --help, and run_triangle_mesh() at the start of run(), when the input
@@ -15,6 +19,7 @@
 #define BACKTRACK_MESH_TRIANGLE_MESHES_H
 
 #include <CGAL/Constrained_triangulation_2.h>
+#include <CGAL/version.h>
 #include <CGAL/Delaunay_mesh_face_base_2.h>
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Polygon_mesh_processing/detect_features.h>
@@ -25,6 +30,7 @@
 #include <CGAL/boost/graph/IO/polygon_mesh_io.h>
 #include <CGAL/boost/graph/helpers.h>
 
+#include <CGAL/Mesh_backtracking/IO/medit.h>
 #include <CGAL/Mesh_backtracking/IO/report_output.h>
 #include <CGAL/Mesh_backtracking/Quality_report.h>
 #include <CGAL/Mesh_backtracking/Statistics.h>
@@ -34,6 +40,7 @@
 #include <CGAL/backtrack_optimize_surface_mesh.h>
 
 #include "atomic_output.h"
+#include "triangle_mesh_reading.h"
 
 #ifdef CGAL_LINKED_WITH_TBB
 #  include <tbb/global_control.h>
@@ -64,27 +71,6 @@ namespace backtrack_mesh {
 
 namespace triangles {
 
-typedef CGAL::Exact_predicates_inexact_constructions_kernel K;
-typedef CGAL::Surface_mesh<K::Point_3> Surface;
-typedef boost::graph_traits<Surface>::vertex_descriptor Surface_vertex;
-typedef boost::graph_traits<Surface>::halfedge_descriptor Surface_halfedge;
-typedef boost::graph_traits<Surface>::edge_descriptor Surface_edge;
-typedef boost::graph_traits<Surface>::face_descriptor Surface_face;
-
-// The 2D mesh: a constrained triangulation whose faces in the domain are the input's triangles;
-// the edges of the domain's boundary are its constrained edges. Constraints that cross are an error
-// (No_constraint_intersection_tag), as for overlapping input triangles.
-typedef CGAL::Triangulation_vertex_base_2<K> Vb2;
-typedef CGAL::Delaunay_mesh_face_base_2<K> Fb2;
-typedef CGAL::Triangulation_data_structure_2<Vb2, Fb2> Tds2;
-typedef CGAL::Constrained_triangulation_2<K, Tds2, CGAL::No_constraint_intersection_tag> Planar;
-
-// A bad input: the message says what is wrong with the file.
-struct Input_error : std::runtime_error
-{
-  using std::runtime_error::runtime_error;
-};
-
 enum class Triangle_measure { RADIUS_RATIO, MINIMUM_ANGLE, MEAN_RATIO };
 
 inline const char* measure_name(Triangle_measure m)
@@ -97,12 +83,6 @@ inline const char* measure_name(Triangle_measure m)
   return "?";
 }
 
-inline std::string lower_extension(const std::string& path)
-{
-  std::string e = std::filesystem::path(path).extension().string();
-  for(char& c : e) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  return e;
-}
 
 } // namespace triangles
 
@@ -118,6 +98,14 @@ inline bool is_triangle_mesh_file(const std::string& path)
 {
   const std::string e = triangles::lower_extension(path);
   return e == ".off" || e == ".obj" || e == ".ply" || e == ".stl";
+}
+
+// True if a triangle mesh can be written to `path`: a triangle-mesh format, or .vtu, .msh, .mesh
+// (triangles with their references, no tetrahedron).
+inline bool is_triangle_output_file(const std::string& path)
+{
+  const std::string e = triangles::lower_extension(path);
+  return is_triangle_mesh_file(path) || e == ".vtu" || e == ".msh" || e == ".mesh";
 }
 
 // True if the run is this file's: the input or the output is a triangle mesh file, or an option of
@@ -168,6 +156,10 @@ inline void print_triangle_help(std::ostream& os)
      << "  a 2D mesh              a triangle mesh whose z coordinates are all exactly 0: the triangles\n"
      << "                         of a planar domain, improved with CGAL::backtrack_optimize_mesh_2();\n"
      << "                         the domain's boundary (the border edges) is kept; written with z = 0\n"
+     << "  triangles only         a .vtu, .msh or .mesh file of triangles and no tetrahedron is a surface\n"
+     << "                         or a 2D mesh too; its triangle references are kept: surface patches\n"
+     << "                         (no change spans two), in 2D regions whose interfaces are kept\n"
+     << "  OUTPUT .vtu/.msh/.mesh a triangle mesh written as triangles with their references\n"
      << "  --sharp-angle A        surfaces: keep the edges whose faces' normals differ by more than A\n"
      << "                         degrees (CGAL::Polygon_mesh_processing::detect_sharp_edges();\n"
      << "                         default: " << default_sharp_angle << "; 180 keeps none)\n"
@@ -186,136 +178,16 @@ inline void print_triangle_help(std::ostream& os)
 
 namespace triangles {
 
-// ------------------------------------------------------------------------------------------------
-// Reading and checking
-// ------------------------------------------------------------------------------------------------
-
-// Reads a triangle mesh with CGAL's reader of the file's format and checks it: a valid manifold
-// triangle mesh with finite coordinates and no degenerate triangle. Any problem throws
-// Input_error. `planar` tells whether its z coordinates are all 0. Isolated vertices (in no
-// face) are removed; `isolated` is their number.
-inline Surface read_triangle_mesh(const std::string& path, bool& planar, std::size_t& isolated)
-{
-  std::error_code ec;
-  if(!std::filesystem::exists(path, ec))
-    throw Input_error(path + ": no such file");
-  if(std::filesystem::is_directory(path, ec))
-    throw Input_error(path + ": a folder, not a mesh file");
-  {
-    std::ifstream probe(path, std::ios::binary);
-    if(!probe) throw Input_error(path + ": cannot be opened");
-  }
-  Surface mesh;
-  bool ok = false;
-  try {
-    ok = CGAL::IO::read_polygon_mesh(path, mesh, CGAL::parameters::verbose(false));
-  } catch(const std::exception& e) {
-    throw Input_error(path + ": cannot be read as " + lower_extension(path) + ": " + e.what());
-  }
-  if(!ok)
-    throw Input_error(path + ": cannot be read as a " + lower_extension(path) +
-                      " polygon mesh (a broken file, or faces that do not form an oriented manifold "
-                      "surface: an edge in more than two faces, or neighbouring faces of opposite "
-                      "orientations)");
-  if(faces(mesh).empty())
-    throw Input_error(path + ": no faces");
-  if(!CGAL::is_valid_polygon_mesh(mesh))
-    throw Input_error(path + ": not a valid polygon mesh");
-  std::size_t non_triangles = 0;
-  for(Surface_face f : faces(mesh))
-    if(!CGAL::is_triangle(halfedge(f, mesh), mesh)) ++non_triangles;
-  if(non_triangles > 0)
-    throw Input_error(path + ": " + std::to_string(non_triangles) + " of " + std::to_string(mesh.number_of_faces()) +
-                      " faces are not triangles (triangulate them first, e.g. with "
-                      "CGAL::Polygon_mesh_processing::triangulate_faces())");
-  isolated = 0;
-  for(Surface_vertex v : vertices(mesh))
-    if(mesh.is_isolated(v)) {
-      mesh.remove_vertex(v);
-      ++isolated;
-    }
-  if(isolated > 0) mesh.collect_garbage();
-  planar = true;
-  for(Surface_vertex v : vertices(mesh)) {
-    const K::Point_3& p = mesh.point(v);
-    if(!std::isfinite(p.x()) || !std::isfinite(p.y()) || !std::isfinite(p.z()))
-      throw Input_error(path + ": vertex " + std::to_string(std::size_t(v)) + " has a coordinate that is not finite");
-    if(p.z() != 0.) planar = false;
-  }
-  std::vector<Surface_halfedge> pinched;
-  CGAL::Polygon_mesh_processing::non_manifold_vertices(mesh, std::back_inserter(pinched));
-  if(!pinched.empty())
-    throw Input_error(path + ": " + std::to_string(pinched.size()) +
-                      " non-manifold vertices (where separate fans of faces meet), e.g. vertex " +
-                      std::to_string(std::size_t(target(pinched.front(), mesh))));
-  std::size_t degenerate = 0, first = 0;
-  for(Surface_face f : faces(mesh)) {
-    const Surface_halfedge h = halfedge(f, mesh);
-    const K::Point_3 &p = mesh.point(source(h, mesh)), &q = mesh.point(target(h, mesh)),
-                     &r = mesh.point(target(next(h, mesh), mesh));
-    if(CGAL::collinear(p, q, r)) {
-      if(degenerate++ == 0) first = std::size_t(f);
-    }
-  }
-  if(degenerate > 0)
-    throw Input_error(path + ": " + std::to_string(degenerate) + " degenerate triangles (zero area: "
-                      "collinear or repeated points), e.g. face " + std::to_string(first));
-  return mesh;
-}
-
-// The 2D mesh of a planar triangle mesh: every vertex and every edge is inserted in a constrained
-// triangulation; the faces of the input are then exactly the triangulation's faces that they
-// cover, marked in the domain, and only the border edges stay constrained.
-inline void make_planar(const Surface& mesh, const std::string& path, Planar& ct)
-{
-  std::vector<Planar::Vertex_handle> vh(mesh.number_of_vertices());
-  std::map<Surface_vertex, std::size_t> index;
-  std::size_t n = 0;
-  Planar::Face_handle hint;
-  for(Surface_vertex v : vertices(mesh)) {
-    const K::Point_3& p = mesh.point(v);
-    const std::size_t before = ct.number_of_vertices();
-    Planar::Vertex_handle h = ct.insert(K::Point_2(p.x(), p.y()), hint);
-    if(ct.number_of_vertices() == before) {
-      std::ostringstream at;
-      at.precision(17);
-      at << "(" << p.x() << ", " << p.y() << ")";
-      throw Input_error(path + ": two vertices at the same point " + at.str());
-    }
-    hint = h->face();
-    index[v] = n;
-    vh[n++] = h;
-  }
-  try {
-    for(Surface_edge e : edges(mesh))
-      ct.insert_constraint(vh[index[source(e, mesh)]], vh[index[target(e, mesh)]]);
-  } catch(const Planar::Intersection_of_constraints_exception&) {
-    throw Input_error(path + ": the triangles overlap in the plane (two edges cross)");
-  }
-  if(ct.number_of_vertices() != mesh.number_of_vertices())
-    throw Input_error(path + ": the triangles overlap in the plane (an edge passes through a vertex)");
-  for(Planar::Face_handle f : ct.all_face_handles()) f->set_in_domain(false);
-  for(Surface_face f : faces(mesh)) {
-    const Surface_halfedge h = halfedge(f, mesh);
-    Planar::Face_handle cf;
-    if(!ct.is_face(vh[index[source(h, mesh)]], vh[index[target(h, mesh)]],
-                   vh[index[target(next(h, mesh), mesh)]], cf) || cf->is_in_domain())
-      throw Input_error(path + ": the triangles overlap in the plane (face " + std::to_string(std::size_t(f)) +
-                        " is not a triangle of the planar subdivision)");
-    cf->set_in_domain(true);
-  }
-  // Only the domain's boundary stays constrained.
-  for(auto e = ct.finite_edges_begin(); e != ct.finite_edges_end(); ++e) {
-    const Planar::Face_handle f = e->first, g = f->neighbor(e->second);
-    if(f->is_in_domain() && !ct.is_infinite(g) && g->is_in_domain() && f->is_constrained(e->second))
-      ct.remove_constrained_edge(f, e->second);
-  }
-}
-
 // The triangles of the domain of `ct` as a surface mesh with z = 0 (counter-clockwise faces).
-inline Surface planar_to_surface(const Planar& ct)
+// With `before` and `region` (the 2D mesh before the run and the reference of each of its faces),
+// each face gets in the face property reference_property() the reference of the face of `before`
+// that holds its centroid (the interfaces are constrained, so each face is in one region).
+inline Surface planar_to_surface(const Planar& ct, const Planar* before = nullptr,
+                                 const std::map<Planar::Face_handle, int>* region = nullptr)
 {
   Surface mesh;
+  std::optional<Surface::Property_map<Surface_face, int>> ref;
+  if(before && region) ref = mesh.add_property_map<Surface_face, int>(reference_property(), 0).first;
   std::map<Planar::Vertex_handle, Surface_vertex> v;
   for(Planar::Face_handle f : ct.finite_face_handles()) {
     if(!f->is_in_domain()) continue;
@@ -326,8 +198,14 @@ inline Surface planar_to_surface(const Planar& ct)
       if(it == v.end()) it = v.emplace(h, mesh.add_vertex(K::Point_3(h->point().x(), h->point().y(), 0.))).first;
       t[i] = it->second;
     }
-    if(mesh.add_face(t[0], t[1], t[2]) == Surface::null_face())
+    const Surface_face sf = mesh.add_face(t[0], t[1], t[2]);
+    if(sf == Surface::null_face())
       throw std::runtime_error("internal error: the 2D mesh cannot be written as a polygon mesh");
+    if(ref) {
+      const K::Point_2 c = CGAL::centroid(f->vertex(0)->point(), f->vertex(1)->point(), f->vertex(2)->point());
+      const auto it = region->find(before->locate(c));
+      put(*ref, sf, it == region->end() ? 0 : it->second);
+    }
   }
   return mesh;
 }
@@ -415,6 +293,34 @@ inline void write_triangle_mesh(Atomic_output_file& file, const Surface& mesh)
 {
   const std::string e = lower_extension(file.path());
   std::ostream& os = file.stream();
+  if(e == ".vtu" || e == ".msh" || e == ".mesh") {
+    // The triangles, with their references (0 without them), and no tetrahedron.
+    CGAL::Mesh_backtracking::IO::Medit_mesh m;
+    std::map<Surface_vertex, std::size_t> index;
+    for(Surface_vertex v : vertices(mesh)) {
+      const K::Point_3& p = mesh.point(v);
+      index[v] = m.vertices.size();
+      m.vertices.push_back({p.x(), p.y(), p.z()});
+      m.vertex_references.push_back(0);
+    }
+#if CGAL_VERSION_NR >= CGAL_VERSION_NUMBER(6, 0, 0)
+    const auto ref = mesh.property_map<Surface_face, int>(reference_property()); // std::optional
+    const bool has_ref = ref.has_value();
+    auto reference = [&](Surface_face f) { return has_ref ? get(*ref, f) : 0; };
+#else
+    const auto ref = mesh.property_map<Surface_face, int>(reference_property()); // (map, found)
+    auto reference = [&](Surface_face f) { return ref.second ? get(ref.first, f) : 0; };
+#endif
+    for(Surface_face f : faces(mesh)) {
+      const Surface_halfedge h = halfedge(f, mesh);
+      m.triangles.push_back({index[source(h, mesh)], index[target(h, mesh)], index[target(next(h, mesh), mesh)]});
+      m.triangle_references.push_back(reference(f));
+    }
+    CGAL::Mesh_backtracking::IO::write_mesh(os, file.path(), m);
+    if(!os) throw Output_file_error(file.path(), "cannot be written");
+    file.close_stream();
+    return;
+  }
   const auto np = CGAL::parameters::stream_precision(17);
   bool ok = false;
   if(e == ".off") ok = CGAL::IO::write_OFF(os, mesh, np);
@@ -560,26 +466,33 @@ CGAL::Mesh_optimization_return_code with_concurrency(const Options& o, F optimiz
 // set here); `optimizing` and `interrupted` are the flags of its signal handler;
 // `usage_error(message)` throws the program's usage error (an option that does not apply, an output
 // format that does not fit the input). Bad inputs throw std::exception. Nothing is written then.
+//
+// `input`, if given, is the content of o.input, a .vtu, .msh or .mesh file of triangles and no
+// tetrahedron (read by the program): its triangle references are kept (see the top of this file).
 template <class Options, class Visitor, class UsageError>
 int run_triangle_mesh(const Options& o, Visitor& visitor, volatile std::sig_atomic_t& optimizing,
-                      volatile std::sig_atomic_t& interrupted, UsageError usage_error)
+                      volatile std::sig_atomic_t& interrupted, UsageError usage_error,
+                      const CGAL::Mesh_backtracking::IO::Medit_mesh* input = nullptr)
 {
   using namespace triangles;
   namespace MB = CGAL::Mesh_backtracking;
   namespace MIO = CGAL::Mesh_backtracking::IO;
   std::ostream& out = std::cout;
   const bool verbose = !o.quiet;
-  const std::string kinds = "a triangle mesh (.off, .obj, .ply, .stl)";
+  const std::string kinds = input ? std::string("a triangle mesh (triangles and no tetrahedron)")
+                                  : std::string("a triangle mesh (.off, .obj, .ply, .stl)");
+  const bool triangle_input = input != nullptr || (!o.demo && is_triangle_mesh_file(o.input));
 
-  if((o.demo || !is_triangle_mesh_file(o.input)) && !is_triangle_mesh_file(o.output))
+  if(!triangle_input && !is_triangle_mesh_file(o.output))
     usage_error(std::string(o.triangles.sharp_angle ? "--sharp-angle" : "--triangle-measure") +
                 " is for triangle meshes (" + (o.demo ? std::string("--demo") : o.input) + " is a tetrahedral mesh)");
-  if(o.demo || !is_triangle_mesh_file(o.input))
+  if(!triangle_input)
     usage_error((o.demo ? std::string("--demo") : o.input) +
                              ": a tetrahedral mesh cannot be written as " + lower_extension(o.output) +
                              " (write .mesh or .vtu, or give " + kinds + " as the input)");
-  if(!o.output.empty() && !is_triangle_mesh_file(o.output))
-    usage_error(o.output + ": " + o.input + " is " + kinds + ", written as .off, .obj, .ply or .stl");
+  if(!o.output.empty() && !is_triangle_output_file(o.output))
+    usage_error(o.output + ": " + o.input + " is " + kinds +
+                ", written as .off, .obj, .ply, .stl, .vtu, .msh or .mesh (TetGen files hold tetrahedra)");
   if(o.measure.given)
     usage_error("--measure is a tetrahedron measure; for triangles give --triangle-measure");
   if(o.reorient) usage_error("--reorient is for tetrahedral meshes");
@@ -604,7 +517,16 @@ int run_triangle_mesh(const Options& o, Visitor& visitor, volatile std::sig_atom
 
   bool planar = false;
   std::size_t isolated = 0;
-  Surface mesh = read_triangle_mesh(o.input, planar, isolated);
+  Surface mesh = input ? surface_of_triangles(*input, o.input, planar, isolated)
+                       : read_triangle_mesh(o.input, planar, isolated);
+  const auto found_references = mesh.property_map<Surface_face, int>(reference_property());
+#if CGAL_VERSION_NR >= CGAL_VERSION_NUMBER(6, 0, 0)
+  const std::optional<Surface::Property_map<Surface_face, int>> references = found_references;
+#else
+  const std::optional<Surface::Property_map<Surface_face, int>> references =
+    found_references.second ? std::optional<Surface::Property_map<Surface_face, int>>(found_references.first)
+                            : std::nullopt;
+#endif
   if(verbose && isolated > 0)
     std::cerr << "backtrack_mesh: warning: " << o.input << ": " << isolated
               << " vertices in no triangle were ignored" << std::endl;
@@ -628,8 +550,11 @@ int run_triangle_mesh(const Options& o, Visitor& visitor, volatile std::sig_atom
   };
 
   if(planar) {
-    Planar ct;
-    make_planar(mesh, o.input, ct);
+    Planar ct, before_run;
+    std::map<Planar::Face_handle, int> region;
+    make_planar(mesh, o.input, before_run, references, references ? &region : nullptr);
+    ct = before_run;
+    // The faces of the copy `ct` are found in `before_run` by their centroids after the run.
     if(verbose)
       out << o.input << ": a 2D mesh (z = 0): " << mesh.number_of_vertices() << " vertices, " << mesh.number_of_faces()
           << " triangles, " << border_before.border_edges << " boundary edges in " << border_before.border_cycles
@@ -648,7 +573,7 @@ int run_triangle_mesh(const Options& o, Visitor& visitor, volatile std::sig_atom
       });
     });
     after = report_of(ct);
-    result = planar_to_surface(ct);
+    result = references ? planar_to_surface(ct, &before_run, &region) : planar_to_surface(ct);
   } else {
     auto sharp = mesh.add_property_map<Surface_edge, bool>("e:backtrack_mesh_sharp", false).first;
     if(run.sharp_angle() < 180.) CGAL::Polygon_mesh_processing::detect_sharp_edges(mesh, run.sharp_angle(), sharp);
@@ -671,6 +596,9 @@ int run_triangle_mesh(const Options& o, Visitor& visitor, volatile std::sig_atom
     optimizing = 1;
     code = with_measure(run.measure(), [&](const auto& m) {
       return with_concurrency(o, [&](auto tag) {
+        if(references)
+          return CGAL::backtrack_optimize_surface_mesh<decltype(tag)>(
+            mesh, run.parameters(m, visitor, st).edge_is_constrained_map(sharp).face_patch_map(*references));
         return CGAL::backtrack_optimize_surface_mesh<decltype(tag)>(
           mesh, run.parameters(m, visitor, st).edge_is_constrained_map(sharp));
       });

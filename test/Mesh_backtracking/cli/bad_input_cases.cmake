@@ -25,12 +25,13 @@ set(MB_CLI_BAD_INPUT_CASES
   final_threshold_negative final_threshold_not_a_number final_threshold_nan final_threshold_below_threshold
   # other formats: .vtu, Gmsh .msh, TetGen
   vtu_truncated vtu_bad_number vtu_nan vtu_index_out_of_range vtu_wrong_count vtu_lying_count vtu_hexahedron
-  vtu_big_endian vtu_bad_base64 vtu_zlib_error vtu_triangles_only
+  vtu_big_endian vtu_bad_base64 vtu_zlib_error
   msh_truncated msh_bad_number msh_inf msh_unknown_node msh_hexahedron msh_version msh_lying_count msh41_wrong_count
   tetgen_no_ele tetgen_index_out_of_range tetgen_numbering tetgen_truncated tetgen_nan tetgen_bad_output)
 # Runs that must succeed.
 set(MB_CLI_GOOD_CASES valid_cube control_characters reorient gmsh_style cgal_style help
-  final_threshold final_threshold_demo no_relocate_vertices paper_relocate_vertices write_formats tetgen_zero_based)
+  final_threshold final_threshold_demo no_relocate_vertices paper_relocate_vertices write_formats tetgen_zero_based
+  vtu_triangles_only)
 # The parallel mode, when the program is built with TBB (without it, --threads 2 is refused).
 if(TARGET CGAL::TBB_support)
   list(APPEND MB_CLI_GOOD_CASES threads)

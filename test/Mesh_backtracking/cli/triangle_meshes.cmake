@@ -125,6 +125,25 @@ function(write_planar_mesh path)
   file(WRITE "${path}" "${text}")
 endfunction()
 
+# with_meshio(<args>...): /usr/bin/python3 triangles_with_meshio.py <args> (PYTHON), or SKIPPED
+# without meshio; its output in `meshio_out`.
+macro(with_meshio)
+  if(NOT PYTHON OR NOT EXISTS "${PYTHON}")
+    message("SKIPPED: no Python interpreter for meshio (${PYTHON})")
+    return()
+  endif()
+  execute_process(COMMAND "${PYTHON}" -c "import meshio, numpy" RESULT_VARIABLE meshio_status OUTPUT_QUIET ERROR_QUIET)
+  if(NOT meshio_status EQUAL 0)
+    message("SKIPPED: no meshio for ${PYTHON} (Debian: python3-meshio)")
+    return()
+  endif()
+  execute_process(COMMAND "${PYTHON}" "${CMAKE_CURRENT_LIST_DIR}/triangles_with_meshio.py" ${ARGN}
+                  RESULT_VARIABLE meshio_status OUTPUT_VARIABLE meshio_out ERROR_VARIABLE meshio_err)
+  if(NOT meshio_status EQUAL 0)
+    message(FATAL_ERROR "${CASE}: triangles_with_meshio.py ${ARGN} failed (${meshio_status}):\n${meshio_err}")
+  endif()
+endmacro()
+
 # json_get(<var> <json> <member>...): the member, or a fatal error.
 function(json_get var json)
   string(JSON value ERROR_VARIABLE error GET "${json}" ${ARGN})
@@ -142,6 +161,7 @@ set(status_expected "1")
 set(in "${dir}/in.off")
 set(out "${dir}/out.off")
 set(options "")
+set(expect_refs "") # a good case: the references meshio must find in the output ("1 2")
 
 # The valid meshes of the bad cases: the four faces of a tetrahedron, and two triangles.
 set(tetrahedron "OFF\n4 4 0\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n3 0 2 1\n3 0 1 3\n3 0 3 2\n3 1 2 3\n")
@@ -194,6 +214,52 @@ elseif(CASE STREQUAL "planar_obj_to_ply")
   set(options --placement centroid --initial-region edge)
   set(good TRUE)
   set(improves TRUE)
+
+# --- Triangle meshes written as .vtu, .msh and .mesh, and read from them (triangles only) ---
+elseif(CASE STREQUAL "planar_off_to_vtu")
+  # The program's .vtu of a 2D mesh: read back (triangles only) as a 2D mesh.
+  write_planar_mesh("${in}")
+  set(out "${dir}/out.vtu")
+  set(kind "2d")
+  set(good TRUE)
+  set(improves TRUE)
+elseif(CASE STREQUAL "surface_cow_to_msh")
+  data_mesh(in cow.off)
+  set(out "${dir}/out.msh")
+  set(good TRUE)
+  set(improves TRUE)
+elseif(CASE STREQUAL "surface_hand_to_mesh")
+  data_mesh(in hand.off)
+  set(out "${dir}/out.mesh")
+  set(good TRUE)
+elseif(CASE STREQUAL "meshio_surface_vtu_references")
+  # meshio's .vtu (base64, zlib) of cow.off with two references: two surface patches, kept.
+  data_mesh(cow cow.off)
+  set(in "${dir}/in.vtu")
+  with_meshio(write "${cow}" "${in}")
+  set(out "${dir}/out.vtu")
+  set(expect_refs "1 2")
+  set(good TRUE)
+  set(improves TRUE)
+elseif(CASE STREQUAL "meshio_planar_msh_references")
+  # meshio's Gmsh 2.2 binary file of a 2D mesh with two references (physical groups): two
+  # regions, whose interface is kept; written as MEDIT with the references.
+  write_planar_mesh("${dir}/grid.off")
+  set(in "${dir}/in.msh")
+  with_meshio(write "${dir}/grid.off" "${in}")
+  set(out "${dir}/out.mesh")
+  set(kind "2d")
+  set(expect_refs "1 2")
+  set(good TRUE)
+  set(improves TRUE)
+elseif(CASE STREQUAL "meshio_surface_medit_references")
+  # meshio's MEDIT file of man.off with two references, written as .msh.
+  data_mesh(man man.off)
+  set(in "${dir}/in.mesh")
+  with_meshio(write "${man}" "${in}")
+  set(out "${dir}/out.msh")
+  set(expect_refs "1 2")
+  set(good TRUE)
 
 # --- Bad files ---
 elseif(CASE STREQUAL "missing_file")
@@ -250,11 +316,61 @@ elseif(CASE STREQUAL "sharp_angle_on_tetrahedra")
   set(options --sharp-angle 30)
   set(expect "--sharp-angle is for triangle meshes \\(.*in\\.mesh is a tetrahedral mesh\\)$")
   set(status_expected 2)
-elseif(CASE STREQUAL "surface_to_mesh")
+elseif(CASE STREQUAL "surface_to_node")
   file(WRITE "${in}" "${tetrahedron}")
-  set(out "${dir}/out.mesh")
-  set(expect "out\\.mesh: .*in\\.off is a triangle mesh \\(\\.off, \\.obj, \\.ply, \\.stl\\), written as \\.off, \\.obj, \\.ply or \\.stl$")
+  set(out "${dir}/out.node")
+  set(expect "out\\.node: .*in\\.off is a triangle mesh \\(\\.off, \\.obj, \\.ply, \\.stl\\), written as \\.off, \\.obj, \\.ply, \\.stl, \\.vtu, \\.msh or \\.mesh \\(TetGen files hold tetrahedra\\)$")
   set(status_expected 2)
+elseif(CASE STREQUAL "medit_triangles_to_node")
+  # MEDIT triangles and no tetrahedron: a triangle mesh, which TetGen files cannot hold.
+  set(in "${dir}/in.mesh")
+  file(WRITE "${in}" "MeshVersionFormatted 1\nDimension 3\nVertices\n4\n0 0 0 0\n1 0 0 0\n0 1 0 0\n0 0 1 0\n"
+                     "Triangles\n4\n1 3 2 1\n1 2 4 1\n1 4 3 1\n2 3 4 1\nEnd\n")
+  set(out "${dir}/out.node")
+  set(expect "out\\.node: .*in\\.mesh is a triangle mesh \\(triangles and no tetrahedron\\), written as")
+  set(status_expected 2)
+elseif(CASE STREQUAL "vtu_triangles_non_manifold")
+  # Three triangles on the edge 0-1.
+  set(in "${dir}/in.vtu")
+  file(WRITE "${in}" "<?xml version=\"1.0\"?>\n<VTKFile type=\"UnstructuredGrid\" version=\"0.1\" byte_order=\"LittleEndian\">\n"
+       "<UnstructuredGrid>\n<Piece NumberOfPoints=\"5\" NumberOfCells=\"3\">\n<Points>\n"
+       "<DataArray type=\"Float64\" NumberOfComponents=\"3\" format=\"ascii\">\n0 0 0 1 0 0 0 1 0 0 -1 0 0 0 1\n</DataArray>\n"
+       "</Points>\n<Cells>\n<DataArray type=\"Int64\" Name=\"connectivity\" format=\"ascii\">\n0 1 2 1 0 3 0 1 4\n</DataArray>\n"
+       "<DataArray type=\"Int64\" Name=\"offsets\" format=\"ascii\">\n3 6 9\n</DataArray>\n"
+       "<DataArray type=\"UInt8\" Name=\"types\" format=\"ascii\">\n5 5 5\n</DataArray>\n</Cells>\n"
+       "</Piece>\n</UnstructuredGrid>\n</VTKFile>\n")
+  set(expect "in\\.vtu: triangle 3 does not fit the others into an oriented manifold surface")
+elseif(CASE STREQUAL "truncated_binary_stl" OR CASE STREQUAL "truncated_binary_ply")
+  # Binary files of the tetrahedron's four faces cut after two faces (written by /usr/bin/python3:
+  # CMake's file(WRITE) cannot write zero bytes).
+  if(NOT PYTHON OR NOT EXISTS "${PYTHON}")
+    message("SKIPPED: no Python interpreter (${PYTHON}) to write binary files")
+    return()
+  endif()
+  if(CASE STREQUAL "truncated_binary_stl")
+    set(in "${dir}/in.stl")
+    string(CONCAT script "import struct,sys\np=[(0,0,0),(1,0,0),(0,1,0),(0,0,1)]\nt=[(0,2,1),(0,1,3)]\n"
+               "b=b'binary'.ljust(80,b' ')+struct.pack('<I',4)+b''.join(struct.pack('<3f',0,0,0)+b''.join(struct.pack('<3f',*p[i]) for i in f)+b'\\0\\0' for f in t)\n"
+               "open(sys.argv[1],'wb').write(b)\n")
+    set(expect "in\\.stl: cannot be read as a \\.stl polygon mesh")
+  else()
+    set(in "${dir}/in.ply")
+    string(CONCAT script "import struct,sys\np=[(0,0,0),(1,0,0),(0,1,0),(0,0,1)]\nt=[(0,2,1),(0,1,3)]\n"
+               "h=b'ply\\nformat binary_little_endian 1.0\\nelement vertex 4\\nproperty double x\\nproperty double y\\nproperty double z\\nelement face 4\\nproperty list uchar int vertex_indices\\nend_header\\n'\n"
+               "b=h+b''.join(struct.pack('<3d',*v) for v in p)+b''.join(struct.pack('<B3i',3,*f) for f in t)\n"
+               "open(sys.argv[1],'wb').write(b)\n")
+    set(expect "in\\.ply: cannot be read as a \\.ply polygon mesh")
+  endif()
+  execute_process(COMMAND "${PYTHON}" -c "${script}" "${in}" RESULT_VARIABLE s ERROR_VARIABLE e)
+  if(NOT s EQUAL 0)
+    message(FATAL_ERROR "${CASE}: writing ${in} failed: ${e}")
+  endif()
+elseif(CASE STREQUAL "msh_triangles_degenerate")
+  # Gmsh 2.2: a triangle and a flat one (three points on a line).
+  set(in "${dir}/in.msh")
+  file(WRITE "${in}" "$MeshFormat\n2.2 0 8\n$EndMeshFormat\n$Nodes\n4\n1 0 0 1\n2 1 0 1\n3 2 0 1\n4 0 1 1\n$EndNodes\n"
+                     "$Elements\n2\n1 2 2 5 5 1 2 4\n2 2 2 5 5 1 3 2\n$EndElements\n")
+  set(expect "in\\.msh: 1 degenerate triangles \\(zero area")
 elseif(CASE STREQUAL "tetrahedron_measure")
   file(WRITE "${in}" "${tetrahedron}")
   set(options --measure gamma)
@@ -345,6 +461,13 @@ if(good)
   if(kind STREQUAL "2d" AND border_edges EQUAL 0)
     message(FATAL_ERROR "${CASE}: a 2D mesh without boundary")
   endif()
+  if(expect_refs)
+    with_meshio(refs "${out}")
+    if(NOT meshio_out MATCHES "(^|\n)triangles ${faces_read} tetra 0 refs ${expect_refs}\n")
+      message(FATAL_ERROR "${CASE}: meshio reads in ${out}: '${meshio_out}' (expected ${faces_read} triangles, "
+                          "no tetrahedron, the references ${expect_refs})")
+    endif()
+  endif()
   message("${CASE}: ${faces_read} triangles written, ${border_edges} border edges kept, "
           "worst angle ${angle1} -> ${angle2} degrees, radius ratio < 0.1: ${ill1} -> ${ill2}")
   return()
@@ -370,7 +493,7 @@ if(EXISTS "${out}" OR EXISTS "${report}")
   message(FATAL_ERROR "${CASE}: an output file was left")
 endif()
 file(GLOB_RECURSE left "${dir}/*" "${dir}/.*")
-list(FILTER left EXCLUDE REGEX "/in\\.(off|obj|mesh)$")
+list(FILTER left EXCLUDE REGEX "/in\\.(off|obj|mesh|vtu|msh|stl|ply)$")
 if(left)
   message(FATAL_ERROR "${CASE}: files left in the folder: ${left}")
 endif()

@@ -1,0 +1,248 @@
+// The reading and checking of the triangle meshes of backtrack_mesh (triangle_meshes.h): a
+// .off, .obj, .ply or .stl file read with CGAL's readers, or the triangles of a .vtu, .msh or
+// MEDIT file of triangles and no tetrahedron, into a Surface_mesh checked to be a valid manifold
+// triangle mesh with finite coordinates and no degenerate triangle; a 2D mesh (z all 0) checked
+// and made into a constrained triangulation by make_planar(). Any problem throws Input_error.
+// The program and the fuzz target fuzz_medit_reader (test/Mesh_backtracking/fuzz) include it.
+
+#ifndef BACKTRACK_MESH_TRIANGLE_MESH_READING_H
+#define BACKTRACK_MESH_TRIANGLE_MESH_READING_H
+
+#include <CGAL/Constrained_triangulation_2.h>
+#include <CGAL/Delaunay_mesh_face_base_2.h>
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Polygon_mesh_processing/manifoldness.h>
+#include <CGAL/Surface_mesh.h>
+#include <CGAL/Triangulation_data_structure_2.h>
+#include <CGAL/Triangulation_vertex_base_2.h>
+#include <CGAL/boost/graph/IO/polygon_mesh_io.h>
+#include <CGAL/boost/graph/helpers.h>
+
+#include <CGAL/Mesh_backtracking/IO/medit.h>
+
+#include <array>
+#include <cctype>
+#include <cmath>
+#include <cstddef>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <map>
+#include <optional>
+#include <sstream>
+#include <stdexcept>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace backtrack_mesh {
+namespace triangles {
+
+typedef CGAL::Exact_predicates_inexact_constructions_kernel K;
+typedef CGAL::Surface_mesh<K::Point_3> Surface;
+typedef boost::graph_traits<Surface>::vertex_descriptor Surface_vertex;
+typedef boost::graph_traits<Surface>::halfedge_descriptor Surface_halfedge;
+typedef boost::graph_traits<Surface>::edge_descriptor Surface_edge;
+typedef boost::graph_traits<Surface>::face_descriptor Surface_face;
+
+// The 2D mesh: a constrained triangulation whose faces in the domain are the input's triangles;
+// the edges of the domain's boundary are its constrained edges. Constraints that cross are an error
+// (No_constraint_intersection_tag), as for overlapping input triangles.
+typedef CGAL::Triangulation_vertex_base_2<K> Vb2;
+typedef CGAL::Delaunay_mesh_face_base_2<K> Fb2;
+typedef CGAL::Triangulation_data_structure_2<Vb2, Fb2> Tds2;
+typedef CGAL::Constrained_triangulation_2<K, Tds2, CGAL::No_constraint_intersection_tag> Planar;
+
+// A bad input: the message says what is wrong with the file.
+struct Input_error : std::runtime_error
+{
+  using std::runtime_error::runtime_error;
+};
+
+
+inline std::string lower_extension(const std::string& path)
+{
+  std::string e = std::filesystem::path(path).extension().string();
+  for(char& c : e) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return e;
+}
+
+// ------------------------------------------------------------------------------------------------
+// Reading and checking
+// ------------------------------------------------------------------------------------------------
+
+// Reads a triangle mesh with CGAL's reader of the file's format and checks it: a valid manifold
+// triangle mesh with finite coordinates and no degenerate triangle. Any problem throws
+// Input_error. `planar` tells whether its z coordinates are all 0. Isolated vertices (in no
+// face) are removed; `isolated` is their number.
+inline void check_triangle_mesh(Surface& mesh, const std::string& path, bool& planar, std::size_t& isolated);
+
+inline Surface read_triangle_mesh(const std::string& path, bool& planar, std::size_t& isolated)
+{
+  std::error_code ec;
+  if(!std::filesystem::exists(path, ec))
+    throw Input_error(path + ": no such file");
+  if(std::filesystem::is_directory(path, ec))
+    throw Input_error(path + ": a folder, not a mesh file");
+  {
+    std::ifstream probe(path, std::ios::binary);
+    if(!probe) throw Input_error(path + ": cannot be opened");
+  }
+  Surface mesh;
+  bool ok = false;
+  try {
+    ok = CGAL::IO::read_polygon_mesh(path, mesh, CGAL::parameters::verbose(false));
+  } catch(const std::exception& e) {
+    throw Input_error(path + ": cannot be read as " + lower_extension(path) + ": " + e.what());
+  }
+  if(!ok)
+    throw Input_error(path + ": cannot be read as a " + lower_extension(path) +
+                      " polygon mesh (a broken file, or faces that do not form an oriented manifold "
+                      "surface: an edge in more than two faces, or neighbouring faces of opposite "
+                      "orientations)");
+  check_triangle_mesh(mesh, path, planar, isolated);
+  return mesh;
+}
+
+// The checks of read_triangle_mesh() on a mesh read from `path`: a valid manifold triangle mesh
+// with finite coordinates and no degenerate triangle, else Input_error. Removes the isolated
+// vertices (`isolated` is their number); `planar` tells whether the z coordinates are all 0.
+inline void check_triangle_mesh(Surface& mesh, const std::string& path, bool& planar, std::size_t& isolated)
+{
+  if(faces(mesh).empty())
+    throw Input_error(path + ": no faces");
+  isolated = 0;
+  for(Surface_vertex v : vertices(mesh))
+    if(mesh.is_isolated(v)) {
+      mesh.remove_vertex(v);
+      ++isolated;
+    }
+  if(isolated > 0) mesh.collect_garbage();
+  if(!CGAL::is_valid_polygon_mesh(mesh))
+    throw Input_error(path + ": not a valid polygon mesh");
+  std::size_t non_triangles = 0;
+  for(Surface_face f : faces(mesh))
+    if(!CGAL::is_triangle(halfedge(f, mesh), mesh)) ++non_triangles;
+  if(non_triangles > 0)
+    throw Input_error(path + ": " + std::to_string(non_triangles) + " of " + std::to_string(mesh.number_of_faces()) +
+                      " faces are not triangles (triangulate them first, e.g. with "
+                      "CGAL::Polygon_mesh_processing::triangulate_faces())");
+  planar = true;
+  for(Surface_vertex v : vertices(mesh)) {
+    const K::Point_3& p = mesh.point(v);
+    if(!std::isfinite(p.x()) || !std::isfinite(p.y()) || !std::isfinite(p.z()))
+      throw Input_error(path + ": vertex " + std::to_string(std::size_t(v)) + " has a coordinate that is not finite");
+    if(p.z() != 0.) planar = false;
+  }
+  std::vector<Surface_halfedge> pinched;
+  CGAL::Polygon_mesh_processing::non_manifold_vertices(mesh, std::back_inserter(pinched));
+  if(!pinched.empty())
+    throw Input_error(path + ": " + std::to_string(pinched.size()) +
+                      " non-manifold vertices (where separate fans of faces meet), e.g. vertex " +
+                      std::to_string(std::size_t(target(pinched.front(), mesh))));
+  std::size_t degenerate = 0, first = 0;
+  for(Surface_face f : faces(mesh)) {
+    const Surface_halfedge h = halfedge(f, mesh);
+    const K::Point_3 &p = mesh.point(source(h, mesh)), &q = mesh.point(target(h, mesh)),
+                     &r = mesh.point(target(next(h, mesh), mesh));
+    if(CGAL::collinear(p, q, r)) {
+      if(degenerate++ == 0) first = std::size_t(f);
+    }
+  }
+  if(degenerate > 0)
+    throw Input_error(path + ": " + std::to_string(degenerate) + " degenerate triangles (zero area: "
+                      "collinear or repeated points), e.g. face " + std::to_string(first));
+}
+
+// The name of the face property of the triangle references (of a .vtu, .msh or .mesh input).
+inline const char* reference_property() { return "f:backtrack_mesh_reference"; }
+
+// The triangles of `m` (a .vtu, .msh or .mesh file of triangles and no tetrahedron) as a surface
+// mesh, with the reference of each triangle in the face property reference_property(); checked
+// as read_triangle_mesh() checks a mesh.
+inline Surface surface_of_triangles(const CGAL::Mesh_backtracking::IO::Medit_mesh& m, const std::string& path,
+                                    bool& planar, std::size_t& isolated)
+{
+  Surface mesh;
+  auto ref = mesh.add_property_map<Surface_face, int>(reference_property(), 0).first;
+  std::vector<Surface_vertex> v;
+  v.reserve(m.vertices.size());
+  for(const auto& p : m.vertices) v.push_back(mesh.add_vertex(K::Point_3(p[0], p[1], p[2])));
+  for(std::size_t i = 0; i < m.triangles.size(); ++i) {
+    const auto& t = m.triangles[i];
+    for(std::size_t k : t)
+      if(k >= v.size()) throw Input_error(path + ": triangle " + std::to_string(i + 1) + " has a vertex out of range");
+    const Surface_face f = (t[0] == t[1] || t[1] == t[2] || t[0] == t[2])
+                             ? Surface::null_face()
+                             : mesh.add_face(v[t[0]], v[t[1]], v[t[2]]);
+    if(f == Surface::null_face())
+      throw Input_error(path + ": triangle " + std::to_string(i + 1) +
+                        " does not fit the others into an oriented manifold surface (a repeated vertex, an edge in "
+                        "more than two triangles, or neighbouring triangles of opposite orientations)");
+    put(ref, f, i < m.triangle_references.size() ? m.triangle_references[i] : 0);
+  }
+  check_triangle_mesh(mesh, path, planar, isolated);
+  return mesh;
+}
+
+// The 2D mesh of a planar triangle mesh: every vertex and every edge is inserted in a constrained
+// triangulation; the faces of the input are then exactly the triangulation's faces that they
+// cover, marked in the domain, and only the border edges stay constrained.
+// With `references` (a face property of `mesh`), the edges between faces of different references
+// stay constrained too, and `region` gets the reference of each face of the domain.
+inline void make_planar(const Surface& mesh, const std::string& path, Planar& ct,
+                        const std::optional<Surface::Property_map<Surface_face, int>>& references = std::nullopt,
+                        std::map<Planar::Face_handle, int>* region = nullptr)
+{
+  std::vector<Planar::Vertex_handle> vh(mesh.number_of_vertices());
+  std::map<Surface_vertex, std::size_t> index;
+  std::size_t n = 0;
+  Planar::Face_handle hint;
+  for(Surface_vertex v : vertices(mesh)) {
+    const K::Point_3& p = mesh.point(v);
+    const std::size_t before = ct.number_of_vertices();
+    Planar::Vertex_handle h = ct.insert(K::Point_2(p.x(), p.y()), hint);
+    if(ct.number_of_vertices() == before) {
+      std::ostringstream at;
+      at.precision(17);
+      at << "(" << p.x() << ", " << p.y() << ")";
+      throw Input_error(path + ": two vertices at the same point " + at.str());
+    }
+    hint = h->face();
+    index[v] = n;
+    vh[n++] = h;
+  }
+  try {
+    for(Surface_edge e : edges(mesh))
+      ct.insert_constraint(vh[index[source(e, mesh)]], vh[index[target(e, mesh)]]);
+  } catch(const Planar::Intersection_of_constraints_exception&) {
+    throw Input_error(path + ": the triangles overlap in the plane (two edges cross)");
+  }
+  if(ct.number_of_vertices() != mesh.number_of_vertices())
+    throw Input_error(path + ": the triangles overlap in the plane (an edge passes through a vertex)");
+  for(Planar::Face_handle f : ct.all_face_handles()) f->set_in_domain(false);
+  for(Surface_face f : faces(mesh)) {
+    const Surface_halfedge h = halfedge(f, mesh);
+    Planar::Face_handle cf;
+    if(!ct.is_face(vh[index[source(h, mesh)]], vh[index[target(h, mesh)]],
+                   vh[index[target(next(h, mesh), mesh)]], cf) || cf->is_in_domain())
+      throw Input_error(path + ": the triangles overlap in the plane (face " + std::to_string(std::size_t(f)) +
+                        " is not a triangle of the planar subdivision)");
+    cf->set_in_domain(true);
+    if(references && region) (*region)[cf] = get(*references, f);
+  }
+  // Only the domain's boundary (and the interfaces between references) stays constrained.
+  std::vector<std::pair<Planar::Face_handle, int>> interior;
+  for(auto e = ct.finite_edges_begin(); e != ct.finite_edges_end(); ++e) {
+    const Planar::Face_handle f = e->first, g = f->neighbor(e->second);
+    if(f->is_in_domain() && !ct.is_infinite(g) && g->is_in_domain() && f->is_constrained(e->second) &&
+       (!region || (*region)[f] == (*region)[g]))
+      interior.emplace_back(f, e->second);
+  }
+  for(const auto& e : interior) ct.remove_constrained_edge(e.first, e.second);
+}
+
+} // namespace triangles
+} // namespace backtrack_mesh
+
+#endif // BACKTRACK_MESH_TRIANGLE_MESH_READING_H
