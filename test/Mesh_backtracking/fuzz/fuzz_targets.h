@@ -5,7 +5,14 @@
 //
 //   fuzz_medit_reader  the bytes are a mesh file: a MEDIT file, or after a first byte 0x01 a .vtu
 //                      file, 0x02 a Gmsh .msh file, 0x03 TetGen's .node, .ele and .face texts
-//                      separated by bytes 0x1E, 0x04 any of them (found from the content). Its reader
+//                      separated by bytes 0x1E, 0x04 any of them (found from the content), 0x05 a
+//                      .off, 0x06 a .obj, 0x07 a .ply (ASCII or binary), 0x08 a .stl (ASCII or
+//                      binary) triangle mesh. A triangle mesh is read and checked by the program's
+//                      code (backtrack_mesh's triangle_mesh_reading.h, through a temporary file
+//                      with that extension, as the program reads it): it either throws Input_error
+//                      or gives a valid triangle mesh, made into a constrained triangulation when
+//                      its z are all 0; so is a mesh of the other formats with triangles and no
+//                      tetrahedron. Otherwise the reader
 //                      either throws Medit_error or returns a mesh; Medit_triangulation_3 either
 //                      throws Medit_error or builds a triangulation, which must then be valid; the
 //                      mesh is written in every format and read back identically; a built mesh is
@@ -26,8 +33,12 @@
 
 #include <CGAL/Mesh_backtracking/IO/medit.h>
 
+#include "triangle_mesh_reading.h" // examples/Mesh_backtracking/backtrack_mesh
+
 #include <array>
 #include <cstddef>
+#include <filesystem>
+#include <fstream>
 #include <cstdint>
 #include <random>
 #include <sstream>
@@ -92,9 +103,68 @@ inline void check_round_trips(const MB::IO::Medit_mesh& mesh)
   }
 }
 
+// Checks a triangle mesh that the program's checks accepted: a valid triangle mesh of finite
+// coordinates; a 2D one (z all 0) also goes through make_planar(), which accepts it or throws
+// Input_error.
+inline void check_triangle_mesh_accepted(backtrack_mesh::triangles::Surface& mesh, bool planar, const std::string& name)
+{
+  namespace T = backtrack_mesh::triangles;
+  MB_CHECK(!faces(mesh).empty() && CGAL::is_valid_polygon_mesh(mesh) && CGAL::is_triangle_mesh(mesh));
+  bool all_zero = true;
+  for(T::Surface_vertex v : vertices(mesh)) {
+    MB_CHECK(!mesh.is_isolated(v));
+    const T::K::Point_3& p = mesh.point(v);
+    MB_CHECK(std::isfinite(p.x()) && std::isfinite(p.y()) && std::isfinite(p.z()));
+    if(p.z() != 0.) all_zero = false;
+  }
+  MB_CHECK(all_zero == planar);
+  if(!planar) return;
+  try {
+    T::Planar ct;
+    T::make_planar(mesh, name, ct);
+    std::size_t in_domain = 0;
+    for(T::Planar::Face_handle f : ct.finite_face_handles())
+      if(f->is_in_domain()) ++in_domain;
+    MB_CHECK(in_domain == mesh.number_of_faces() && ct.is_valid());
+  } catch(const T::Input_error& e) {
+    MB_CHECK(std::string(e.what()).find(name) != std::string::npos); // names the input
+  }
+}
+
+// A triangle mesh file (the extension `ext`) read and checked as backtrack_mesh does, through a
+// temporary file (the CGAL readers the program uses read files).
+inline int fuzz_triangle_file(const std::uint8_t* data, std::size_t size, const char* ext)
+{
+  namespace T = backtrack_mesh::triangles;
+  namespace fs = std::filesystem;
+  static const fs::path path = fs::temp_directory_path() / ("mb_fuzz_triangles_" + std::to_string(std::random_device{}()));
+  const std::string file = path.string() + ext;
+  {
+    std::ofstream out(file, std::ios::binary | std::ios::trunc);
+    out.write(reinterpret_cast<const char*>(data), static_cast<std::streamsize>(size));
+    MB_CHECK(static_cast<bool>(out));
+  }
+  bool planar = false;
+  std::size_t isolated = 0;
+  try {
+    T::Surface mesh = T::read_triangle_mesh(file, planar, isolated);
+    check_triangle_mesh_accepted(mesh, planar, file);
+  } catch(const T::Input_error& e) {
+    MB_CHECK(std::string(e.what()).find(file) != std::string::npos); // names the input
+  }
+  std::error_code ec;
+  fs::remove(file, ec);
+  return 0;
+}
+
 inline int fuzz_medit_reader(const std::uint8_t* data, std::size_t size)
 {
   namespace IO = MB::IO;
+  // 0x05..0x08: a triangle mesh file.
+  if(size > 0 && data[0] >= 5 && data[0] <= 8) {
+    const char* ext[] = {".off", ".obj", ".ply", ".stl"};
+    return fuzz_triangle_file(data + 1, size - 1, ext[data[0] - 5]);
+  }
   // The first byte selects another format than MEDIT.
   IO::Mesh_file_format format = IO::Mesh_file_format::MEDIT;
   if(size > 0 && data[0] >= 1 && data[0] <= 4) {
@@ -121,6 +191,19 @@ inline int fuzz_medit_reader(const std::uint8_t* data, std::size_t size)
   MB_CHECK(mesh.triangle_references.size() == mesh.triangles.size());
   // Written in every format and read back: the same mesh.
   check_round_trips(mesh);
+  // Triangles and no tetrahedron: a triangle mesh for the program, checked as it checks one.
+  if(mesh.tetrahedra.empty() && !mesh.triangles.empty()) {
+    namespace T = backtrack_mesh::triangles;
+    bool planar = false;
+    std::size_t isolated = 0;
+    try {
+      T::Surface s = T::surface_of_triangles(mesh, "fuzz input", planar, isolated);
+      check_triangle_mesh_accepted(s, planar, "fuzz input");
+    } catch(const T::Input_error& e) {
+      MB_CHECK(std::string(e.what()).find("fuzz input") != std::string::npos);
+    }
+    return 0;
+  }
   // Built (or refused with Medit_error), then optimized with every invariant checked. Only small
   // meshes are optimized, to keep each input fast.
   if(mesh.tetrahedra.size() > 2000) return 0;

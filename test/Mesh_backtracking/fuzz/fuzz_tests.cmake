@@ -18,7 +18,9 @@ mesh_backtracking_add_test(fuzz_replay
   ARGS medit_reader "${_mb_fuzz_dir}/corpus/medit_reader" "${_mb_fuzz_dir}/regressions/medit_reader"
   LABELS fuzz
   TIMEOUT 600)
-target_include_directories(fuzz_replay PRIVATE "${_mb_fuzz_dir}")
+# triangle_mesh_reading.h: the program's reading and checking of triangle meshes.
+set(_mb_fuzz_program_dir "${_mb_fuzz_dir}/../../../examples/Mesh_backtracking/backtrack_mesh")
+target_include_directories(fuzz_replay PRIVATE "${_mb_fuzz_dir}" "${_mb_fuzz_program_dir}")
 add_test(NAME fuzz_regressions_optimizer
   COMMAND fuzz_replay optimizer "${_mb_fuzz_dir}/corpus/optimizer" "${_mb_fuzz_dir}/regressions/optimizer")
 set_tests_properties(fuzz_regressions_optimizer PROPERTIES TIMEOUT 600 LABELS "Mesh_backtracking;fuzz")
@@ -35,7 +37,8 @@ if(MESH_BACKTRACKING_BUILD_FUZZERS)
   foreach(target medit_reader optimizer)
     add_executable(fuzz_${target} "${_mb_fuzz_dir}/fuzz_${target}.cpp")
     target_link_libraries(fuzz_${target} PRIVATE CGAL::Mesh_backtracking)
-    target_include_directories(fuzz_${target} PRIVATE "${_mb_fuzz_dir}" "${MESH_BACKTRACKING_TEST_INCLUDE_DIR}")
+    target_include_directories(fuzz_${target} PRIVATE "${_mb_fuzz_dir}" "${MESH_BACKTRACKING_TEST_INCLUDE_DIR}"
+                                                        "${_mb_fuzz_program_dir}")
     target_compile_options(fuzz_${target} PRIVATE -O1 -g -UNDEBUG -fsanitize=fuzzer,address,undefined
                                                   -fno-sanitize-recover=all -fno-omit-frame-pointer)
     target_link_options(fuzz_${target} PRIVATE -fsanitize=fuzzer,address,undefined)
