@@ -651,8 +651,8 @@ inline double triangle_radius_ratio(const std::array<double, 3>& a, const std::a
 writes the tetrahedra of `mesh` (VTK type 10), then its triangles (type 5), as a VTK XML
 unstructured grid (`.vtu`, ASCII), with two cell data arrays: `subdomain` (the MEDIT reference of
 each cell, tetrahedron or triangle) and `radius_ratio` (of a tetrahedron 3r/R, `Radius_ratio_3`; of a
-triangle 2r/R, `triangle_radius_ratio()`, 0 for a degenerate one). `read_vtu_file()` reads back the
-same tetrahedra, triangles and references.
+triangle 2r/R, as `Triangle_radius_ratio` on 3D points, 0 for a degenerate one). `read_vtu_file()`
+reads back the same tetrahedra, triangles and references.
 */
 inline void write_vtu(std::ostream& os, const Medit_mesh& mesh)
 {
