@@ -14,7 +14,8 @@
 // also made here, so that a direct call cannot crash the interpreter either.
 //
 // One translation unit; the optimizer is instantiated for each tetrahedron measure that the
-// option `measure` names, for the default triangle measure in 2D and on surfaces.
+// option `measure` names, and once in 2D and once on surfaces for the triangle measures (chosen at
+// run time, `Triangle_measure`).
 
 #include <pybind11/numpy.h>
 #include <pybind11/pybind11.h>
@@ -302,6 +303,33 @@ struct Interrupt_visitor : MB::Default_visitor
   }
 };
 
+// The triangle measure that the option `measure` names, chosen at run time (one instantiation of
+// each triangle optimizer serves the three).
+struct Triangle_measure
+{
+  enum Kind { RADIUS_RATIO, MIN_ANGLE, MEAN_RATIO } kind = RADIUS_RATIO;
+
+  template <class Point>
+  double operator()(const Point& p, const Point& q, const Point& r) const
+  {
+    switch(kind) {
+    case MIN_ANGLE: return MB::Triangle_minimum_angle()(p, q, r);
+    case MEAN_RATIO: return MB::Triangle_mean_ratio()(p, q, r);
+    default: return MB::Triangle_radius_ratio()(p, q, r);
+    }
+  }
+};
+
+Triangle_measure triangle_measure(const std::string& name)
+{
+  Triangle_measure m;
+  if(name == "radius_ratio") m.kind = Triangle_measure::RADIUS_RATIO;
+  else if(name == "min_angle") m.kind = Triangle_measure::MIN_ANGLE;
+  else if(name == "mean_ratio") m.kind = Triangle_measure::MEAN_RATIO;
+  else throw std::invalid_argument("measure: unknown triangle measure '" + name + "'");
+  return m;
+}
+
 // The named parameters of the options.
 template <class Measure>
 auto named_parameters(const Options& o, const Measure& measure, MB::Backtracking_statistics* st,
@@ -436,7 +464,7 @@ std::array<std::size_t, 3> sorted(std::array<std::size_t, 3> t)
 
 py::dict optimize_triangles_2(const std::vector<std::array<double, 3>>& p,
                               const std::vector<std::array<std::size_t, 3>>& triangles, const std::vector<int>& refs,
-                              const Options& o)
+                              const Options& o, const Triangle_measure& measure)
 {
   std::unordered_map<std::array<std::size_t, 3>, std::size_t, Triple_hash> input; // sorted -> triangle
   for(std::size_t t = 0; t < triangles.size(); ++t)
@@ -520,7 +548,7 @@ py::dict optimize_triangles_2(const std::vector<std::array<double, 3>>& p,
           left_reference[{f->vertex(CT::ccw(i))->info().i, f->vertex(CT::cw(i))->info().i}] = reference_of(f);
       }
 
-    code = CGAL::backtrack_optimize_mesh_2(ct, named_parameters(o, MB::Triangle_radius_ratio(), &st, visitor));
+    code = CGAL::backtrack_optimize_mesh_2(ct, named_parameters(o, measure, &st, visitor));
 
     // Output: the input vertices still in a domain face, in their order, then the new ones.
     // A vertex of the input (the optimizer's new vertices have an unset info).
@@ -603,7 +631,7 @@ typedef CGAL::Surface_mesh<K::Point_3> Surface;
 
 py::dict optimize_surface(const std::vector<std::array<double, 3>>& p,
                           const std::vector<std::array<std::size_t, 3>>& triangles, const std::vector<int>& refs,
-                          const Options& o)
+                          const Options& o, const Triangle_measure& measure)
 {
   typedef Surface::Vertex_index V;
   typedef Surface::Face_index F;
@@ -638,7 +666,7 @@ py::dict optimize_surface(const std::vector<std::array<double, 3>>& p,
       if(CGAL::Polygon_mesh_processing::is_non_manifold_vertex(v, sm))
         throw std::invalid_argument("points[" + std::to_string(input_of[v]) + "] is a non-manifold vertex");
 
-    code = CGAL::backtrack_optimize_surface_mesh(sm, named_parameters(o, MB::Triangle_radius_ratio(), &st, visitor)
+    code = CGAL::backtrack_optimize_surface_mesh(sm, named_parameters(o, measure, &st, visitor)
                                                        .face_patch_map(patch));
 
     // The vertices in surface order: the input ones first (in the order of their first use),
@@ -681,7 +709,8 @@ py::dict optimize_surface(const std::vector<std::array<double, 3>>& p,
 }
 
 py::dict optimize_triangles(const Double_array& points, const Index_array& triangles,
-                            const std::optional<Index_array>& triangle_references, const py::dict& options)
+                            const std::optional<Index_array>& triangle_references, const std::string& measure,
+                            const py::dict& options)
 {
   if(points.ndim() != 2 || (points.shape(1) != 2 && points.shape(1) != 3))
     throw py::value_error("points must have shape (n, 2) or (n, 3)");
@@ -691,7 +720,8 @@ py::dict optimize_triangles(const Double_array& points, const Index_array& trian
   if(t.empty()) throw py::value_error("no triangles");
   const auto r = read_references(triangle_references, "triangle_references", t.size());
   const Options o = read_options(options);
-  return columns == 2 ? optimize_triangles_2(p, t, r, o) : optimize_surface(p, t, r, o);
+  const Triangle_measure m = triangle_measure(measure);
+  return columns == 2 ? optimize_triangles_2(p, t, r, o, m) : optimize_surface(p, t, r, o, m);
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -770,7 +800,7 @@ PYBIND11_MODULE(_core, m)
         py::arg("cell_references"), py::arg("boundary_triangles"), py::arg("triangle_references"),
         py::arg("measure"), py::arg("reorient"), py::arg("options"));
   m.def("optimize_triangles", &optimize_triangles, py::arg("points"), py::arg("triangles"),
-        py::arg("triangle_references"), py::arg("options"));
+        py::arg("triangle_references"), py::arg("measure"), py::arg("options"));
   m.def("quality_report", &quality_report, py::arg("points"), py::arg("cells"), py::arg("cell_references"));
   m.def("default_settings", &default_settings);
 #ifdef MESH_BACKTRACKING_PYTHON_ALL_MEASURES

@@ -72,6 +72,10 @@ OPTIONS = {
     "do_relocate_vertices": _BOOL,
 }
 _TETRAHEDRA_OPTIONS = dict(OPTIONS, measure=MEASURES, reorient=_BOOL)
+# The triangle measures: Triangle_radius_ratio (the default), Triangle_minimum_angle,
+# Triangle_mean_ratio.
+TRIANGLE_MEASURES = ("radius_ratio", "min_angle", "mean_ratio")
+_TRIANGLE_OPTIONS = dict(OPTIONS, measure=TRIANGLE_MEASURES)
 
 
 def _check_options(function, options, known):
@@ -181,16 +185,18 @@ def optimize_triangles(points, triangles, triangle_references=None, **options):
 
     triangles: (m, 3) vertex indices (2D: any orientation, the result is counter-clockwise;
     surfaces: consistently oriented, manifold); triangle_references: (m,) integers (default: all
-    1), the edges between different references are kept, as is the border. Returns a dict:
+    1), the edges between different references are kept, as is the border. The option measure is
+    "radius_ratio" (the default), "min_angle" or "mean_ratio" (TRIANGLE_MEASURES). Returns a dict:
     points, triangles, triangle_references, statistics, result.
     """
-    options = _check_options("optimize_triangles", options, OPTIONS)
+    options = _check_options("optimize_triangles", options, _TRIANGLE_OPTIONS)
+    measure = options.pop("measure", "radius_ratio")
     p = _points(points, (2, 3))
     t = _indices(triangles, 3, "triangles", len(p))
     if len(t) == 0:
         raise ValueError("triangles: no triangle")
     r = _references(triangle_references, "triangle_references", len(t))
-    return _core.optimize_triangles(p, t, r, options)
+    return _core.optimize_triangles(p, t, r, measure, options)
 
 
 def quality_report(points, cells, cell_references=None):

@@ -34,6 +34,8 @@ def _parser():
     p.add_argument("--output-format", help="meshio's name of the output format, e.g. vtu, gmsh22, medit "
                    "(default: from the extension; .msh: gmsh22, Gmsh 2.2 binary)")
     p.add_argument("--measure", choices=mb.MEASURES, help="tetrahedron quality measure (default: dihedral_alpha)")
+    p.add_argument("--triangle-measure", choices=mb.TRIANGLE_MEASURES,
+                   help="triangle quality measure (default: radius_ratio)")
     p.add_argument("--threshold", type=float, help="quality_threshold: an element is ill-shaped below it")
     p.add_argument("--final-threshold", type=float, help="final_quality_threshold: raise the threshold up to it")
     p.add_argument("--max-expansions", type=int, help="maximum_number_of_expansions (the step cap)")
@@ -138,6 +140,8 @@ def run(a):
     log = (lambda *x: None) if a.quiet else (lambda *x: print(*x))
     gmsh = _is_gmsh(a.output, a.output_format)
     if tets is not None:
+        if a.triangle_measure:
+            raise ValueError("--triangle-measure is for triangle meshes; this mesh has tetrahedra")
         if a.measure:
             options["measure"] = a.measure
         if a.reorient:
@@ -160,7 +164,10 @@ def run(a):
             raise ValueError("no tetrahedra and no triangles in the mesh (cells: %s)"
                              % (", ".join(sorted({c.type for c in mesh.cells})) or "none"))
         if a.measure or a.reorient:
-            raise ValueError("--measure and --reorient are for tetrahedra; this mesh has triangles only")
+            raise ValueError("--measure and --reorient are for tetrahedra; this mesh has triangles only"
+                             " (--triangle-measure for triangles)")
+        if a.triangle_measure:
+            options["measure"] = a.triangle_measure
         others = sorted({c.type for c in mesh.cells} - {"triangle"})
         if others:
             log("%s: ignored cells: %s" % (a.input, ", ".join(others)))

@@ -65,7 +65,7 @@ def main():
     E(ValueError, ["invalid mesh", "no tetrahedra"], opt, P, np.zeros((0, 4), dtype=np.int64))
     # Options.
     E(TypeError, ["unknown option", "'treshold'"], opt, P, C, treshold=0.3)
-    E(TypeError, ["unknown option", "'measure'"], tri, P2, T2, measure="gamma")
+    E(ValueError, ["measure", "'radius_ratio'"], tri, P2, T2, measure="gamma")
     E(ValueError, ["measure", "'dihedral_alpha'"], opt, P, C, measure="nonsense")
     E(ValueError, ["quality_threshold", ">= 0"], opt, P, C, quality_threshold=-1)
     E(ValueError, ["quality_threshold", ">= 0"], opt, P, C, quality_threshold=float("nan"))

@@ -92,6 +92,11 @@ def main():
     p = cli(surface, j("s.obj"))
     m = meshio.read(j("s.obj"))
     check(p.returncode == 0 and len(m.get_cells_type("triangle")) > 0, "a surface: .off -> .obj")
+    p = cli(surface, j("s_angle.obj"), "--triangle-measure", "min_angle")
+    check(p.returncode == 0 and os.path.exists(j("s_angle.obj")), "a surface with --triangle-measure min_angle")
+    p = cli(tetgen_mesh, j("t_angle.vtu"), "--triangle-measure", "min_angle")
+    check(p.returncode == 1 and "--triangle-measure" in p.stderr and not os.path.exists(j("t_angle.vtu")),
+          "--triangle-measure on tetrahedra: exit 1, nothing written")
 
     # Bad inputs: exit 1, a message, no output; an existing output is not touched.
     with open(j("garbage.vtu"), "w") as f:

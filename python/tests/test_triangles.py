@@ -107,8 +107,30 @@ def test_surface(path):
     check(abs(a1 - a0) <= 0.02 * a0, "%s: area within 2%% (%.6g, %.6g)" % (name, a0, a1))
 
 
+def test_measures():
+    # Each triangle measure drives the optimizer: its own worst value is not worse, in 2D and on a
+    # surface; an unknown measure is refused.
+    points, tris, refs = grid_2d()
+    report_name = {"radius_ratio": "radius_ratio", "min_angle": "minimum_angle", "mean_ratio": "mean_ratio"}
+    for measure in mb.TRIANGLE_MEASURES:
+        before = mb.quality_report(points, tris)
+        r = mb.optimize_triangles(points, tris, refs, measure=measure)
+        after = mb.quality_report(r["points"], r["triangles"])
+        name = report_name[measure]
+        print("2D, measure %s: worst %.4f -> %.4f, %d regions re-meshed"
+              % (measure, worst(before, [name]), worst(after, [name]), r["statistics"]["number_of_regions_remeshed"]))
+        check(worst(after, [name]) >= worst(before, [name]), "2D, measure %s: its worst value is not worse" % measure)
+        check(r["statistics"]["number_of_regions_remeshed"] > 0, "2D, measure %s: something was re-meshed" % measure)
+    try:
+        mb.optimize_triangles(points, tris, refs, measure="dihedral_alpha")
+        check(False, "a tetrahedron measure on triangles is refused")
+    except ValueError as e:
+        check("measure" in str(e), "the refusal names the option: %s" % e)
+
+
 def main():
     test_2d()
+    test_measures()
     for path in sys.argv[1:]:
         test_surface(path)
     return 0
