@@ -77,6 +77,53 @@ inline std::string lower_extension(const std::string& path)
 // face) are removed; `isolated` is their number.
 inline void check_triangle_mesh(Surface& mesh, const std::string& path, bool& planar, std::size_t& isolated);
 
+// The header of a .ply file, checked before CGAL's reader sees it: that reader takes a `property`
+// line before any `element` line as a property of an element that does not exist (undefined
+// behaviour). The header must start with `ply`, give its `format`, declare each property after an
+// element and end with `end_header`.
+inline void check_ply_header(const std::string& path)
+{
+  std::ifstream in(path, std::ios::binary);
+  std::string line;
+  std::size_t n = 0;
+  bool format = false, element = false;
+  auto fail = [&](const std::string& why) {
+    throw Input_error(path + ": line " + std::to_string(n) + " of the PLY header: " + why);
+  };
+  while(n < 100000 && std::getline(in, line)) {
+    ++n;
+    if(!line.empty() && line.back() == '\r') line.pop_back();
+    std::istringstream words(line);
+    std::string w;
+    words >> w;
+    if(n == 1) {
+      if(w != "ply") fail("a PLY file starts with 'ply'");
+      continue;
+    }
+    if(w == "end_header") {
+      if(!format) fail("no 'format' line before 'end_header'");
+      return;
+    }
+    if(w == "format") {
+      std::string kind, version;
+      words >> kind >> version;
+      if(kind != "ascii" && kind != "binary_little_endian" && kind != "binary_big_endian")
+        fail("unknown format '" + kind + "'");
+      format = true;
+    } else if(w == "element") {
+      std::string name;
+      long long count = -1;
+      if(!(words >> name >> count) || count < 0) fail("'element' takes a name and a count");
+      element = true;
+    } else if(w == "property") {
+      if(!element) fail("a property before any element");
+    } else if(w != "comment" && w != "obj_info" && !w.empty()) {
+      fail("unknown keyword '" + w + "'");
+    }
+  }
+  fail("no 'end_header'");
+}
+
 inline Surface read_triangle_mesh(const std::string& path, bool& planar, std::size_t& isolated)
 {
   std::error_code ec;
@@ -88,6 +135,7 @@ inline Surface read_triangle_mesh(const std::string& path, bool& planar, std::si
     std::ifstream probe(path, std::ios::binary);
     if(!probe) throw Input_error(path + ": cannot be opened");
   }
+  if(lower_extension(path) == ".ply") check_ply_header(path);
   Surface mesh;
   bool ok = false;
   try {

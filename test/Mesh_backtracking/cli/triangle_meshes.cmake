@@ -270,6 +270,13 @@ elseif(CASE STREQUAL "not_a_mesh")
 elseif(CASE STREQUAL "empty_mesh")
   file(WRITE "${in}" "OFF\n0 0 0\n")
   set(expect "in\\.off: (no faces|cannot be read)")
+elseif(CASE STREQUAL "ply_property_before_element")
+  # CGAL's PLY reader takes such a property for one of an element that does not exist (undefined
+  # behaviour: found by the reader fuzz target).
+  set(in "${dir}/in.ply")
+  file(WRITE "${in}" "ply\nformat ascii 1.0\nproperty double x\nproperty double y\nproperty double z\n"
+                     "element face 1\nproperty list uchar int vertex_indices\nend_header\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n")
+  set(expect "in\\.ply: line 3 of the PLY header: a property before any element")
 elseif(CASE STREQUAL "quadrilaterals")
   file(WRITE "${in}" "OFF\n8 6 0\n0 0 0\n1 0 0\n1 1 0\n0 1 0\n0 0 1\n1 0 1\n1 1 1\n0 1 1\n"
                      "4 0 3 2 1\n4 4 5 6 7\n4 0 1 5 4\n4 1 2 6 5\n4 2 3 7 6\n4 3 0 4 7\n")
