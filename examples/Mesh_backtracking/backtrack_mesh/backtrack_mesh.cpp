@@ -604,28 +604,6 @@ void write_json(std::ostream& os, const Options& o, const std::string& input_nam
      << "}\n";
 }
 
-// The CSV report: the lines of the quality reports before and after and of the statistics, each
-// after its stage.
-void write_csv(std::ostream& os, const MB::Quality_report& before, const MB::Quality_report& after,
-               const MB::Backtracking_statistics& st)
-{
-  os << "stage,quantity,key,value\n";
-  auto lines = [&os](const char* stage, const std::string& csv) {
-    std::istringstream in(csv);
-    std::string line;
-    std::getline(in, line); // header
-    while(std::getline(in, line))
-      if(!line.empty()) os << stage << "," << line << "\n";
-  };
-  std::ostringstream b, a, s;
-  MIO::write_quality_report_csv(b, before);
-  MIO::write_quality_report_csv(a, after);
-  MIO::write_statistics_csv(s, st);
-  lines("before", b.str());
-  lines("after", a.str());
-  lines("statistics", s.str());
-}
-
 // ---------------------------------------------------------------------------------------------
 // Histogram with gnuplot
 // ---------------------------------------------------------------------------------------------
@@ -937,7 +915,7 @@ int run(const Options& o)
     json_file->close_stream();
   }
   if(csv_file) {
-    write_csv(csv_file->stream(), before, after, st);
+    MIO::write_run_csv(csv_file->stream(), before, after, st);
     csv_file->close_stream();
   }
   if(histogram_file)

@@ -659,22 +659,7 @@ int run_triangle_mesh(const Options& o, Visitor& visitor, volatile std::sig_atom
     json_file->close_stream();
   }
   if(csv_file) {
-    std::ostream& os = csv_file->stream();
-    os << "stage,quantity,key,value\n";
-    auto lines = [&os](const char* stage, const std::string& csv) {
-      std::istringstream in(csv);
-      std::string line;
-      std::getline(in, line); // header
-      while(std::getline(in, line))
-        if(!line.empty()) os << stage << "," << line << "\n";
-    };
-    std::ostringstream b, a, s;
-    MIO::write_quality_report_csv(b, before);
-    MIO::write_quality_report_csv(a, after);
-    MIO::write_statistics_csv(s, st);
-    lines("before", b.str());
-    lines("after", a.str());
-    lines("statistics", s.str());
+    MIO::write_run_csv(csv_file->stream(), before, after, st);
     csv_file->close_stream();
   }
   for(Atomic_output_file* f : {mesh_file.get(), json_file.get(), csv_file.get()})

@@ -15,20 +15,11 @@
 
 cmake_minimum_required(VERSION 3.18)
 
-if(NOT EXISTS "${TOOL_PATH_FILE}")
-  message("SKIPPED: backtrack_mesh was not built (${TOOL_PATH_FILE} not found)")
-  return()
-endif()
-file(READ "${TOOL_PATH_FILE}" tool)
-string(STRIP "${tool}" tool)
-if(NOT EXISTS "${tool}")
-  message("SKIPPED: backtrack_mesh was not built (${tool} not found)")
-  return()
-endif()
+include("${CMAKE_CURRENT_LIST_DIR}/program_under_test.cmake")
+mb_cli_program(tool)
 
 set(dir "${WORK_DIR}/${CASE}")
-file(REMOVE_RECURSE "${dir}")
-file(MAKE_DIRECTORY "${dir}")
+mb_cli_fresh_dir("${dir}")
 set(in "${dir}/in.mesh")
 set(out "${dir}/out.mesh")
 

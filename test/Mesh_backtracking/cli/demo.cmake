@@ -8,18 +8,9 @@
 #   cmake -DTOOL_PATH_FILE=<file holding the program's path> -DWORK_DIR=<folder> -P demo.cmake
 
 cmake_minimum_required(VERSION 3.18)
-if(NOT EXISTS "${TOOL_PATH_FILE}")
-  message("SKIPPED: backtrack_mesh was not built (${TOOL_PATH_FILE} not found)")
-  return()
-endif()
-file(READ "${TOOL_PATH_FILE}" tool)
-string(STRIP "${tool}" tool)
-if(NOT EXISTS "${tool}")
-  message("SKIPPED: backtrack_mesh was not built (${tool} not found)")
-  return()
-endif()
-file(REMOVE_RECURSE "${WORK_DIR}")
-file(MAKE_DIRECTORY "${WORK_DIR}")
+include("${CMAKE_CURRENT_LIST_DIR}/program_under_test.cmake")
+mb_cli_program(tool)
+mb_cli_fresh_dir("${WORK_DIR}")
 find_program(gnuplot gnuplot)
 
 foreach(run 1 2)

@@ -26,19 +26,10 @@
 
 cmake_minimum_required(VERSION 3.18)
 
-if(NOT EXISTS "${TOOL_PATH_FILE}")
-  message("SKIPPED: backtrack_mesh was not built (${TOOL_PATH_FILE} not found)")
-  return()
-endif()
-file(READ "${TOOL_PATH_FILE}" tool)
-string(STRIP "${tool}" tool)
-if(NOT EXISTS "${tool}")
-  message("SKIPPED: backtrack_mesh was not built (${tool} not found)")
-  return()
-endif()
+include("${CMAKE_CURRENT_LIST_DIR}/program_under_test.cmake")
+mb_cli_program(tool)
 set(dir "${WORK_DIR}/${MODE}")
-file(REMOVE_RECURSE "${dir}")
-file(MAKE_DIRECTORY "${dir}")
+mb_cli_fresh_dir("${dir}")
 
 # run(INPUT OUTPUT VAR): backtrack_mesh INPUT --threshold 0 -o OUTPUT; VAR gets "V T S L" from its
 # summary line (vertices, tetrahedra, subdomains, listed triangles of non-zero reference).

@@ -22,20 +22,11 @@
 
 cmake_minimum_required(VERSION 3.19) # string(JSON)
 
-if(NOT EXISTS "${TOOL_PATH_FILE}")
-  message("SKIPPED: backtrack_mesh was not built (${TOOL_PATH_FILE} not found)")
-  return()
-endif()
-file(READ "${TOOL_PATH_FILE}" tool)
-string(STRIP "${tool}" tool)
-if(NOT EXISTS "${tool}")
-  message("SKIPPED: backtrack_mesh was not built (${tool} not found)")
-  return()
-endif()
+include("${CMAKE_CURRENT_LIST_DIR}/program_under_test.cmake")
+mb_cli_program(tool)
 
 set(dir "${WORK_DIR}/${CASE}")
-file(REMOVE_RECURSE "${dir}")
-file(MAKE_DIRECTORY "${dir}")
+mb_cli_fresh_dir("${dir}")
 
 # data_mesh(<var> <name>): the path of CGAL's data file meshes/<name>, or SKIPPED.
 macro(data_mesh var name)

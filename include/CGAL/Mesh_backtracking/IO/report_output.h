@@ -504,6 +504,33 @@ inline void write_statistics_csv(std::ostream& os, const Backtracking_statistics
   os << std::flush;
 }
 
+/*!
+\ingroup PkgMeshBacktrackingRef
+writes the reports of a run as one CSV table with the header `stage,quantity,key,value`: the
+lines of `write_quality_report_csv()` for `before` (stage `before`) and for `after` (stage
+`after`), then those of `write_statistics_csv()` for `s` (stage `statistics`).
+*/
+inline void write_run_csv(std::ostream& os, const Quality_report& before, const Quality_report& after,
+                          const Backtracking_statistics& s)
+{
+  os << "stage,quantity,key,value\n";
+  auto lines = [&os](const char* stage, const std::string& csv) {
+    std::istringstream in(csv);
+    std::string line;
+    std::getline(in, line); // the header
+    while(std::getline(in, line))
+      if(!line.empty()) os << stage << "," << line << "\n";
+  };
+  std::ostringstream b, a, st;
+  write_quality_report_csv(b, before);
+  write_quality_report_csv(a, after);
+  write_statistics_csv(st, s);
+  lines("before", b.str());
+  lines("after", a.str());
+  lines("statistics", st.str());
+  os << std::flush;
+}
+
 } // namespace IO
 } // namespace Mesh_backtracking
 } // namespace CGAL
