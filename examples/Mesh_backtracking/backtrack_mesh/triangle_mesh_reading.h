@@ -15,7 +15,8 @@
 #include <CGAL/Surface_mesh.h>
 #include <CGAL/Triangulation_data_structure_2.h>
 #include <CGAL/Triangulation_vertex_base_2.h>
-#include <CGAL/boost/graph/IO/polygon_mesh_io.h>
+#include <CGAL/IO/polygon_soup_io.h>
+#include <CGAL/boost/graph/Euler_operations.h>
 #include <CGAL/boost/graph/helpers.h>
 
 #include <CGAL/Mesh_backtracking/IO/medit.h>
@@ -23,6 +24,7 @@
 #include <array>
 #include <cctype>
 #include <cmath>
+#include <cstdlib>
 #include <cstddef>
 #include <filesystem>
 #include <fstream>
@@ -79,14 +81,17 @@ inline void check_triangle_mesh(Surface& mesh, const std::string& path, bool& pl
 
 // The header of a .ply file, checked before CGAL's reader sees it: that reader takes a `property`
 // line before any `element` line as a property of an element that does not exist (undefined
-// behaviour). The header must start with `ply`, give its `format`, declare each property after an
-// element and end with `end_header`.
+// behaviour), and fails an assertion (a null pointer dereference where assertions are off) on a
+// coordinate or normal of a vertex that is not a floating-point property. The header must start
+// with `ply`, give its `format`, declare each property after an element, give the coordinates and
+// normals of the vertices as float or double and end with `end_header`.
 inline void check_ply_header(const std::string& path)
 {
   std::ifstream in(path, std::ios::binary);
   std::string line;
   std::size_t n = 0;
   bool format = false, element = false;
+  std::string element_name;
   auto fail = [&](const std::string& why) {
     throw Input_error(path + ": line " + std::to_string(n) + " of the PLY header: " + why);
   };
@@ -111,12 +116,17 @@ inline void check_ply_header(const std::string& path)
         fail("unknown format '" + kind + "'");
       format = true;
     } else if(w == "element") {
-      std::string name;
       long long count = -1;
-      if(!(words >> name >> count) || count < 0) fail("'element' takes a name and a count");
+      if(!(words >> element_name >> count) || count < 0) fail("'element' takes a name and a count");
       element = true;
     } else if(w == "property") {
       if(!element) fail("a property before any element");
+      std::string type, name;
+      words >> type >> name;
+      if(element_name == "vertex" && (name == "x" || name == "y" || name == "z" || name == "nx" || name == "ny" ||
+                                      name == "nz") &&
+         type != "float" && type != "double" && type != "float32" && type != "float64")
+        fail("the vertex property '" + name + "' is of type '" + type + "' (float or double expected)");
     } else if(w != "comment" && w != "obj_info" && !w.empty()) {
       fail("unknown keyword '" + w + "'");
     }
@@ -124,6 +134,112 @@ inline void check_ply_header(const std::string& path)
   fail("no 'end_header'");
 }
 
+// The face indices of an ASCII .off file, checked before CGAL's reader sees them: that reader
+// reads each index as a floating-point number and converts it to an unsigned integer, which is
+// undefined behaviour for a negative, too large or non-finite value. Each index must be a whole
+// number in [0, number of vertices). The layout is CGAL's: a header (the keyword, ending with
+// "OFF", then the three counts), one line a vertex, one line a face; '#' starts a comment. A binary
+// file (reading 32-bit integers) and a file that does not follow this layout are left to CGAL.
+inline void check_off_face_indices(const std::string& path)
+{
+  std::ifstream in(path, std::ios::binary);
+  std::string line;
+  std::size_t line_number = 0;
+  // The next line with a token, split into tokens; false at the end of the file.
+  auto next_tokens = [&](std::vector<std::string>& tokens) {
+    tokens.clear();
+    while(tokens.empty() && std::getline(in, line)) {
+      ++line_number;
+      const std::size_t hash = line.find('#');
+      if(hash != std::string::npos) line.erase(hash);
+      std::istringstream words(line);
+      for(std::string w; words >> w;) tokens.push_back(w);
+    }
+    return !tokens.empty();
+  };
+  auto as_number = [](const std::string& w, double& x) {
+    char* end = nullptr;
+    x = std::strtod(w.c_str(), &end);
+    return end != w.c_str() && *end == '\0' && std::isfinite(x);
+  };
+  std::vector<std::string> tokens;
+  if(!next_tokens(tokens)) return;
+  const std::string& keyword = tokens.front();
+  if(keyword.size() < 3 || keyword.compare(keyword.size() - 3, 3, "OFF") != 0) return;
+  std::size_t t = 1;
+  if(t < tokens.size() && tokens[t] == "BINARY") return;
+  std::vector<double> counts;
+  while(counts.size() < 3) {
+    if(t == tokens.size()) {
+      if(!next_tokens(tokens)) return;
+      t = 0;
+    }
+    double x;
+    if(!as_number(tokens[t++], x)) return;
+    counts.push_back(x);
+  }
+  if(counts[0] < 0 || counts[1] < 0 || counts[0] > 1e15 || counts[1] > 1e15) return;
+  const double vertices = counts[0];
+  for(double v = 0; v < vertices; ++v)
+    if(!next_tokens(tokens)) return;
+  for(std::size_t f = 1; double(f) <= counts[1]; ++f) {
+    if(!next_tokens(tokens)) return;
+    const std::string at = path + ":" + std::to_string(line_number) + ": face " + std::to_string(f);
+    double k;
+    if(!as_number(tokens[0], k) || k < 0 || k != std::floor(k))
+      throw Input_error(at + ": the number of its vertices is not a whole number ('" + tokens[0] + "')");
+    if(double(tokens.size() - 1) < k)
+      throw Input_error(at + ": " + tokens[0] + " vertices announced, " + std::to_string(tokens.size() - 1) + " given");
+    for(std::size_t j = 1; double(j) <= k; ++j) {
+      double x;
+      if(!as_number(tokens[j], x) || x < 0 || x >= vertices || x != std::floor(x))
+        throw Input_error(at + ": vertex index '" + tokens[j] + "' is not a whole number in [0, " +
+                          std::to_string(static_cast<long long>(vertices)) + ")");
+    }
+  }
+}
+
+// The faces `polygons` (indices into `points`, from 0) as a surface mesh, added one by one with
+// CGAL::Euler::add_face(): an index out of range, a face of fewer than three vertices or with a
+// repeated vertex, and a face that does not fit the faces before it into an oriented manifold
+// surface throw Input_error naming the face (`what` and its number from 1). `reference`, when
+// given, gets reference(i) for the face of polygons[i].
+template <typename Polygons, typename Reference>
+Surface surface_of_polygons(const std::vector<K::Point_3>& points, const Polygons& polygons, const std::string& path,
+                            const char* what, const Reference& reference)
+{
+  Surface mesh;
+  std::vector<Surface_vertex> v;
+  v.reserve(points.size());
+  for(const K::Point_3& p : points) v.push_back(mesh.add_vertex(p));
+  std::vector<Surface_vertex> face;
+  for(std::size_t i = 0; i < polygons.size(); ++i) {
+    const std::string name = path + ": " + what + " " + std::to_string(i + 1);
+    face.clear();
+    for(const auto k : polygons[i]) {
+      if(std::size_t(k) >= v.size())
+        throw Input_error(name + " has a vertex out of range (index " + std::to_string(k) + ", " +
+                          std::to_string(v.size()) + " vertices)");
+      face.push_back(v[std::size_t(k)]);
+    }
+    if(face.size() < 3)
+      throw Input_error(name + " has " + std::to_string(face.size()) + " vertices");
+    for(std::size_t a = 0; a < face.size(); ++a)
+      for(std::size_t b = a + 1; b < face.size(); ++b)
+        if(face[a] == face[b])
+          throw Input_error(name + " has a repeated vertex (index " + std::to_string(std::size_t(face[a])) + ")");
+    const Surface_face f = CGAL::Euler::add_face(face, mesh);
+    if(f == Surface::null_face())
+      throw Input_error(name + " does not fit the others into an oriented manifold surface (an edge in more "
+                        "than two faces, or neighbouring faces of opposite orientations)");
+    reference(f, i);
+  }
+  return mesh;
+}
+
+// Reads the file with CGAL's polygon soup reader of its format (CGAL's polygon mesh readers do not
+// check that face indices are in range), then builds the mesh with surface_of_polygons() and checks
+// it with check_triangle_mesh().
 inline Surface read_triangle_mesh(const std::string& path, bool& planar, std::size_t& isolated)
 {
   std::error_code ec;
@@ -136,18 +252,18 @@ inline Surface read_triangle_mesh(const std::string& path, bool& planar, std::si
     if(!probe) throw Input_error(path + ": cannot be opened");
   }
   if(lower_extension(path) == ".ply") check_ply_header(path);
-  Surface mesh;
+  if(lower_extension(path) == ".off") check_off_face_indices(path);
+  std::vector<K::Point_3> points;
+  std::vector<std::vector<std::size_t>> polygons;
   bool ok = false;
   try {
-    ok = CGAL::IO::read_polygon_mesh(path, mesh, CGAL::parameters::verbose(false));
+    ok = CGAL::IO::read_polygon_soup(path, points, polygons, CGAL::parameters::verbose(false));
   } catch(const std::exception& e) {
     throw Input_error(path + ": cannot be read as " + lower_extension(path) + ": " + e.what());
   }
   if(!ok)
-    throw Input_error(path + ": cannot be read as a " + lower_extension(path) +
-                      " polygon mesh (a broken file, or faces that do not form an oriented manifold "
-                      "surface: an edge in more than two faces, or neighbouring faces of opposite "
-                      "orientations)");
+    throw Input_error(path + ": cannot be read as a " + lower_extension(path) + " file of polygons");
+  Surface mesh = surface_of_polygons(points, polygons, path, "face", [](Surface_face, std::size_t) {});
   check_triangle_mesh(mesh, path, planar, isolated);
   return mesh;
 }
@@ -211,24 +327,16 @@ inline const char* reference_property() { return "f:backtrack_mesh_reference"; }
 inline Surface surface_of_triangles(const CGAL::Mesh_backtracking::IO::Medit_mesh& m, const std::string& path,
                                     bool& planar, std::size_t& isolated)
 {
-  Surface mesh;
+  std::vector<K::Point_3> points;
+  points.reserve(m.vertices.size());
+  for(const auto& p : m.vertices) points.emplace_back(p[0], p[1], p[2]);
+  // The mesh is built first, its property after: surface_of_polygons() makes the mesh.
+  std::vector<Surface_face> faces_of_triangles(m.triangles.size());
+  Surface mesh = surface_of_polygons(points, m.triangles, path, "triangle",
+                                     [&](Surface_face f, std::size_t i) { faces_of_triangles[i] = f; });
   auto ref = mesh.add_property_map<Surface_face, int>(reference_property(), 0).first;
-  std::vector<Surface_vertex> v;
-  v.reserve(m.vertices.size());
-  for(const auto& p : m.vertices) v.push_back(mesh.add_vertex(K::Point_3(p[0], p[1], p[2])));
-  for(std::size_t i = 0; i < m.triangles.size(); ++i) {
-    const auto& t = m.triangles[i];
-    for(std::size_t k : t)
-      if(k >= v.size()) throw Input_error(path + ": triangle " + std::to_string(i + 1) + " has a vertex out of range");
-    const Surface_face f = (t[0] == t[1] || t[1] == t[2] || t[0] == t[2])
-                             ? Surface::null_face()
-                             : mesh.add_face(v[t[0]], v[t[1]], v[t[2]]);
-    if(f == Surface::null_face())
-      throw Input_error(path + ": triangle " + std::to_string(i + 1) +
-                        " does not fit the others into an oriented manifold surface (a repeated vertex, an edge in "
-                        "more than two triangles, or neighbouring triangles of opposite orientations)");
-    put(ref, f, i < m.triangle_references.size() ? m.triangle_references[i] : 0);
-  }
+  for(std::size_t i = 0; i < m.triangles.size(); ++i)
+    put(ref, faces_of_triangles[i], i < m.triangle_references.size() ? m.triangle_references[i] : 0);
   check_triangle_mesh(mesh, path, planar, isolated);
   return mesh;
 }

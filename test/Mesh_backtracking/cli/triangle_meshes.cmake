@@ -257,7 +257,7 @@ elseif(CASE STREQUAL "missing_file")
   set(expect "in\\.off: no such file$")
 elseif(CASE STREQUAL "not_a_mesh")
   file(WRITE "${in}" "hello\n")
-  set(expect "in\\.off: cannot be read as a \\.off polygon mesh")
+  set(expect "in\\.off: cannot be read as a \\.off file of polygons")
 elseif(CASE STREQUAL "empty_mesh")
   file(WRITE "${in}" "OFF\n0 0 0\n")
   set(expect "in\\.off: (no faces|cannot be read)")
@@ -268,6 +268,13 @@ elseif(CASE STREQUAL "ply_property_before_element")
   file(WRITE "${in}" "ply\nformat ascii 1.0\nproperty double x\nproperty double y\nproperty double z\n"
                      "element face 1\nproperty list uchar int vertex_indices\nend_header\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n")
   set(expect "in\\.ply: line 3 of the PLY header: a property before any element")
+elseif(CASE STREQUAL "ply_integer_coordinate")
+  # CGAL's PLY reader asserts that a coordinate is a float or a double (and dereferences a null
+  # pointer where assertions are off: found by the reader fuzz target).
+  set(in "${dir}/in.ply")
+  file(WRITE "${in}" "ply\nformat ascii 1.0\nelement vertex 3\nproperty int x\nproperty double y\nproperty double z\n"
+                     "element face 1\nproperty list uchar int vertex_indices\nend_header\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n")
+  set(expect "in\\.ply: line 4 of the PLY header: the vertex property 'x' is of type 'int' \\(float or double expected\\)$")
 elseif(CASE STREQUAL "quadrilaterals")
   file(WRITE "${in}" "OFF\n8 6 0\n0 0 0\n1 0 0\n1 1 0\n0 1 0\n0 0 1\n1 0 1\n1 1 1\n0 1 1\n"
                      "4 0 3 2 1\n4 4 5 6 7\n4 0 1 5 4\n4 1 2 6 5\n4 2 3 7 6\n4 3 0 4 7\n")
@@ -280,7 +287,29 @@ elseif(CASE STREQUAL "degenerate_triangle")
   set(expect "in\\.off: 1 degenerate triangles \\(zero area")
 elseif(CASE STREQUAL "non_manifold_edge")
   file(WRITE "${in}" "OFF\n5 3 0\n0 0 0\n1 0 0\n0 1 0\n0 -1 0\n0 0 1\n3 0 1 2\n3 1 0 3\n3 0 1 4\n")
-  set(expect "in\\.off: cannot be read as a \\.off polygon mesh")
+  set(expect "in\\.off: face 3 does not fit the others into an oriented manifold surface")
+elseif(CASE STREQUAL "off_index_out_of_range" OR CASE STREQUAL "obj_index_out_of_range" OR CASE STREQUAL "off_negative_index"
+       OR CASE STREQUAL "ply_index_out_of_range")
+  # CGAL's polygon mesh readers take such an index as it is (found by the reader fuzz target).
+  if(CASE STREQUAL "off_index_out_of_range")
+    file(WRITE "${in}" "OFF\n4 4 0\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n3 0 2 1\n3 0 1 3\n3 0 3 9\n3 1 2 3\n")
+    set(expect "in\\.off:9: face 3: vertex index '9' is not a whole number in \\[0, 4\\)$")
+  elseif(CASE STREQUAL "off_negative_index")
+    # CGAL's reader converts the index -2 to an unsigned integer (undefined behaviour: found by
+    # the reader fuzz target).
+    file(WRITE "${in}" "OFF\n4 4 0\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n3 0 2 1\n3 0 1 3\n3 0 3 2\n3 1 -2 3 # x\n")
+    set(expect "in\\.off:10: face 4: vertex index '-2' is not a whole number in \\[0, 4\\)$")
+  elseif(CASE STREQUAL "obj_index_out_of_range")
+    set(in "${dir}/in.obj")
+    file(WRITE "${in}" "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 0 1\nf 1 3 2\nf 1 2 4\nf 1 4 3\nf 2 3 70000\n")
+    set(expect "in\\.obj: (face 4 has a vertex out of range \\(index 69999, 4 vertices\\)|cannot be read)")
+  else()
+    set(in "${dir}/in.ply")
+    file(WRITE "${in}" "ply\nformat ascii 1.0\nelement vertex 4\nproperty double x\nproperty double y\nproperty double z\n"
+                       "element face 4\nproperty list uchar int vertex_indices\nend_header\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n"
+                       "3 0 2 1\n3 0 1 3\n3 0 3 2\n3 1 2 -5\n")
+    set(expect "in\\.ply: face 4 has a vertex out of range \\(index [0-9]+, 4 vertices\\)$")
+  endif()
 elseif(CASE STREQUAL "non_manifold_vertex")
   file(WRITE "${in}" "OFF\n5 2 0\n0 0 1\n1 0 1\n0 1 1\n-1 0 1\n0 -1 1\n3 0 1 2\n3 0 3 4\n")
   set(expect "in\\.off: (1 non-manifold vertices|cannot be read)")
@@ -350,14 +379,14 @@ elseif(CASE STREQUAL "truncated_binary_stl" OR CASE STREQUAL "truncated_binary_p
     string(CONCAT script "import struct,sys\np=[(0,0,0),(1,0,0),(0,1,0),(0,0,1)]\nt=[(0,2,1),(0,1,3)]\n"
                "b=b'binary'.ljust(80,b' ')+struct.pack('<I',4)+b''.join(struct.pack('<3f',0,0,0)+b''.join(struct.pack('<3f',*p[i]) for i in f)+b'\\0\\0' for f in t)\n"
                "open(sys.argv[1],'wb').write(b)\n")
-    set(expect "in\\.stl: cannot be read as a \\.stl polygon mesh")
+    set(expect "in\\.stl: cannot be read as a \\.stl file of polygons")
   else()
     set(in "${dir}/in.ply")
     string(CONCAT script "import struct,sys\np=[(0,0,0),(1,0,0),(0,1,0),(0,0,1)]\nt=[(0,2,1),(0,1,3)]\n"
                "h=b'ply\\nformat binary_little_endian 1.0\\nelement vertex 4\\nproperty double x\\nproperty double y\\nproperty double z\\nelement face 4\\nproperty list uchar int vertex_indices\\nend_header\\n'\n"
                "b=h+b''.join(struct.pack('<3d',*v) for v in p)+b''.join(struct.pack('<B3i',3,*f) for f in t)\n"
                "open(sys.argv[1],'wb').write(b)\n")
-    set(expect "in\\.ply: cannot be read as a \\.ply polygon mesh")
+    set(expect "in\\.ply: cannot be read as a \\.ply file of polygons")
   endif()
   execute_process(COMMAND "${PYTHON}" -c "${script}" "${in}" RESULT_VARIABLE s ERROR_VARIABLE e)
   if(NOT s EQUAL 0)

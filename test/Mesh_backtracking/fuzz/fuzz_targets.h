@@ -157,14 +157,11 @@ inline int fuzz_triangle_file(const std::uint8_t* data, std::size_t size, const 
   return 0;
 }
 
-// `triangle_files`: whether the inputs 0x05..0x08 are read. The libFuzzer program leaves them out
-// (see fuzz_medit_reader.cpp); the replay of the corpus and of the regressions reads them.
-inline int fuzz_medit_reader(const std::uint8_t* data, std::size_t size, bool triangle_files = true)
+inline int fuzz_medit_reader(const std::uint8_t* data, std::size_t size)
 {
   namespace IO = MB::IO;
   // 0x05..0x08: a triangle mesh file.
   if(size > 0 && data[0] >= 5 && data[0] <= 8) {
-    if(!triangle_files) return 0;
     const char* ext[] = {".off", ".obj", ".ply", ".stl"};
     return fuzz_triangle_file(data + 1, size - 1, ext[data[0] - 5]);
   }
