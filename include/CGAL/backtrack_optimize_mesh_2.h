@@ -225,6 +225,14 @@ A triangulation of dimension lower than 2 is left as it is.
     \cgalParamType{`CGAL::Mesh_backtracking::Backtracking_statistics*`}
     \cgalParamDefault{`nullptr` (none written)}
   \cgalParamNEnd
+  \cgalParamNBegin{remaining_ill_shaped_elements}
+    \cgalParamDescription{an output iterator to which the run writes every element still below the
+                          quality threshold when it ends, with its quality and the reason of the
+                          last refusal of a region grown from it}
+    \cgalParamType{an output iterator accepting
+                   `CGAL::Mesh_backtracking::Remaining_ill_shaped_element<H>`, with `H` `Triangulation::Face_handle`}
+    \cgalParamDefault{none (nothing written, and no reason kept)}
+  \cgalParamNEnd
   \cgalParamNBegin{verbose}
     \cgalParamDescription{print progress and statistics to `std::cerr`}
     \cgalParamType{`bool`}

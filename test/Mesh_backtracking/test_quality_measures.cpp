@@ -620,6 +620,78 @@ void test_nearly_flat(CGAL::Random& rng)
   MB_CHECK(n > 200);
 }
 
+// The upper bounds on a triangle and for a dihedral angle: no tetrahedron is above them (random
+// tetrahedra of every shape, each face and each dihedral angle); the exact ones (gamma, mean
+// ratio) are reached by the apex above the centroid at the height sqrt(2L/9); the equilateral
+// triangle allows 1.
+void test_upper_bounds(CGAL::Random& rng)
+{
+  std::cout << "upper bounds on a triangle and for a dihedral angle" << std::endl;
+  const MB::Normalized_gamma_3 gamma;
+  const MB::Radius_ratio_3 alpha;
+  const MB::Minimum_dihedral_angle_3 dihedral;
+  const MB::Dihedral_and_radius_ratio_3 both;
+  const MB::Mean_ratio_3 mean_ratio;
+  double tightest[4] = {0., 0., 0., 0.}; // the largest ratio value/bound seen: alpha on a triangle, on an angle; both on an angle
+  int n = 0;
+  for(int i = 0; i < 20000; ++i) {
+    Tet t;
+    for(int k = 0; k < 4; ++k) t[k] = Point_3(rng.get_double(-1, 1), rng.get_double(-1, 1), rng.get_double(-1, 1));
+    const double s = std::pow(10., rng.get_double(-4, 0));
+    if(i % 3 == 1) t[3] = CGAL::centroid(t[0], t[1], t[2]) + s * Vector_3(rng.get_double(-1, 1), rng.get_double(-1, 1), rng.get_double(-1, 1));
+    if(i % 3 == 2) t[1] = t[0] + s * Vector_3(rng.get_double(-1, 1), rng.get_double(-1, 1), rng.get_double(-1, 1));
+    t = positive(t);
+    if(CGAL::orientation(t[0], t[1], t[2], t[3]) != CGAL::POSITIVE) continue;
+    ++n;
+    const double values[5] = {gamma(t[0], t[1], t[2], t[3]), alpha(t[0], t[1], t[2], t[3]),
+                              dihedral(t[0], t[1], t[2], t[3]), both(t[0], t[1], t[2], t[3]),
+                              mean_ratio(t[0], t[1], t[2], t[3])};
+    for(int f = 0; f < 4; ++f) {
+      const Point_3 &a = t[(f + 1) % 4], &b = t[(f + 2) % 4], &c = t[(f + 3) % 4];
+      MB_CHECK_MSG(values[0] <= MB::quality_upper_bound_on_triangle(gamma, a, b, c), "gamma above its bound on a face");
+      MB_CHECK_MSG(values[1] <= MB::quality_upper_bound_on_triangle(alpha, a, b, c), "alpha above its bound on a face");
+      MB_CHECK(MB::quality_upper_bound_on_triangle(dihedral, a, b, c) == std::numeric_limits<double>::infinity());
+      MB_CHECK_MSG(values[3] <= MB::quality_upper_bound_on_triangle(both, a, b, c), "dihedral+alpha above its bound on a face");
+      MB_CHECK_MSG(values[4] <= MB::quality_upper_bound_on_triangle(mean_ratio, a, b, c), "mean ratio above its bound on a face");
+      tightest[0] = (std::max)(tightest[0], values[1] / MB::quality_upper_bound_on_triangle(alpha, a, b, c));
+    }
+    for(int u = 0; u < 4; ++u)
+      for(int v = u + 1; v < 4; ++v) {
+        int w = 0;
+        while(w == u || w == v) ++w;
+        const int x = 6 - u - v - w;
+        // CGAL's angle, plus its rounding error (that of an arc cosine near 0 or 180 degrees).
+        const double angle = std::abs(CGAL::approximate_dihedral_angle(t[u], t[v], t[w], t[x])) + 1e-6;
+        MB_CHECK_MSG(values[1] <= MB::quality_upper_bound_for_dihedral_angle(alpha, angle), "alpha above its bound for an angle of " << angle);
+        MB_CHECK_MSG(values[2] <= MB::quality_upper_bound_for_dihedral_angle(dihedral, angle), "min dihedral above its bound");
+        MB_CHECK_MSG(values[3] <= MB::quality_upper_bound_for_dihedral_angle(both, angle), "dihedral+alpha above its bound");
+        MB_CHECK(MB::quality_upper_bound_for_dihedral_angle(gamma, angle) == std::numeric_limits<double>::infinity());
+        tightest[1] = (std::max)(tightest[1], values[1] / MB::quality_upper_bound_for_dihedral_angle(alpha, angle));
+      }
+  }
+  MB_CHECK(n > 15000);
+  // The bounds of alpha are not far from what is reached.
+  MB_CHECK_MSG(tightest[0] > 0.9 && tightest[1] > 0.8, "alpha's bounds: " << tightest[0] << " " << tightest[1]);
+  // Reached: gamma and the mean ratio on random triangles, the apex above the centroid.
+  for(int i = 0; i < 1000; ++i) {
+    const Point_3 a(rng.get_double(-1, 1), rng.get_double(-1, 1), rng.get_double(-1, 1));
+    const Point_3 b(rng.get_double(-1, 1), rng.get_double(-1, 1), rng.get_double(-1, 1));
+    const Point_3 c(rng.get_double(-1, 1), rng.get_double(-1, 1), rng.get_double(-1, 1));
+    const Vector_3 nrm = CGAL::cross_product(b - a, c - a);
+    if(nrm.squared_length() < 1e-6) continue;
+    const double L = CGAL::squared_distance(a, b) + CGAL::squared_distance(b, c) + CGAL::squared_distance(c, a);
+    const Point_3 d = CGAL::centroid(a, b, c) + (std::sqrt(2. * L / 9.) / std::sqrt(nrm.squared_length())) * nrm;
+    MB_CHECK(std::abs(gamma(a, b, c, d) - MB::quality_upper_bound_on_triangle(gamma, a, b, c)) < 1e-8);
+    MB_CHECK(std::abs(mean_ratio(a, b, c, d) - MB::quality_upper_bound_on_triangle(mean_ratio, a, b, c)) < 1e-8);
+  }
+  const Point_3 a(0, 0, 0), b(1, 0, 0), c(0.5, std::sqrt(3.) / 2, 0);
+  MB_CHECK(std::abs(MB::quality_upper_bound_on_triangle(gamma, a, b, c) - 1.) < 1e-8);
+  MB_CHECK(std::abs(MB::quality_upper_bound_on_triangle(mean_ratio, a, b, c) - 1.) < 1e-8);
+  MB_CHECK(MB::quality_upper_bound_on_triangle(alpha, a, b, Point_3(2, 0, 0)) == 0.); // flat: only flat tetrahedra
+  std::cout << "  " << n << " tetrahedra; alpha reaches " << tightest[0] << " of its bound on a face, " << tightest[1]
+            << " of its bound for an angle" << std::endl;
+}
+
 int main(int argc, char* argv[])
 {
   const unsigned int seed = (argc > 1) ? static_cast<unsigned int>(std::strtoul(argv[1], nullptr, 10))
@@ -638,6 +710,7 @@ int main(int argc, char* argv[])
   test_gamma_and_alpha_agree(rng);
   test_paper_gamma();
   test_nearly_flat(rng);
+  test_upper_bounds(rng);
 
   std::cout << "test_quality_measures: all checks passed" << std::endl;
   return EXIT_SUCCESS;

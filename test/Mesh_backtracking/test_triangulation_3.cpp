@@ -63,6 +63,7 @@
 #include <set>
 #include <sstream>
 #include <string>
+#include <type_traits>
 #include <vector>
 
 // AddressSanitizer reserves terabytes of address space: no limit on it then.
@@ -714,6 +715,131 @@ int run_tool(const std::string& tool, const std::vector<std::string>& args)
   return status;
 }
 
+// The values of the cell data array `name` of a .vtu file written by write_vtu() (ASCII).
+std::vector<double> vtu_cell_data(const std::string& text, const std::string& name)
+{
+  const std::size_t at = text.find("Name=\"" + name + "\"");
+  MB_CHECK_MSG(at != std::string::npos, "no cell data '" << name << "'");
+  const std::size_t begin = text.find('>', at) + 1, end = text.find("</DataArray>", begin);
+  std::istringstream in(text.substr(begin, end - begin));
+  std::vector<double> values;
+  for(double x; in >> x;) values.push_back(x);
+  return values;
+}
+
+// --leftovers: the cells left below the threshold, each with a reason; those said to be bound by
+// a boundary triangle stand on a triangle of the output's boundary whose bound, computed here
+// again, is the one written and is below the threshold. The program's defaults (`measure`, the
+// default measure) or --paper (the normalized gamma).
+template <class Measure>
+void check_leftovers(const std::string& tool, const std::string& path, const std::string& work, const std::string& name,
+                     const Measure& gamma, double threshold)
+{
+  const bool paper = std::is_same<Measure, MB::Normalized_gamma_3>::value;
+  const std::string out = work + "/" + name + ".left.mesh", left = work + "/" + name + ".left.vtu";
+  std::vector<std::string> args = {path, "-o", out, "--quiet", "--leftovers", left};
+  if(paper) args.push_back("--paper");
+  MB_CHECK(run_tool(tool, args) == 0);
+  const MIO::Medit_mesh m = MIO::read_medit_file(out);
+  const Medit_tr after(m);
+  std::multiset<std::array<P3, 4>> below;
+  for(auto c = after.triangulation().finite_cells_begin(); c != after.triangulation().finite_cells_end(); ++c)
+    if(c->subdomain_index() != 0 &&
+       gamma(c->vertex(0)->point(), c->vertex(1)->point(), c->vertex(2)->point(), c->vertex(3)->point()) < threshold) {
+      std::array<P3, 4> k;
+      for(int i = 0; i < 4; ++i) k[i] = mb_test::coords(after.triangulation(), c->vertex(i));
+      std::sort(k.begin(), k.end());
+      below.insert(k);
+    }
+  // The boundary triangles of the output, by their points.
+  std::set<std::array<P3, 3>> boundary;
+  for(auto c = after.triangulation().all_cells_begin(); c != after.triangulation().all_cells_end(); ++c)
+    for(int i = 0; i < 4; ++i) {
+      if(after.triangulation().is_infinite(c, i)) continue;
+      const auto n = c->neighbor(i);
+      if(after.triangulation().is_infinite(n) || n->subdomain_index() != c->subdomain_index() ||
+         after.is_constrained_facet(c, i))
+        boundary.insert(mb_test::facet_key(after.triangulation(), c, i));
+    }
+  const std::string text = read_bytes(left);
+  const MIO::Medit_mesh lo = MIO::read_vtu_file(left);
+  const std::vector<double> quality = vtu_cell_data(text, "quality"), reason = vtu_cell_data(text, "reason"),
+                            bound = vtu_cell_data(text, "bound");
+  MB_CHECK(lo.tetrahedra.size() == below.size() && quality.size() == below.size() && reason.size() == below.size() &&
+           bound.size() == below.size());
+  std::multiset<std::array<P3, 4>> written;
+  std::size_t on_triangle = 0;
+  for(std::size_t i = 0; i < lo.tetrahedra.size(); ++i) {
+    std::array<P3, 4> k;
+    std::array<Point, 4> p;
+    for(int j = 0; j < 4; ++j) {
+      const auto& v = lo.vertices[lo.tetrahedra[i][j]];
+      k[j] = P3{v[0], v[1], v[2]};
+      p[j] = Point(v[0], v[1], v[2]);
+    }
+    MB_CHECK(std::abs(quality[i] - gamma(p[0], p[1], p[2], p[3])) <= 1e-12 && quality[i] < threshold);
+    MB_CHECK(reason[i] >= 1 && reason[i] <= 8);
+    if(reason[i] == 1) {
+      ++on_triangle;
+      double best = std::numeric_limits<double>::infinity();
+      for(int f = 0; f < 4; ++f) {
+        std::array<P3, 3> t = {k[(f + 1) % 4], k[(f + 2) % 4], k[(f + 3) % 4]};
+        std::sort(t.begin(), t.end());
+        if(boundary.count(t) > 0)
+          best = (std::min)(best, MB::quality_upper_bound_on_triangle(gamma, p[(f + 1) % 4], p[(f + 2) % 4], p[(f + 3) % 4]));
+      }
+      MB_CHECK_MSG(best == bound[i] && bound[i] < threshold, "leftover " << i << ": bound " << bound[i] << ", recomputed " << best);
+    } else if(reason[i] != 2) {
+      MB_CHECK(bound[i] == -1.);
+    }
+    std::sort(k.begin(), k.end());
+    written.insert(k);
+  }
+  MB_CHECK_MSG(written == below, "the leftovers of " << left << " are not the cells of " << out << " below the threshold");
+  std::cout << name << (paper ? " (--paper)" : " (defaults)") << ": " << below.size()
+            << " cells left below the threshold, " << on_triangle << " bound by a boundary triangle" << std::endl;
+}
+
+// The two reasons proven by the boundary, on one tetrahedron each (every face on the boundary):
+// one standing on a flat triangle (bound by the triangle: no tetrahedron on it reaches 0.3), one
+// with a dihedral angle of 10 degrees along a boundary edge and no bad face (bound by the edge:
+// 10 degrees is 0.142 of the regular tetrahedron's angle).
+void test_leftover_reasons(const std::string& tool, const std::string& work)
+{
+  const double c = std::cos(10. * CGAL_PI / 180.), s = std::sin(10. * CGAL_PI / 180.);
+  const std::vector<std::pair<std::array<Point, 4>, int>> cases = {
+    {{Point(0, 0, 0), Point(1, 0, 0), Point(0.5, 0.02, 0), Point(0.5, 0.3, 0.5)}, 1},
+    {{Point(0, 0, 0), Point(1, 0, 0), Point(0, 1, 0), Point(0, c, s)}, 2}};
+  const MB::Dihedral_and_radius_ratio_3 measure;
+  for(const auto& k : cases) {
+    std::array<Point, 4> p = k.first;
+    if(CGAL::orientation(p[0], p[1], p[2], p[3]) != CGAL::POSITIVE) std::swap(p[0], p[1]);
+    std::ostringstream os;
+    os.precision(17);
+    os << "MeshVersionFormatted 1\nDimension 3\nVertices\n4\n";
+    for(const Point& q : p) os << q.x() << " " << q.y() << " " << q.z() << " 0\n";
+    os << "Tetrahedra\n1\n1 2 3 4 1\nEnd\n";
+    const std::string in = work + "/reason" + std::to_string(k.second) + ".mesh";
+    const std::string left = work + "/reason" + std::to_string(k.second) + ".vtu";
+    std::ofstream(in) << os.str();
+    MB_CHECK(run_tool(tool, {in, "--quiet", "--leftovers", left}) == 0);
+    const std::string text = read_bytes(left);
+    const std::vector<double> reason = vtu_cell_data(text, "reason"), bound = vtu_cell_data(text, "bound");
+    MB_CHECK(reason.size() == 1 && bound.size() == 1);
+    double expected = std::numeric_limits<double>::infinity();
+    if(k.second == 1) {
+      for(int f = 0; f < 4; ++f)
+        expected = (std::min)(expected, MB::quality_upper_bound_on_triangle(measure, p[(f + 1) % 4], p[(f + 2) % 4], p[(f + 3) % 4]));
+    } else {
+      expected = MB::quality_upper_bound_for_dihedral_angle(measure, 10.);
+    }
+    std::cout << "leftover reason " << reason[0] << ", bound " << bound[0] << " (expected reason " << k.second
+              << ", bound " << expected << ")" << std::endl;
+    MB_CHECK(reason[0] == k.second);
+    MB_CHECK(expected < 0.3 && std::abs(bound[0] - expected) < 1e-6);
+  }
+}
+
 void test_tool_on(const std::string& tool, const std::string& path, const std::string& work, bool heavy)
 {
   const std::string name = std::filesystem::path(path).stem().string();
@@ -783,6 +909,8 @@ void test_tool_on(const std::string& tool, const std::string& path, const std::s
   MB_CHECK(text.compare(0, 5, "<?xml") == 0);
   MB_CHECK(text.find("</VTKFile>") != std::string::npos);
   MB_CHECK(read_bytes(work + "/" + name + ".json").find("\"statistics\"") != std::string::npos);
+  if(heavy) check_leftovers(tool, path, work, name, MB::Dihedral_and_radius_ratio_3(), 0.3);
+  else check_leftovers(tool, path, work, name, MB::Normalized_gamma_3(), MB::default_gamma_threshold());
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -1011,6 +1139,7 @@ int main(int argc, char** argv)
     }
     const std::string work = "triangulation_3_tool";
     std::filesystem::create_directories(work);
+    test_leftover_reasons(tool, work);
     for(std::size_t i = 0; i < meshes.size(); ++i) test_tool_on(tool, meshes[i], work, i == 0);
     std::cout << "done" << std::endl;
     return EXIT_SUCCESS;

@@ -200,21 +200,14 @@ private:
   int m_slot = -1;
 };
 
-// Writes `mesh` to the temporary file of `file` as .mesh or .vtu (chosen by the extension of
-// `file.path()`) and closes it; the caller commits `file`.
-inline void write_mesh_file(Atomic_output_file& file, const CGAL::Mesh_backtracking::IO::Medit_mesh& mesh)
-{
-  CGAL::Mesh_backtracking::IO::write_mesh(file.stream(), file.path(), mesh);
-  file.close_stream();
-}
-
 // Writes `mesh` to the temporary files of `files`, those of `mesh_output_files()` for the output
 // path (one, or TetGen's .node, .ele and .face), and closes them; the caller commits them.
 inline void write_mesh_files(std::vector<std::unique_ptr<Atomic_output_file>>& files,
-                             const CGAL::Mesh_backtracking::IO::Medit_mesh& mesh)
+                             const CGAL::Mesh_backtracking::IO::Medit_mesh& mesh,
+                             const CGAL::Mesh_backtracking::IO::Mesh_write_options& options)
 {
   if(files.size() == 3) CGAL::Mesh_backtracking::IO::write_tetgen(files[0]->stream(), files[1]->stream(), files[2]->stream(), mesh);
-  else CGAL::Mesh_backtracking::IO::write_mesh(files[0]->stream(), files[0]->path(), mesh);
+  else CGAL::Mesh_backtracking::IO::write_mesh(files[0]->stream(), files[0]->path(), mesh, options);
   for(auto& f : files) f->close_stream();
 }
 

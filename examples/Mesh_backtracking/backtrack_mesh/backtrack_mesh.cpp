@@ -39,7 +39,9 @@
 #include <filesystem>
 #include <fstream>
 #include <functional>
+#include <iomanip>
 #include <iostream>
+#include <limits>
 #include <memory>
 #include <sstream>
 #include <optional>
@@ -153,7 +155,8 @@ struct Options
   bool reorient = false;
   bool quiet = false;
   std::size_t threads = 1; // 1: sequential; otherwise the parallel mode on that many threads (0: all)
-  std::string report_json, report_csv, histogram;
+  std::string report_json, report_csv, histogram, leftovers;
+  MIO::Mesh_write_options write_options; // --vtu-encoding, --msh-version
   backtrack_mesh::Triangle_options triangles; // surfaces and 2D meshes (triangle_meshes.h)
 
   // The settings of the run: the preset, then the options given.
@@ -236,12 +239,18 @@ void print_help(std::ostream& os)
      << "                         ASCII, references as physical groups) or .node/.ele (TetGen:\n"
      << "                         FILE's .node, .ele and .face);\n"
      << "                         without it nothing is written\n"
+     << "  --vtu-encoding E       how a .vtu output is written: ascii (the default), base64 or\n"
+     << "                         zlib (base64 of zlib-compressed arrays, as meshio writes)\n"
+     << "  --msh-version V        the version of a .msh output: 4.1 (the default) or 2.2\n"
      << "  --reorient             reorient the inverted (negatively oriented) input tetrahedra\n"
      << "                         instead of refusing the input\n"
      << "  --report-json FILE     write the quality reports before and after and the statistics (JSON)\n"
      << "  --report-csv FILE      the same as CSV\n"
      << "  --histogram FILE       draw the radius ratio histograms before and after with gnuplot\n"
      << "                         (FILE ends with .png or .svg)\n"
+     << "  --leftovers FILE.vtu   write the cells left below the threshold, with their quality,\n"
+     << "                         the reason they are left (cell data 'reason', numbered as in\n"
+     << "                         the report) and the bound that proves it ('bound', else -1)\n"
      << "  --quiet                print nothing but errors\n"
      << "  -h, --help             print this help\n"
      << "\n"
@@ -455,6 +464,24 @@ Options parse_options(int argc, char** argv, bool& help)
     else if(arg == "--report-json") o.report_json = need_value();
     else if(arg == "--report-csv") o.report_csv = need_value();
     else if(arg == "--histogram") o.histogram = need_value();
+    else if(arg == "--leftovers") o.leftovers = need_value();
+    else if(arg == "--vtu-encoding") {
+      const std::string e = need_value();
+      typedef MIO::Mesh_write_options::Vtu_encoding E;
+      if(e == "ascii") o.write_options.vtu_encoding = E::ASCII;
+      else if(e == "base64") o.write_options.vtu_encoding = E::BASE64;
+      else if(e == "zlib") {
+        if(!MIO::internal::has_zlib())
+          throw Usage_error("--vtu-encoding zlib: this build has no zlib (ascii or base64)");
+        o.write_options.vtu_encoding = E::BASE64_ZLIB;
+      } else throw Usage_error("--vtu-encoding: unknown encoding '" + e + "' (ascii, base64 or zlib)");
+    }
+    else if(arg == "--msh-version") {
+      const std::string v = need_value();
+      if(v == "4.1") o.write_options.gmsh_version = MIO::Gmsh_version::V4_1;
+      else if(v == "2.2") o.write_options.gmsh_version = MIO::Gmsh_version::V2_2;
+      else throw Usage_error("--msh-version: unknown version '" + v + "' (4.1 or 2.2)");
+    }
     else if(backtrack_mesh::parse_triangle_option(o.triangles, arg, need_value,
                                                   [](const std::string& m) { throw Usage_error(m); })) {}
     else if(arg.size() > 1 && arg[0] == '-') throw Usage_error("unknown option " + arg);
@@ -487,6 +514,8 @@ Options parse_options(int argc, char** argv, bool& help)
     if(e != ".png" && e != ".svg")
       throw Usage_error("--histogram: " + o.histogram + ": expected a .png or .svg file name");
   }
+  if(!o.leftovers.empty() && lower_extension(o.leftovers) != ".vtu")
+    throw Usage_error("--leftovers: " + o.leftovers + ": expected a .vtu file name");
   return o;
 }
 
@@ -757,9 +786,172 @@ struct Progress_visitor : MB::Default_visitor
   bool pass_done(std::size_t p, std::size_t) { pass = p + 1; return update(true); }
 };
 
+// Why a cell is left below the threshold after the run: proven by the boundary (no cell on that
+// triangle, or in that wedge along a boundary edge, can reach the threshold: the bound says how
+// far one can get), or the reason its last region was refused, or not tried.
+enum class Leftover_reason { BOUNDARY_TRIANGLE = 1, BOUNDARY_EDGE, STEP_CAP, CONSTRAINTS, NOT_A_BALL, NOT_BETTER,
+                             FACES_NOT_PAIRED, NOT_TRIED };
+constexpr int number_of_leftover_reasons = 8;
+
+const char* leftover_reason_name(Leftover_reason r)
+{
+  switch(r) {
+  case Leftover_reason::BOUNDARY_TRIANGLE: return "bound by a boundary triangle";
+  case Leftover_reason::BOUNDARY_EDGE: return "bound by a boundary edge";
+  case Leftover_reason::STEP_CAP: return "refused: step cap";
+  case Leftover_reason::CONSTRAINTS: return "refused: blocked by constraints";
+  case Leftover_reason::NOT_A_BALL: return "refused: not a ball";
+  case Leftover_reason::NOT_BETTER: return "refused: not better";
+  case Leftover_reason::FACES_NOT_PAIRED: return "refused: faces not paired";
+  case Leftover_reason::NOT_TRIED: return "not tried (pass or time limit)";
+  }
+  return "unknown";
+}
+
+struct Leftover
+{
+  std::array<Point, 4> points;
+  int subdomain = 0;
+  double quality = 0.;
+  Leftover_reason reason = Leftover_reason::NOT_TRIED;
+  double bound = -1.; // the proven bound, for the two boundary reasons
+};
+
+typedef Medit_tr::Triangulation::Cell_handle Cell_handle;
+
+// Whether the facet `(c, i)` must stay: on the boundary of the subdomain of `c` or listed.
+bool is_kept_facet(const Medit_tr& mt, Cell_handle c, int i)
+{
+  const Cell_handle n = c->neighbor(i);
+  return mt.triangulation().is_infinite(n) || n->subdomain_index() != c->subdomain_index() ||
+         mt.is_constrained_facet(c, i);
+}
+
+// The dihedral angle (degrees) of the cell `c` at its edge `(c->vertex(i), c->vertex(j))`.
+double dihedral_at(Cell_handle c, int i, int j)
+{
+  int k = 0;
+  while(k == i || k == j) ++k;
+  const int l = 6 - i - j - k;
+  return std::abs(CGAL::approximate_dihedral_angle(c->vertex(i)->point(), c->vertex(j)->point(),
+                                                   c->vertex(k)->point(), c->vertex(l)->point()));
+}
+
+// The angle (degrees) of the wedge of the subdomain of `c` along its edge `(i, j)`: the sum of the
+// dihedral angles at the edge of the cells around it, from `c` both ways up to a facet that must
+// stay. None (false) when the cells go all around the edge without meeting one.
+bool wedge_angle(const Medit_tr& mt, Cell_handle c, int i, int j, double& angle)
+{
+  const auto u = c->vertex(i), v = c->vertex(j);
+  int k = 0;
+  while(k == i || k == j) ++k;
+  const int l = 6 - i - j - k;
+  angle = dihedral_at(c, i, j);
+  for(int side = 0; side < 2; ++side) {
+    Cell_handle cur = c;
+    auto w = c->vertex(side == 0 ? k : l), x = c->vertex(side == 0 ? l : k);
+    for(;;) {
+      const int iw = cur->index(w);
+      if(is_kept_facet(mt, cur, iw)) break;
+      const Cell_handle n = cur->neighbor(iw);
+      if(n == c) return false; // all around the edge
+      const int nu = n->index(u), nv = n->index(v), nx = n->index(x);
+      const int nm = 6 - nu - nv - nx;
+      angle += dihedral_at(n, nu, nv);
+      cur = n;
+      w = x;
+      x = n->vertex(nm);
+    }
+  }
+  return true;
+}
+
+// The leftovers of a run, each with its reason.
 template <class Measure_type>
-CGAL::Mesh_optimization_return_code optimize(Medit_tr& mt, const Options& o, const Measure_type& measure,
-                                             MB::Backtracking_statistics& st, Progress_visitor& visitor)
+std::vector<Leftover> classify_leftovers(const Medit_tr& mt, const Measure_type& measure, double threshold,
+                                         const std::vector<MB::Remaining_ill_shaped_element<Cell_handle>>& remaining)
+{
+  std::vector<Leftover> out;
+  out.reserve(remaining.size());
+  for(const auto& e : remaining) {
+    const Cell_handle c = e.element;
+    Leftover lo;
+    for(int k = 0; k < 4; ++k) lo.points[k] = c->vertex(k)->point();
+    lo.subdomain = static_cast<int>(c->subdomain_index());
+    lo.quality = e.quality;
+    double triangle_bound = std::numeric_limits<double>::infinity();
+    for(int f = 0; f < 4; ++f)
+      if(is_kept_facet(mt, c, f))
+        triangle_bound = (std::min)(triangle_bound,
+                                    MB::quality_upper_bound_on_triangle(measure, lo.points[(f + 1) % 4],
+                                                                        lo.points[(f + 2) % 4], lo.points[(f + 3) % 4]));
+    double edge_bound = std::numeric_limits<double>::infinity();
+    for(int i = 0; i < 4; ++i)
+      for(int j = i + 1; j < 4; ++j) {
+        double angle = 0.;
+        // The angle plus the rounding error of the arc cosines that computed it.
+        if(wedge_angle(mt, c, i, j, angle))
+          edge_bound = (std::min)(edge_bound, MB::quality_upper_bound_for_dihedral_angle(measure, angle + 1e-5));
+      }
+    if(triangle_bound < threshold) {
+      lo.reason = Leftover_reason::BOUNDARY_TRIANGLE;
+      lo.bound = triangle_bound;
+    } else if(edge_bound < threshold) {
+      lo.reason = Leftover_reason::BOUNDARY_EDGE;
+      lo.bound = edge_bound;
+    } else if(!e.tried) {
+      lo.reason = Leftover_reason::NOT_TRIED;
+    } else {
+      switch(e.reason) {
+      case MB::Refusal_reason::STEP_CAP_REACHED: lo.reason = Leftover_reason::STEP_CAP; break;
+      case MB::Refusal_reason::BLOCKED_BY_CONSTRAINTS: lo.reason = Leftover_reason::CONSTRAINTS; break;
+      case MB::Refusal_reason::NOT_A_BALL: lo.reason = Leftover_reason::NOT_A_BALL; break;
+      case MB::Refusal_reason::NOT_BETTER: lo.reason = Leftover_reason::NOT_BETTER; break;
+      case MB::Refusal_reason::FACES_NOT_PAIRED: lo.reason = Leftover_reason::FACES_NOT_PAIRED; break;
+      }
+    }
+    out.push_back(lo);
+  }
+  return out;
+}
+
+// The report's lines on the leftovers: how many, and why.
+void print_leftovers(std::ostream& os, const std::vector<Leftover>& leftovers, double threshold)
+{
+  std::array<std::size_t, number_of_leftover_reasons + 1> count{};
+  for(const Leftover& lo : leftovers) ++count[static_cast<int>(lo.reason)];
+  os << "\n" << leftovers.size() << " cells left below the threshold " << threshold << (leftovers.empty() ? "" : ":")
+     << "\n";
+  for(int r = 1; r <= number_of_leftover_reasons; ++r)
+    if(count[r] > 0)
+      os << "  " << std::setw(8) << count[r] << "  " << r << " " << leftover_reason_name(Leftover_reason(r)) << "\n";
+}
+
+// The leftovers as a .vtu file: the cells, with the cell data quality, reason and bound.
+void write_leftovers(std::ostream& os, const std::vector<Leftover>& leftovers)
+{
+  MIO::Medit_mesh m;
+  std::vector<double> quality, reason, bound;
+  for(const Leftover& lo : leftovers) {
+    std::array<std::size_t, 4> t;
+    for(int k = 0; k < 4; ++k) {
+      t[k] = m.vertices.size();
+      m.vertices.push_back({CGAL::to_double(lo.points[k].x()), CGAL::to_double(lo.points[k].y()),
+                            CGAL::to_double(lo.points[k].z())});
+    }
+    m.tetrahedra.push_back(t);
+    m.tetrahedron_references.push_back(lo.subdomain);
+    quality.push_back(lo.quality);
+    reason.push_back(static_cast<int>(lo.reason));
+    bound.push_back(lo.bound);
+  }
+  MIO::write_vtu(os, m, {{"quality", quality}, {"reason", reason}, {"bound", bound}});
+}
+
+template <class Measure_type>
+CGAL::Mesh_optimization_return_code optimize_run(Medit_tr& mt, const Options& o, const Measure_type& measure,
+                                                 MB::Backtracking_statistics& st, Progress_visitor& visitor,
+                                                 std::vector<MB::Remaining_ill_shaped_element<Cell_handle>>& remaining)
 {
   const Settings x = o.settings();
   const double threshold = o.run_threshold();
@@ -792,6 +984,7 @@ CGAL::Mesh_optimization_return_code optimize(Medit_tr& mt, const Options& o, con
       .do_relocate_vertices(passed(o.relocate_vertices, x.relocate_vertices))
       .visitor(std::ref(visitor))
       .statistics(&st)
+      .remaining_ill_shaped_elements(std::back_inserter(remaining))
       .facet_is_constrained_map(mt.facet_is_constrained_map())
       .edge_is_constrained_map(mt.edge_is_constrained_map())
       .vertex_is_constrained_map(mt.vertex_is_constrained_map());
@@ -803,6 +996,18 @@ CGAL::Mesh_optimization_return_code optimize(Medit_tr& mt, const Options& o, con
   }
 #endif
   return CGAL::backtrack_optimize_mesh_3(mt.triangulation(), np);
+}
+
+// The run, then the classification of its leftovers.
+template <class Measure_type>
+CGAL::Mesh_optimization_return_code optimize(Medit_tr& mt, const Options& o, const Measure_type& measure,
+                                             MB::Backtracking_statistics& st, Progress_visitor& visitor,
+                                             std::vector<Leftover>& leftovers)
+{
+  std::vector<MB::Remaining_ill_shaped_element<Cell_handle>> remaining;
+  const CGAL::Mesh_optimization_return_code code = optimize_run(mt, o, measure, st, visitor, remaining);
+  leftovers = classify_leftovers(mt, measure, o.run_threshold(), remaining);
+  return code;
 }
 
 // The options of a run, as a command line.
@@ -857,6 +1062,8 @@ int run(const Options& o)
   if(!o.report_json.empty()) json_file = std::make_unique<Atomic_output_file>(o.report_json);
   if(!o.report_csv.empty()) csv_file = std::make_unique<Atomic_output_file>(o.report_csv);
   if(!o.histogram.empty()) histogram_file = std::make_unique<Atomic_output_file>(o.histogram);
+  std::unique_ptr<Atomic_output_file> leftovers_file;
+  if(!o.leftovers.empty()) leftovers_file = std::make_unique<Atomic_output_file>(o.leftovers);
 
   if(o.demo) {
     if(verbose) out << "meshing the built-in domain with CGAL Mesh_3 (no perturbation, no exudation)..." << std::endl;
@@ -886,13 +1093,14 @@ int run(const Options& o)
   Progress_visitor visitor;
   visitor.draw = verbose && stderr_is_terminal();
   g_optimizing = 1;
+  std::vector<Leftover> leftovers;
   CGAL::Mesh_optimization_return_code code = CGAL::BOUND_REACHED;
   switch(o.settings().measure) {
-  case Measure::DIHEDRAL_ALPHA: code = optimize(mt, o, MB::Dihedral_and_radius_ratio_3(), st, visitor); break;
-  case Measure::GAMMA: code = optimize(mt, o, MB::Normalized_gamma_3(), st, visitor); break;
-  case Measure::ALPHA: code = optimize(mt, o, MB::Radius_ratio_3(), st, visitor); break;
-  case Measure::DIHEDRAL: code = optimize(mt, o, MB::Minimum_dihedral_angle_3(), st, visitor); break;
-  case Measure::MEAN_RATIO: code = optimize(mt, o, MB::Mean_ratio_3(), st, visitor); break;
+  case Measure::DIHEDRAL_ALPHA: code = optimize(mt, o, MB::Dihedral_and_radius_ratio_3(), st, visitor, leftovers); break;
+  case Measure::GAMMA: code = optimize(mt, o, MB::Normalized_gamma_3(), st, visitor, leftovers); break;
+  case Measure::ALPHA: code = optimize(mt, o, MB::Radius_ratio_3(), st, visitor, leftovers); break;
+  case Measure::DIHEDRAL: code = optimize(mt, o, MB::Minimum_dihedral_angle_3(), st, visitor, leftovers); break;
+  case Measure::MEAN_RATIO: code = optimize(mt, o, MB::Mean_ratio_3(), st, visitor, leftovers); break;
   }
   visitor.finish();
   g_optimizing = 0;
@@ -906,10 +1114,11 @@ int run(const Options& o)
     MIO::print_side_by_side(out, before, after, "before", "after");
     out << "\nback-tracking (" << MIO::return_code_name(code) << "):\n";
     st.print(out);
+    print_leftovers(out, leftovers, o.run_threshold());
     out << std::flush;
   }
 
-  if(!mesh_files.empty()) backtrack_mesh::write_mesh_files(mesh_files, mt.to_medit());
+  if(!mesh_files.empty()) backtrack_mesh::write_mesh_files(mesh_files, mt.to_medit(), o.write_options);
   if(json_file) {
     write_json(json_file->stream(), o, input_name, MIO::return_code_name(code), before, after, st);
     json_file->close_stream();
@@ -917,6 +1126,10 @@ int run(const Options& o)
   if(csv_file) {
     MIO::write_run_csv(csv_file->stream(), before, after, st);
     csv_file->close_stream();
+  }
+  if(leftovers_file) {
+    write_leftovers(leftovers_file->stream(), leftovers);
+    leftovers_file->close_stream();
   }
   if(histogram_file)
     draw_histogram(*histogram_file, "radius ratio (alpha) of the tetrahedra of " +
@@ -926,7 +1139,8 @@ int run(const Options& o)
                    before, after);
   std::vector<Atomic_output_file*> outputs;
   for(const auto& f : mesh_files) outputs.push_back(f.get());
-  for(Atomic_output_file* f : {json_file.get(), csv_file.get(), histogram_file.get()}) outputs.push_back(f);
+  for(Atomic_output_file* f : {json_file.get(), csv_file.get(), histogram_file.get(), leftovers_file.get()})
+    outputs.push_back(f);
   for(Atomic_output_file* f : outputs)
     if(f != nullptr) {
       f->commit();

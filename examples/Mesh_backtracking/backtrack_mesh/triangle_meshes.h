@@ -173,7 +173,7 @@ inline void print_triangle_help(std::ostream& os)
      << "  defaults are the triangle optimizers' (--max-expansions "
      << CGAL::Mesh_backtracking::Default_settings::maximum_number_of_expansions_triangles
      << ", --initial-region facet).\n"
-     << "  --measure, --reorient, --demo and --histogram are for tetrahedral meshes.\n";
+     << "  --measure, --reorient, --demo, --histogram and --leftovers are for tetrahedral meshes.\n";
 }
 
 namespace triangles {
@@ -289,7 +289,8 @@ inline void write_border_json(std::ostream& os, const Border& b)
 // ------------------------------------------------------------------------------------------------
 
 // Writes `mesh` in the format of the extension of `file.path()` to its temporary file.
-inline void write_triangle_mesh(Atomic_output_file& file, const Surface& mesh)
+inline void write_triangle_mesh(Atomic_output_file& file, const Surface& mesh,
+                                const CGAL::Mesh_backtracking::IO::Mesh_write_options& options)
 {
   const std::string e = lower_extension(file.path());
   std::ostream& os = file.stream();
@@ -316,7 +317,7 @@ inline void write_triangle_mesh(Atomic_output_file& file, const Surface& mesh)
       m.triangles.push_back({index[source(h, mesh)], index[target(h, mesh)], index[target(next(h, mesh), mesh)]});
       m.triangle_references.push_back(reference(f));
     }
-    CGAL::Mesh_backtracking::IO::write_mesh(os, file.path(), m);
+    CGAL::Mesh_backtracking::IO::write_mesh(os, file.path(), m, options);
     if(!os) throw Output_file_error(file.path(), "cannot be written");
     file.close_stream();
     return;
@@ -497,6 +498,7 @@ int run_triangle_mesh(const Options& o, Visitor& visitor, volatile std::sig_atom
     usage_error("--measure is a tetrahedron measure; for triangles give --triangle-measure");
   if(o.reorient) usage_error("--reorient is for tetrahedral meshes");
   if(!o.histogram.empty()) usage_error("--histogram is for tetrahedral meshes");
+  if(!o.leftovers.empty()) usage_error("--leftovers is for tetrahedral meshes");
 
   // The output files, created first (as temporary files) so that an unwritable one is found
   // before the work.
@@ -625,7 +627,7 @@ int run_triangle_mesh(const Options& o, Visitor& visitor, volatile std::sig_atom
     out << std::flush;
   }
 
-  if(mesh_file) write_triangle_mesh(*mesh_file, result);
+  if(mesh_file) write_triangle_mesh(*mesh_file, result, o.write_options);
   if(json_file) {
     std::ostream& os = json_file->stream();
     auto indent = [](const MB::Quality_report& r) {

@@ -66,6 +66,31 @@ double checked_quality(double q, const Points&... pts)
 /*!
 \ingroup PkgMeshBacktrackingRef
 
+An ill-shaped element left after a run, as the optimizers write it to the output iterator given
+with the named parameter `remaining_ill_shaped_elements(out)`: every element below the quality
+threshold when the run ends (the same elements as `number_of_ill_shaped_elements_after` counts), in
+the order of the mesh, with what happened to the last region grown from it.
+`ElementHandle` is the handle of an element of the mesh: `Cell_handle` of the triangulation for
+tetrahedra, `Face_handle` in 2D, the face descriptor for a surface.
+*/
+template <class ElementHandle>
+struct Remaining_ill_shaped_element
+{
+  /// the element, valid after the run
+  ElementHandle element;
+  /// its quality
+  double quality = 0.;
+  /// whether a region was grown from it since it was created; `false` when the run ended (the
+  /// number of passes, the time limit, a visitor) before its turn came, or when it was below only
+  /// the threshold of a raised round
+  bool tried = false;
+  /// why its last region was left as it was (when `tried`)
+  Refusal_reason reason = Refusal_reason::NOT_BETTER;
+};
+
+/*!
+\ingroup PkgMeshBacktrackingRef
+
 What a run of the back-tracking optimizer did. Pass a pointer to one with the named parameter
 `statistics(&s)`; the run fills every field (the previous content is overwritten).
 

@@ -192,6 +192,43 @@ inline double radius_ratio_of(const std::array<Vec3, 4>& v, double vol, double a
 
 } // namespace internal
 
+namespace internal {
+
+// What the upper bounds of the measures on a triangle need: its area, perimeter, the product of
+// its edge lengths and the sum of their squares (of the triangle scaled by `normalize_scale()`:
+// the bounds are scale invariant).
+struct Triangle_lengths
+{
+  double area = 0., perimeter = 0., product = 0., sum_of_squares = 0.;
+};
+
+template <class Point_3>
+Triangle_lengths triangle_lengths(const Point_3& p, const Point_3& q, const Point_3& r)
+{
+  std::array<Vec3, 3> v = {to_vec3(p), to_vec3(q), to_vec3(r)};
+  normalize_scale(v.data(), 3);
+  Triangle_lengths t;
+  t.area = 0.5 * norm(cross(sub(v[1], v[0]), sub(v[2], v[0])));
+  t.product = 1.;
+  for(int i = 0; i < 3; ++i) {
+    const Vec3 e = sub(v[(i + 1) % 3], v[i]);
+    t.perimeter += norm(e);
+    t.product *= norm(e);
+    t.sum_of_squares += dot(e, e);
+  }
+  return t;
+}
+
+// A computed upper bound made safe against the rounding of its formula (a relative 1e-9), and
+// kept within [0, 1].
+inline double safe_upper_bound(double b)
+{
+  if(!std::isfinite(b)) return 1.;
+  return (std::min)(1., (std::max)(0., b * (1. + 1e-9)));
+}
+
+} // namespace internal
+
 /*!
 \ingroup PkgMeshBacktrackingQuality
 
@@ -231,6 +268,18 @@ struct Normalized_gamma_3
   }
   /// Converts the paper's raw gamma to a normalized value.
   static double from_paper_gamma(double gamma) { return gamma > 0 ? 6. * std::sqrt(2.) / gamma : 0.; }
+
+  /// The largest value of the measure over the tetrahedra that have the triangle `(p, q, r)` as a
+  /// face: `4*sqrt(3)*A / L`, where `A` is the area of the triangle and `L` the sum of the squares
+  /// of its edge lengths (exact: reached by the apex above the centroid at the height
+  /// `sqrt(2L/9)`; 1 for the equilateral triangle).
+  template <class Point_3>
+  static double upper_bound_on_triangle(const Point_3& p, const Point_3& q, const Point_3& r)
+  {
+    const internal::Triangle_lengths t = internal::triangle_lengths(p, q, r);
+    if(!(t.sum_of_squares > 0)) return 0.;
+    return internal::safe_upper_bound(4. * std::sqrt(3.) * t.area / t.sum_of_squares);
+  }
 };
 
 /// \ingroup PkgMeshBacktrackingQuality
@@ -263,6 +312,31 @@ struct Radius_ratio_3
     const double area = 0.5 * (norm(cross(sub(b, a), sub(c, a))) + norm(cross(sub(b, a), sub(d, a))) +
                                norm(cross(sub(c, a), sub(d, a))) + norm(cross(sub(c, b), sub(d, b))));
     return radius_ratio_of(pts, v, area);
+  }
+
+  /// An upper bound of the measure over the tetrahedra that have the triangle `(p, q, r)` as a
+  /// face: `3*r/R`, where `r` and `R` are the inscribed and circumscribed radii of the triangle
+  /// (1.5 times its radius ratio `2*r/R`). Proof: for an apex at the height `h`, the volume is
+  /// `A*h/3`, the area of the faces is at least `A + h*P/2` (`A` the area and `P` the perimeter of
+  /// the triangle), and the circumscribed radius is at least `(h^2 + R^2) / (2h)`, so that the
+  /// ratio is at most `6*r*h / (h^2 + R^2)`, at most `3*r/R`.
+  template <class Point_3>
+  static double upper_bound_on_triangle(const Point_3& p, const Point_3& q, const Point_3& r)
+  {
+    const internal::Triangle_lengths t = internal::triangle_lengths(p, q, r);
+    if(!(t.perimeter > 0) || !(t.product > 0)) return 0.;
+    // r = 2A/P and R = abc/(4A).
+    return internal::safe_upper_bound(24. * t.area * t.area / (t.perimeter * t.product));
+  }
+
+  /// An upper bound of the measure over the tetrahedra that have a dihedral angle of `degrees`:
+  /// `6*s / (1 + s)` with `s = sin(degrees/2)`. Proof: the centre of the inscribed sphere is at the
+  /// distance `r_i / s` from the line of that edge, and at most `2*R_c - r_i` from it, since the
+  /// inscribed ball lies in the circumscribed one, through which the edge passes.
+  static double upper_bound_for_dihedral_angle(double degrees)
+  {
+    const double s = std::sin(degrees * CGAL_PI / 360.);
+    return internal::safe_upper_bound(6. * s / (1. + s));
   }
 };
 
@@ -302,6 +376,14 @@ struct Minimum_dihedral_angle_3
     using namespace internal;
     const std::array<Vec3, 4> v = normalized_tetrahedron(p, q, r, s);
     return min_dihedral_angle_degrees(v[0], v[1], v[2], v[3]);
+  }
+
+  /// The largest value of the measure over the tetrahedra that have a dihedral angle of
+  /// `degrees` (the measure of that angle). There is no bound on a triangle below 1: some
+  /// tetrahedron on any triangle has all its dihedral angles above 50 degrees.
+  static double upper_bound_for_dihedral_angle(double degrees)
+  {
+    return internal::safe_upper_bound(degrees / regular_tetrahedron_dihedral_angle);
   }
 };
 
@@ -366,6 +448,21 @@ struct Dihedral_and_radius_ratio_3
     const double dihedral = sgn * (std::min)(1., std::acos(max_cos) * 180. / CGAL_PI / regular_tetrahedron_dihedral_angle);
     return (std::min)(dihedral, rr);
   }
+
+  /// An upper bound on a triangle: that of `Radius_ratio_3`.
+  template <class Point_3>
+  static double upper_bound_on_triangle(const Point_3& p, const Point_3& q, const Point_3& r)
+  {
+    return Radius_ratio_3::upper_bound_on_triangle(p, q, r);
+  }
+
+  /// An upper bound for a dihedral angle: the smaller of those of `Minimum_dihedral_angle_3` and
+  /// `Radius_ratio_3`.
+  static double upper_bound_for_dihedral_angle(double degrees)
+  {
+    return (std::min)(Minimum_dihedral_angle_3::upper_bound_for_dihedral_angle(degrees),
+                      Radius_ratio_3::upper_bound_for_dihedral_angle(degrees));
+  }
 };
 
 namespace internal {
@@ -421,7 +518,70 @@ struct Mean_ratio_3
     if(v == 0. || !(l2 > 0)) return 0.;
     return sign_of(v) * (std::min)(1., finite_or_zero(12. * std::cbrt(9. * v * v) / l2));
   }
+
+  /// The largest value of the measure over the tetrahedra that have the triangle `(p, q, r)` as a
+  /// face: `8 * (A*h)^(2/3) / c` with `c = 4L/3` and `h = sqrt(c/6)`, where `A` is the area of the
+  /// triangle and `L` the sum of the squares of its edge lengths (exact: reached by the apex above
+  /// the centroid at the height `h`; 1 for the equilateral triangle).
+  template <class Point_3>
+  static double upper_bound_on_triangle(const Point_3& p, const Point_3& q, const Point_3& r)
+  {
+    const internal::Triangle_lengths t = internal::triangle_lengths(p, q, r);
+    const double c = 4. * t.sum_of_squares / 3.;
+    if(!(c > 0)) return 0.;
+    return internal::safe_upper_bound(8. * std::cbrt(t.area * t.area * c / 6.) / c);
+  }
 };
+
+namespace internal {
+
+template <class Measure, class Point_3>
+auto upper_bound_on_triangle(const Measure&, const Point_3& p, const Point_3& q, const Point_3& r, int)
+  -> decltype(Measure::upper_bound_on_triangle(p, q, r))
+{
+  return Measure::upper_bound_on_triangle(p, q, r);
+}
+template <class Measure, class Point_3>
+double upper_bound_on_triangle(const Measure&, const Point_3&, const Point_3&, const Point_3&, long)
+{
+  return std::numeric_limits<double>::infinity();
+}
+template <class Measure>
+auto upper_bound_for_dihedral_angle(const Measure&, double degrees, int)
+  -> decltype(Measure::upper_bound_for_dihedral_angle(degrees))
+{
+  return Measure::upper_bound_for_dihedral_angle(degrees);
+}
+template <class Measure>
+double upper_bound_for_dihedral_angle(const Measure&, double, long)
+{
+  return std::numeric_limits<double>::infinity();
+}
+
+} // namespace internal
+
+/// \ingroup PkgMeshBacktrackingQuality
+/// An upper bound of `measure` over every tetrahedron that has the triangle `(p, q, r)` as a face,
+/// whatever its fourth vertex: `Measure::upper_bound_on_triangle(p, q, r)` where the measure has
+/// it (the measures of this package but `Minimum_dihedral_angle_3`), else infinity (no bound).
+/// A cell on a boundary triangle that must stay cannot be made better than this bound.
+template <class Measure, class Point_3>
+double quality_upper_bound_on_triangle(const Measure& measure, const Point_3& p, const Point_3& q, const Point_3& r)
+{
+  return internal::upper_bound_on_triangle(measure, p, q, r, 0);
+}
+
+/// \ingroup PkgMeshBacktrackingQuality
+/// An upper bound of `measure` over every tetrahedron that has a dihedral angle of `degrees`:
+/// `Measure::upper_bound_for_dihedral_angle(degrees)` where the measure has it
+/// (`Minimum_dihedral_angle_3`, `Dihedral_and_radius_ratio_3`, `Radius_ratio_3`), else infinity.
+/// Where the boundary meets itself along an edge that must stay at the angle `degrees` inside the
+/// domain, some cell in that wedge has a dihedral angle of at most `degrees` at the edge.
+template <class Measure>
+double quality_upper_bound_for_dihedral_angle(const Measure& measure, double degrees)
+{
+  return internal::upper_bound_for_dihedral_angle(measure, degrees, 0);
+}
 
 // ---------------------------------------------------------------------------------------------
 // Triangles

@@ -9,17 +9,18 @@
 #   MODE=tetgen  TetGen's elephant_q.1.{mesh,node,ele,face} (the fixture of the TetGen meshes): read
 #                from the .mesh, each of the three TetGen files and the base name, the same cell
 #                count, references and Tetrahedra section; the output written as .mesh, .msh, .vtu
-#                and .node/.ele/.face and read back: the same mesh, triangles and their references
-#                included (exact, the .mesh files equal); TetGen reads the
+#                and .node/.ele/.face (and .vtu base64 and zlib, .msh 2.2) and read back: the same
+#                mesh, triangles and their references included (exact, the .mesh files equal); TetGen reads the
 #                .node/.ele written and its mesh has the same cells.
 #   MODE=meshio  meshio (/usr/bin/python3, convert_with_meshio.py) converts elephant_q.1.mesh into
 #                .vtu (base64+zlib, base64, ASCII, appended raw, appended raw zlib with a UInt64
 #                header) and .msh (4.1 and 2.2, binary and ASCII): each read with the same cells
 #                and references as the MEDIT file; meshio reads the .vtu, .msh and TetGen files
-#                the program writes, with the same number of tetrahedra.
+#                the program writes (.vtu in its three encodings, .msh 4.1 and 2.2), with the same
+#                number of tetrahedra.
 #   MODE=gmsh    Gmsh meshes a box holding a ball (two physical volumes, one physical surface) and
 #                writes it as .msh 4.1 and 2.2, ASCII and binary, and as MEDIT: each read with the
-#                same cells and references; Gmsh reads the .msh the program writes.
+#                same cells and references; Gmsh reads the .msh 4.1 and 2.2 the program writes.
 #
 #   cmake -DTOOL_PATH_FILE=<file> -DWORK_DIR=<folder> -DMODE=<mode> [-DTETGEN_DIR=<folder>]
 #         [-DTETGEN=<tetgen>] [-DPYTHON=/usr/bin/python3] [-DGMSH=<gmsh>] -P formats.cmake
@@ -31,10 +32,11 @@ mb_cli_program(tool)
 set(dir "${WORK_DIR}/${MODE}")
 mb_cli_fresh_dir("${dir}")
 
-# run(INPUT OUTPUT VAR): backtrack_mesh INPUT --threshold 0 -o OUTPUT; VAR gets "V T S L" from its
-# summary line (vertices, tetrahedra, subdomains, listed triangles of non-zero reference).
+# run(INPUT OUTPUT VAR [OPTION...]): backtrack_mesh INPUT --threshold 0 -o OUTPUT [OPTION...]; VAR
+# gets "V T S L" from its summary line (vertices, tetrahedra, subdomains, listed triangles of
+# non-zero reference).
 function(run input output var)
-  execute_process(COMMAND "${tool}" "${input}" --threshold 0 -o "${output}" RESULT_VARIABLE status
+  execute_process(COMMAND "${tool}" "${input}" --threshold 0 -o "${output}" ${ARGN} RESULT_VARIABLE status
                   OUTPUT_VARIABLE out ERROR_VARIABLE err TIMEOUT 300)
   if(NOT status EQUAL 0 OR NOT EXISTS "${output}")
     message(FATAL_ERROR "backtrack_mesh ${input} -o ${output} failed (${status}):\n${err}")
@@ -111,6 +113,25 @@ if(MODE STREQUAL "tetgen")
     file(READ "${dir}/back_${ext}.mesh" text)
     expect_equal("${text}" "${ref_text}" "out.${ext} read back and out.mesh")
   endforeach()
+  # The other encodings of .vtu and the other version of .msh.
+  foreach(variant "base64;vtu;--vtu-encoding;base64" "zlib;vtu;--vtu-encoding;zlib" "v22;msh;--msh-version;2.2")
+    list(GET variant 0 name)
+    list(GET variant 1 ext)
+    list(SUBLIST variant 2 2 options)
+    run("${base}.node" "${dir}/out_${name}.${ext}" counts ${options})
+    run("${dir}/out_${name}.${ext}" "${dir}/back_${name}.mesh" back_counts)
+    same_counts("${back_counts}" "${ref_counts}" "out_${name}.${ext} read back")
+    file(READ "${dir}/back_${name}.mesh" text)
+    expect_equal("${text}" "${ref_text}" "out_${name}.${ext} read back and out.mesh")
+  endforeach()
+  file(READ "${dir}/out_zlib.vtu" text)
+  if(NOT text MATCHES "compressor=\"vtkZLibDataCompressor\"" OR NOT text MATCHES "format=\"binary\"")
+    message(FATAL_ERROR "out_zlib.vtu: not base64 of zlib-compressed arrays")
+  endif()
+  file(STRINGS "${dir}/out_v22.msh" version LIMIT_COUNT 2)
+  if(NOT version MATCHES "2\\.2 0 8")
+    message(FATAL_ERROR "out_v22.msh: not a Gmsh 2.2 ASCII file: ${version}")
+  endif()
   foreach(ext node ele face)
     if(NOT EXISTS "${dir}/out.${ext}")
       message(FATAL_ERROR "-o out.node wrote no out.${ext}")
@@ -148,9 +169,16 @@ elseif(MODE STREQUAL "meshio")
   # meshio reads what the program writes.
   string(REGEX MATCH "^[0-9]+ ([0-9]+)" m "${medit_counts}")
   set(tets "${CMAKE_MATCH_1}")
-  foreach(ext vtu msh node)
-    run("${dir}/nonzero.mesh" "${dir}/out.${ext}" counts)
-    set(arg "${dir}/out.${ext}")
+  foreach(variant "vtu" "msh" "node" "vtu;--vtu-encoding;zlib" "vtu;--vtu-encoding;base64" "msh;--msh-version;2.2")
+    list(GET variant 0 ext)
+    list(LENGTH variant n)
+    set(options "")
+    if(n GREATER 1)
+      list(SUBLIST variant 1 2 options)
+    endif()
+    string(REPLACE ";" "" name "${variant}")
+    run("${dir}/nonzero.mesh" "${dir}/out_${name}.${ext}" counts ${options})
+    set(arg "${dir}/out_${name}.${ext}")
     execute_process(COMMAND "${PYTHON}" "${CMAKE_CURRENT_LIST_DIR}/convert_with_meshio.py" --count "${arg}"
                     RESULT_VARIABLE status OUTPUT_VARIABLE out ERROR_VARIABLE err TIMEOUT 300)
     if(NOT status EQUAL 0 OR NOT out MATCHES "tetra ${tets}\n")
@@ -207,6 +235,17 @@ elseif(MODE STREQUAL "gmsh")
   same_counts("${counts}" "${ref_counts}" "out.msh read by Gmsh and saved as 2.2")
   section("${dir}/from_resaved.mesh" Tetrahedra t)
   expect_equal("${t}" "${ref_tets}" "the Tetrahedra of out.msh resaved by Gmsh")
+  # And the program's .msh 2.2 (--msh-version 2.2), saved by Gmsh as 4.1.
+  run("${dir}/msh41b.msh" "${dir}/out22.msh" counts --msh-version 2.2)
+  execute_process(COMMAND "${GMSH}" "${dir}/out22.msh" -0 -format msh41 -o "${dir}/gmsh_resaved41.msh"
+                  RESULT_VARIABLE status OUTPUT_VARIABLE out ERROR_VARIABLE err TIMEOUT 300)
+  if(NOT status EQUAL 0 OR NOT EXISTS "${dir}/gmsh_resaved41.msh")
+    message(FATAL_ERROR "gmsh could not read out22.msh (${status}):\n${out}\n${err}")
+  endif()
+  run("${dir}/gmsh_resaved41.msh" "${dir}/from_resaved41.mesh" counts)
+  same_counts("${counts}" "${ref_counts}" "out22.msh read by Gmsh and saved as 4.1")
+  section("${dir}/from_resaved41.mesh" Tetrahedra t)
+  expect_equal("${t}" "${ref_tets}" "the Tetrahedra of out22.msh resaved by Gmsh")
   message(STATUS "formats: Gmsh's files read, Gmsh reads the program's")
 else()
   message(FATAL_ERROR "unknown MODE '${MODE}'")

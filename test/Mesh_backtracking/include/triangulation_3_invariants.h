@@ -268,6 +268,40 @@ struct Medit_vertices
   }
 };
 
+// The remaining ill-shaped elements a run wrote: exactly the live cells of a subdomain below the
+// threshold, each once, with its quality; the reasons of those tried are reasons the statistics
+// counted.
+template <class Tr, class Measure, class Remaining>
+void check_remaining(const Tr& tr, const Measure& m, double threshold,
+                     const CGAL::Mesh_backtracking::Backtracking_statistics& st, const Remaining& remaining)
+{
+  MB_CHECK_MSG(remaining.size() == st.number_of_ill_shaped_elements_after,
+               remaining.size() << " remaining elements written, " << st.number_of_ill_shaped_elements_after << " counted");
+  std::set<typename Tr::Cell_handle> seen;
+  std::size_t below = 0;
+  for(auto c = tr.finite_cells_begin(); c != tr.finite_cells_end(); ++c)
+    if(c->subdomain_index() != 0 &&
+       m(c->vertex(0)->point(), c->vertex(1)->point(), c->vertex(2)->point(), c->vertex(3)->point()) < threshold)
+      ++below;
+  MB_CHECK_MSG(below == remaining.size(), below << " cells below the threshold, " << remaining.size() << " remaining written");
+  std::size_t by_reason[5] = {0, 0, 0, 0, 0};
+  for(const auto& e : remaining) {
+    MB_CHECK(tr.tds().is_cell(e.element) && !tr.is_infinite(e.element) && e.element->subdomain_index() != 0);
+    MB_CHECK(seen.insert(e.element).second);
+    const auto& c = e.element;
+    // The optimizer evaluates the points in a canonical order: the last bits may differ.
+    MB_CHECK(std::abs(e.quality - m(c->vertex(0)->point(), c->vertex(1)->point(), c->vertex(2)->point(),
+                                    c->vertex(3)->point())) <= 1e-12);
+    MB_CHECK(e.quality < threshold);
+    if(e.tried) ++by_reason[static_cast<int>(e.reason)];
+  }
+  MB_CHECK(by_reason[0] <= st.number_of_regions_refused_step_cap);
+  MB_CHECK(by_reason[1] <= st.number_of_regions_refused_constraints);
+  MB_CHECK(by_reason[2] <= st.number_of_regions_refused_not_a_ball);
+  MB_CHECK(by_reason[3] <= st.number_of_regions_refused_not_better);
+  MB_CHECK(by_reason[4] <= st.number_of_regions_refused_faces_not_paired);
+}
+
 template <class Medit_tr, class Measure, class NP>
 CGAL::Mesh_backtracking::Backtracking_statistics optimize_medit(Medit_tr& mt, const Measure& m, double threshold, const NP& np,
                                            const std::string& name)
@@ -277,16 +311,20 @@ CGAL::Mesh_backtracking::Backtracking_statistics optimize_medit(Medit_tr& mt, co
   const Medit_vertices<Medit_tr> vertices{&mt};
   Snapshot<typename Medit_tr::Triangulation, Measure> before(mt.triangulation(), m, threshold, listed, edges, vertices);
   CGAL::Mesh_backtracking::Backtracking_statistics st;
+  typedef typename Medit_tr::Triangulation::Cell_handle Cell_handle;
+  std::vector<CGAL::Mesh_backtracking::Remaining_ill_shaped_element<Cell_handle>> remaining;
   const auto code = CGAL::backtrack_optimize_mesh_3(
     mt.triangulation(), CGAL::Mesh_backtracking::parameters::extend(np)
                           .quality_measure(m)
                           .quality_threshold(threshold)
                           .statistics(&st)
+                          .remaining_ill_shaped_elements(std::back_inserter(remaining))
                           .facet_is_constrained_map(mt.facet_is_constrained_map())
                           .edge_is_constrained_map(mt.edge_is_constrained_map())
                           .vertex_is_constrained_map(mt.vertex_is_constrained_map()));
   check_after(mt.triangulation(), before, m, threshold, st, listed, edges, vertices);
   MB_CHECK((code == CGAL::BOUND_REACHED) == (st.number_of_ill_shaped_elements_after == 0));
+  check_remaining(mt.triangulation(), m, threshold, st, remaining);
   std::cout << name << ": " << before.cells << " cells, " << before.facets.size() << " constrained facets, "
             << before.edges.size() << " edges, " << before.vertices.size() << " corners; ill "
             << st.number_of_ill_shaped_elements << " -> " << st.number_of_ill_shaped_elements_after << ", worst "

@@ -652,9 +652,12 @@ writes the tetrahedra of `mesh` (VTK type 10), then its triangles (type 5), as a
 unstructured grid (`.vtu`, ASCII), with two cell data arrays: `subdomain` (the MEDIT reference of
 each cell, tetrahedron or triangle) and `radius_ratio` (of a tetrahedron 3r/R, `Radius_ratio_3`; of a
 triangle 2r/R, as `Triangle_radius_ratio` on 3D points, 0 for a degenerate one). `read_vtu_file()`
-reads back the same tetrahedra, triangles and references.
+reads back the same tetrahedra, triangles and references. `extra` adds cell data arrays (each a
+name of letters, digits and `_`, and one value a cell, tetrahedra first, then triangles), written
+as Float64.
 */
-inline void write_vtu(std::ostream& os, const Medit_mesh& mesh)
+inline void write_vtu(std::ostream& os, const Medit_mesh& mesh,
+                      const std::vector<std::pair<std::string, std::vector<double>>>& extra = {})
 {
   std::string out;
   const std::size_t nv = mesh.vertices.size(), nt = mesh.tetrahedra.size(), nf = mesh.triangles.size();
@@ -730,7 +733,25 @@ inline void write_vtu(std::ostream& os, const Medit_mesh& mesh)
     internal::append_double(out, internal::triangle_radius_ratio(mesh.vertices[t[0]], mesh.vertices[t[1]], mesh.vertices[t[2]]));
     if(i % 8 == 7 || i + 1 == nc) out += '\n';
   }
-  out += "        </DataArray>\n      </CellData>\n    </Piece>\n  </UnstructuredGrid>\n</VTKFile>\n";
+  out += "        </DataArray>\n";
+  for(const auto& a : extra) {
+    if(a.second.size() != nc)
+      throw std::invalid_argument("write_vtu: the cell data '" + a.first + "' has " + std::to_string(a.second.size()) +
+                                  " values for " + std::to_string(nc) + " cells");
+    out += "        <DataArray type=\"Float64\" Name=\"";
+    for(char ch : a.first)
+      if(!std::isalnum(static_cast<unsigned char>(ch)) && ch != '_')
+        throw std::invalid_argument("write_vtu: the cell data name '" + a.first + "' is not made of letters, digits and _");
+    out += a.first;
+    out += "\" format=\"ascii\">\n";
+    for(std::size_t i = 0; i < nc; ++i) {
+      out += (i % 8 == 0) ? "          " : " ";
+      internal::append_double(out, a.second[i]);
+      if(i % 8 == 7 || i + 1 == nc) out += '\n';
+    }
+    out += "        </DataArray>\n";
+  }
+  out += "      </CellData>\n    </Piece>\n  </UnstructuredGrid>\n</VTKFile>\n";
   os.write(out.data(), static_cast<std::streamsize>(out.size()));
 }
 
@@ -859,17 +880,37 @@ inline std::vector<std::string> mesh_output_files(const std::string& path)
 }
 
 /// \ingroup PkgMeshBacktrackingIO
-/// Writes `mesh` to `os` as `.mesh` (`write_medit()`), `.vtu` (`write_vtu()`, ASCII) or `.msh`
-/// (`write_gmsh()`, 4.1 ASCII), the format that the extension of `path`, the name of the file `os`
-/// writes to, selects (`mesh_file_format()`). TetGen meshes are three files:
+/// How `write_mesh()` and `write_mesh_file()` write a `.vtu` and a `.msh` file.
+struct Mesh_write_options
+{
+  /// the encoding of a `.vtu` file
+  enum class Vtu_encoding {
+    ASCII,      ///< `write_vtu()`
+    BASE64,     ///< `write_vtu_binary()`, uncompressed
+    BASE64_ZLIB ///< `write_vtu_binary()`, zlib-compressed (where zlib is available, else uncompressed)
+  };
+  Vtu_encoding vtu_encoding = Vtu_encoding::ASCII;
+  /// the version of a `.msh` file (`write_gmsh()`)
+  Gmsh_version gmsh_version = Gmsh_version::V4_1;
+};
+
+/// \ingroup PkgMeshBacktrackingIO
+/// Writes `mesh` to `os` as `.mesh` (`write_medit()`), `.vtu` (`write_vtu()`, ASCII, or
+/// `write_vtu_binary()`, as `options` say) or `.msh` (`write_gmsh()`, 4.1 or 2.2 ASCII), the format
+/// that the extension of `path`, the name of the file `os` writes to, selects
+/// (`mesh_file_format()`). TetGen meshes are three files:
 /// `write_tetgen()` or `write_mesh_file()` write them.
 /// \throws Medit_error (`UNKNOWN_FORMAT`) for another extension, and for TetGen's
-inline void write_mesh(std::ostream& os, const std::string& path, const Medit_mesh& mesh)
+inline void write_mesh(std::ostream& os, const std::string& path, const Medit_mesh& mesh,
+                       const Mesh_write_options& options = Mesh_write_options())
 {
   switch(mesh_file_format(path)) {
   case Mesh_file_format::MEDIT: write_medit(os, mesh); break;
-  case Mesh_file_format::VTU: write_vtu(os, mesh); break;
-  case Mesh_file_format::GMSH: write_gmsh(os, mesh); break;
+  case Mesh_file_format::VTU:
+    if(options.vtu_encoding == Mesh_write_options::Vtu_encoding::ASCII) write_vtu(os, mesh);
+    else write_vtu_binary(os, mesh, options.vtu_encoding == Mesh_write_options::Vtu_encoding::BASE64_ZLIB);
+    break;
+  case Mesh_file_format::GMSH: write_gmsh(os, mesh, options.gmsh_version); break;
   case Mesh_file_format::TETGEN:
     throw Medit_error(Medit_error::UNKNOWN_FORMAT, path, 0, "a TetGen mesh is three files: write_tetgen() writes them");
   default: throw internal::unknown_output_format(path);
@@ -882,7 +923,8 @@ inline void write_mesh(std::ostream& os, const std::string& path, const Medit_me
 /// written whole, they are removed.
 /// \throws Medit_error (`UNKNOWN_FORMAT` for another extension, before any file is created;
 /// `CANNOT_WRITE` when a file cannot be created or written)
-inline void write_mesh_file(const std::string& path, const Medit_mesh& mesh)
+inline void write_mesh_file(const std::string& path, const Medit_mesh& mesh,
+                            const Mesh_write_options& options = Mesh_write_options())
 {
   const Mesh_file_format format = mesh_file_format(path);
   if(format == Mesh_file_format::UNKNOWN) throw internal::unknown_output_format(path);
@@ -910,7 +952,7 @@ inline void write_mesh_file(const std::string& path, const Medit_mesh& mesh)
     }
   }
   if(format == Mesh_file_format::TETGEN) write_tetgen(streams[0], streams[1], streams[2], mesh);
-  else write_mesh(streams[0], path, mesh);
+  else write_mesh(streams[0], path, mesh, options);
   for(std::size_t i = 0; i < paths.size(); ++i) {
     streams[i].flush();
     const bool ok = static_cast<bool>(streams[i]);

@@ -139,6 +139,13 @@ public:
     : m_engine(engine), m_visitor(visitor), m_options(options)
   {}
 
+  // Called at the end of `run()` for every element still below the threshold, with its quality,
+  // whether a region was grown from it (since it was created) and why its last region was refused.
+  void set_remaining_output(std::function<void(Element_handle, double, bool, Refusal_reason)> f)
+  {
+    m_remaining = std::move(f);
+  }
+
   Mesh_optimization_return_code run(Backtracking_statistics& stats)
   {
     stats = Backtracking_statistics();
@@ -171,9 +178,14 @@ public:
     queue.clear();
     queue.shrink_to_fit();
 
-    auto on_removed = [&](Element_handle h) { m_pending.erase(h); };
+    const bool track_refusals = static_cast<bool>(m_remaining);
+    auto on_removed = [&](Element_handle h) {
+      m_pending.erase(h);
+      if(track_refusals) m_refused.erase(h);
+    };
     auto on_created = [&](Element_handle h, double q) {
       if constexpr(is_parallel) m_created.insert(h);
+      if(track_refusals) m_refused.erase(h); // a handle reused for a new element
       if(m_options.requeue_new_elements && q < m_options.threshold) push(heap, q, seq, h);
     };
 
@@ -217,7 +229,7 @@ public:
           ++stats.number_of_regions_tried;
 
           const std::pair<bool, Refusal_reason> res = m_engine.try_region(h, info, on_removed, on_created);
-          if(!record(res, info, remeshed_in_pass, stats)) { code = TIME_LIMIT_REACHED; stop = true; break; }
+          if(!record(h, res, info, remeshed_in_pass, stats)) { code = TIME_LIMIT_REACHED; stop = true; break; }
         }
         if(m_options.verbose)
           std::cerr << "[backtracking] pass " << pass << " (threshold " << m_options.threshold << "): "
@@ -262,11 +274,19 @@ public:
     stats.number_of_vertex_relocations = m_engine.number_of_relocations();
     double worst = (std::numeric_limits<double>::max)();
     std::size_t ill = 0, n = 0;
-    scan([&](Element_handle, double q) {
+    scan([&](Element_handle h, double q) {
       ++n;
       worst = (std::min)(worst, q);
-      if(q < m_options.threshold) ++ill;
+      if(q < m_options.threshold) {
+        ++ill;
+        if(m_remaining) {
+          const auto it = m_refused.find(h);
+          if(it == m_refused.end()) m_remaining(h, q, false, Refusal_reason::NOT_BETTER);
+          else m_remaining(h, q, true, it->second);
+        }
+      }
     });
+    m_refused.clear();
     stats.worst_quality_after = n == 0 ? 0. : worst;
     stats.number_of_ill_shaped_elements_after = ill;
     if(code == BOUND_REACHED && ill > 0)
@@ -333,7 +353,7 @@ private:
   }
 
   // The statistics and the visitor after a decision; false stops the run.
-  bool record(const std::pair<bool, Refusal_reason>& res, const Region_info& info,
+  bool record(Element_handle seed, const std::pair<bool, Refusal_reason>& res, const Region_info& info,
               std::size_t& remeshed_in_pass, Backtracking_statistics& stats)
   {
     if(res.first) {
@@ -343,6 +363,7 @@ private:
       return m_visitor.region_accepted(info);
     }
     stats.count_refusal(res.second);
+    if(m_remaining) m_refused[seed] = res.second;
     return m_visitor.region_refused(info, res.second);
   }
 
@@ -412,7 +433,7 @@ private:
         for(const Element_handle& c : m_growers[i].cells()) m_deleted.insert(c);
         m_engine.apply(m_growers[i], m_infos[i], on_removed, on_created);
       }
-      if(!record(m_results[i], m_infos[i], remeshed_in_pass, stats)) return false;
+      if(!record(seed, m_results[i], m_infos[i], remeshed_in_pass, stats)) return false;
     }
     return true;
   }
@@ -422,6 +443,10 @@ private:
   Driver_options m_options;
   // The pending elements, each with the sequence number of its current entry in the queue.
   std::unordered_map<Element_handle, std::size_t, typename Engine::Element_hash> m_pending;
+  // Where the remaining ill-shaped elements go, and the reason of the last refused region of
+  // each element (kept only when they go somewhere).
+  std::function<void(Element_handle, double, bool, Refusal_reason)> m_remaining;
+  std::unordered_map<Element_handle, Refusal_reason, typename Engine::Element_hash> m_refused;
 
   // The parallel mode's buffers.
   std::vector<std::pair<Element_handle, double>> m_batch;

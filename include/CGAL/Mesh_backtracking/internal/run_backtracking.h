@@ -152,6 +152,18 @@ Mesh_optimization_return_code run_backtracking(Adaptor& adaptor, const NamedPara
   typedef Cavity_engine<Adaptor, Measure> Engine;
   Engine engine(adaptor, measure, copt);
   Driver<Engine, std::remove_reference_t<decltype(visitor)>, Concurrency> driver(engine, visitor, dopt);
+  auto remaining = get_parameter(np, mnp::remaining_ill_shaped_elements);
+  if constexpr(!std::is_same<decltype(remaining), CGAL::internal_np::Param_not_found>::value) {
+    typedef typename Engine::Element_handle Element_handle;
+    driver.set_remaining_output([&remaining](Element_handle h, double q, bool tried, Refusal_reason r) {
+      Remaining_ill_shaped_element<Element_handle> e;
+      e.element = h;
+      e.quality = q;
+      e.tried = tried;
+      e.reason = r;
+      *remaining++ = e;
+    });
+  }
   Backtracking_statistics stats;
   const Mesh_optimization_return_code code = driver.run(stats);
   if(stats_out != nullptr) *stats_out = stats;
