@@ -191,6 +191,21 @@ too.
                       hide from the paper's gamma (see the user manual); `Normalized_gamma_3()` is
                       the paper's}
   \cgalParamNEnd
+  \cgalParamNBegin{target_minimum_dihedral_angle}
+    \cgalParamDescription{a target for the smallest dihedral angle of every cell, in degrees; with
+                          `target_maximum_dihedral_angle` or alone, it selects the measure
+                          `CGAL::Mesh_backtracking::Dihedral_angle_range_3` of the two targets (and
+                          cannot be given with `quality_measure`), whose default threshold is met
+                          by the cells that meet both targets}
+    \cgalParamType{`double`, in [0, 70.53)}
+    \cgalParamDefault{none (0 when only `target_maximum_dihedral_angle` is given)}
+  \cgalParamNEnd
+  \cgalParamNBegin{target_maximum_dihedral_angle}
+    \cgalParamDescription{a target for the largest dihedral angle of every cell, in degrees (see
+                          `target_minimum_dihedral_angle`)}
+    \cgalParamType{`double`, in (70.53, 180]}
+    \cgalParamDefault{none (180 when only `target_minimum_dihedral_angle` is given)}
+  \cgalParamNEnd
   \cgalParamNBegin{quality_threshold}
     \cgalParamDescription{a cell is ill-shaped when its quality is below this value}
     \cgalParamType{`double`}

@@ -161,6 +161,12 @@ void chaining_compiles(CDT& cdt)
                                          .quality_threshold(0.25));
   CGAL::backtrack_optimize_mesh_2(cdt, CGAL::parameters::number_of_iterations(1));
   CGAL::backtrack_optimize_mesh_2(cdt);
+  // The faces left below the threshold: those the statistics count, in the domain, below it.
+  std::vector<MB::Remaining_ill_shaped_element<CDT::Face_handle>> remaining;
+  CGAL::backtrack_optimize_mesh_2(cdt, params::quality_threshold(0.9).number_of_iterations(1).statistics(&st)
+                                         .remaining_ill_shaped_elements(std::back_inserter(remaining)));
+  MB_CHECK(remaining.size() == st.number_of_ill_shaped_elements_after);
+  for(const auto& e : remaining) MB_CHECK(!cdt.is_infinite(e.element) && e.quality < 0.9);
 }
 
 // Grid points: centroids of cavities fall on grid lines, that is, on the lines of boundary edges.

@@ -28,7 +28,9 @@
 #include <functional>
 #include <iostream>
 #include <limits>
+#include <stdexcept>
 #include <string>
+#include <utility>
 #include <vector>
 
 typedef CGAL::Exact_predicates_inexact_constructions_kernel K;
@@ -660,8 +662,8 @@ void test_upper_bounds(CGAL::Random& rng)
         int w = 0;
         while(w == u || w == v) ++w;
         const int x = 6 - u - v - w;
-        // CGAL's angle, plus its rounding error (that of an arc cosine near 0 or 180 degrees).
-        const double angle = std::abs(CGAL::approximate_dihedral_angle(t[u], t[v], t[w], t[x])) + 1e-6;
+        // CGAL's angle (the bounds allow for the rounding of an arc cosine near 0 or 180 degrees).
+        const double angle = std::abs(CGAL::approximate_dihedral_angle(t[u], t[v], t[w], t[x]));
         MB_CHECK_MSG(values[1] <= MB::quality_upper_bound_for_dihedral_angle(alpha, angle), "alpha above its bound for an angle of " << angle);
         MB_CHECK_MSG(values[2] <= MB::quality_upper_bound_for_dihedral_angle(dihedral, angle), "min dihedral above its bound");
         MB_CHECK_MSG(values[3] <= MB::quality_upper_bound_for_dihedral_angle(both, angle), "dihedral+alpha above its bound");
@@ -692,6 +694,55 @@ void test_upper_bounds(CGAL::Random& rng)
             << " of its bound for an angle" << std::endl;
 }
 
+// The measure of the two ends of the dihedral angle range: 1 for the regular tetrahedron, its
+// threshold met exactly by the tetrahedra that meet both targets, its bound for an angle.
+void test_dihedral_angle_range(CGAL::Random& rng)
+{
+  std::cout << "dihedral angle range" << std::endl;
+  const Tet reg = regular_tetrahedron();
+  for(const auto& targets : std::vector<std::pair<double, double>>{{30., 140.}, {20., 180.}, {0., 150.}, {45., 100.}}) {
+    const MB::Dihedral_angle_range_3 m(targets.first, targets.second);
+    MB_CHECK(std::abs(m(reg[0], reg[1], reg[2], reg[3]) - 1.) < 1e-12);
+    MB_CHECK(m.default_threshold() > 0. && m.default_threshold() < 1.);
+    int n = 0, meeting = 0;
+    for(int i = 0; i < 5000; ++i) {
+      Tet t;
+      for(int k = 0; k < 4; ++k) t[k] = Point_3(rng.get_double(-1, 1), rng.get_double(-1, 1), rng.get_double(-1, 1));
+      t = positive(t);
+      if(CGAL::orientation(t[0], t[1], t[2], t[3]) != CGAL::POSITIVE) continue;
+      ++n;
+      double mn, mx;
+      ref_dihedral_angles(t, mn, mx);
+      const double v = m(t[0], t[1], t[2], t[3]);
+      const bool meets = mn >= targets.first && mx <= targets.second;
+      // Away from the targets by more than the rounding of the angles, the threshold decides.
+      const double margin = 1e-7;
+      if(mn >= targets.first + margin && mx <= targets.second - margin) MB_CHECK(v >= m.default_threshold());
+      if(mn <= targets.first - margin || mx >= targets.second + margin) MB_CHECK(v < m.default_threshold());
+      meeting += meets;
+      MB_CHECK(v <= 1. && v > 0.);
+      // Mirrored: negative.
+      MB_CHECK(std::abs(m(t[1], t[0], t[2], t[3]) + v) < 1e-6); // the arc cosines near 0 or 180 degrees
+      // It has an angle of at most mn (and of at most mx).
+      for(double a : {mn, mx}) MB_CHECK(v <= MB::quality_upper_bound_for_dihedral_angle(m, a));
+    }
+    std::cout << "  targets " << targets.first << ", " << targets.second << ": " << meeting << " of " << n
+              << " random tetrahedra meet them, threshold " << m.default_threshold() << std::endl;
+  }
+  const Tet flat{Point_3(0, 0, 0), Point_3(1, 0, 0), Point_3(0, 1, 0), Point_3(1, 1, 0)};
+  MB_CHECK(MB::Dihedral_angle_range_3()(flat[0], flat[1], flat[2], flat[3]) == 0.);
+  for(const auto& bad : std::vector<std::pair<double, double>>{{-1., 140.}, {75., 140.}, {30., 60.}, {30., 181.}, {0., 180.}}) {
+    bool thrown = false;
+    try {
+      MB::Dihedral_angle_range_3 m(bad.first, bad.second);
+      (void)m;
+    } catch(const std::invalid_argument&) {
+      thrown = true;
+    }
+    MB_CHECK_MSG(thrown, "targets " << bad.first << ", " << bad.second << " accepted");
+  }
+}
+
 int main(int argc, char* argv[])
 {
   const unsigned int seed = (argc > 1) ? static_cast<unsigned int>(std::strtoul(argv[1], nullptr, 10))
@@ -711,6 +762,7 @@ int main(int argc, char* argv[])
   test_paper_gamma();
   test_nearly_flat(rng);
   test_upper_bounds(rng);
+  test_dihedral_angle_range(rng);
 
   std::cout << "test_quality_measures: all checks passed" << std::endl;
   return EXIT_SUCCESS;

@@ -774,10 +774,25 @@ int main(int argc, char** argv)
     MB_CHECK(read_mesh("cow.off", tm));
     const std::string before = dump(tm);
     MB::Backtracking_statistics st;
-    CGAL::backtrack_optimize_surface_mesh(tm, params::quality_measure(Constant_measure()).quality_threshold(0.5).statistics(&st));
+    typedef boost::graph_traits<SM>::face_descriptor Face;
+    std::vector<MB::Remaining_ill_shaped_element<Face>> remaining;
+    CGAL::backtrack_optimize_surface_mesh(tm, params::quality_measure(Constant_measure()).quality_threshold(0.5).statistics(&st)
+                                                .remaining_ill_shaped_elements(std::back_inserter(remaining)));
     MB_CHECK(st.number_of_regions_tried > 0);
     MB_CHECK(st.number_of_regions_remeshed == 0);
     MB_CHECK_MSG(dump(tm) == before, "a run with every region refused changed the mesh");
+    // Every face is left, each once, its region tried and refused.
+    MB_CHECK(remaining.size() == num_faces(tm) && remaining.size() == st.number_of_ill_shaped_elements_after);
+    std::set<Face> seen;
+    std::size_t not_better = 0;
+    for(const auto& e : remaining) {
+      MB_CHECK(seen.insert(e.element).second && e.tried);
+      not_better += e.reason == MB::Refusal_reason::NOT_BETTER;
+      MB_CHECK(e.quality == Constant_measure()(tm.point(source(halfedge(e.element, tm), tm)),
+                                               tm.point(target(halfedge(e.element, tm), tm)),
+                                               tm.point(target(next(halfedge(e.element, tm), tm), tm))));
+    }
+    MB_CHECK(not_better <= st.number_of_regions_refused_not_better);
   }
   {
     // Chaining with CGAL's names and a Surface_mesh after collect_garbage().

@@ -393,6 +393,32 @@ void test_cgal_medit_output()
   check_round_trip(mt, "two_balls after");
 }
 
+// The target dihedral angles: the named parameters select Dihedral_angle_range_3 (the same mesh as
+// with the measure given), every invariant holds with that measure, and its worst value does not
+// decrease.
+void test_dihedral_targets(const MIO::Medit_mesh& m, const std::string& name)
+{
+  Medit_tr a(m), b(m);
+  const MB::Dihedral_angle_range_3 range(30., 140.);
+  const MB::Backtracking_statistics st =
+    optimize_medit(a, range, range.default_threshold(), params::maximum_number_of_expansions(20),
+                   name + " (dihedral range 30-140)");
+  MB::Backtracking_statistics st2;
+  CGAL::backtrack_optimize_mesh_3(b.triangulation(), params::target_minimum_dihedral_angle(30.)
+                                                        .target_maximum_dihedral_angle(140.)
+                                                        .maximum_number_of_expansions(20)
+                                                        .statistics(&st2)
+                                                        .facet_is_constrained_map(b.facet_is_constrained_map())
+                                                        .edge_is_constrained_map(b.edge_is_constrained_map())
+                                                        .vertex_is_constrained_map(b.vertex_is_constrained_map()));
+  std::ostringstream x, y;
+  MIO::write_medit(x, a.to_medit());
+  MIO::write_medit(y, b.to_medit());
+  MB_CHECK_MSG(x.str() == y.str(), "the target dihedral angles do not select Dihedral_angle_range_3(30, 140)");
+  MB_CHECK(st.worst_quality_after >= st.worst_quality_before);
+  MB_CHECK(st2.number_of_ill_shaped_elements == st.number_of_ill_shaped_elements);
+}
+
 void test_tetgen_file(const std::string& path)
 {
   const MIO::Medit_mesh m = MIO::read_medit_file(path);
@@ -413,6 +439,7 @@ void test_tetgen_file(const std::string& path)
                  name + " (alpha 0.1, 3 passes, requeue, boundary vertex, 20 expansions)");
   check_round_trip(mt, name + " after");
   (void)st;
+  test_dihedral_targets(m, name);
 }
 
 // ---------------------------------------------------------------------------------------------

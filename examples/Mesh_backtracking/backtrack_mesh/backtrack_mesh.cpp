@@ -74,7 +74,7 @@ const char* const program = "backtrack_mesh";
 // Options
 // ---------------------------------------------------------------------------------------------
 
-enum class Measure { DIHEDRAL_ALPHA, GAMMA, ALPHA, DIHEDRAL, MEAN_RATIO };
+enum class Measure { DIHEDRAL_ALPHA, GAMMA, ALPHA, DIHEDRAL, MEAN_RATIO, DIHEDRAL_RANGE };
 
 // The optimizer's settings. The two presets are read from the library's table of settings
 // (parameters.h): Default_settings, the defaults of backtrack_optimize_mesh_3(), and
@@ -124,6 +124,7 @@ double default_threshold(Measure m)
   case Measure::ALPHA: return MB::Radius_ratio_3::default_threshold();
   case Measure::DIHEDRAL: return MB::Minimum_dihedral_angle_3::default_threshold();
   case Measure::MEAN_RATIO: return MB::Mean_ratio_3::default_threshold();
+  case Measure::DIHEDRAL_RANGE: return MB::Dihedral_angle_range_3().default_threshold(); // see Options
   }
   return 0.1;
 }
@@ -156,6 +157,7 @@ struct Options
   bool quiet = false;
   std::size_t threads = 1; // 1: sequential; otherwise the parallel mode on that many threads (0: all)
   std::string report_json, report_csv, histogram, leftovers;
+  Given<double> target_min, target_max; // --target-min-dihedral, --target-max-dihedral (degrees)
   MIO::Mesh_write_options write_options; // --vtu-encoding, --msh-version
   backtrack_mesh::Triangle_options triangles; // surfaces and 2D meshes (triangle_meshes.h)
 
@@ -163,7 +165,8 @@ struct Options
   Settings settings() const
   {
     const Settings base = paper ? paper_settings() : library_defaults();
-    return Settings{measure.or_default(base.measure), max_expansions.or_default(base.max_expansions),
+    const Measure m = target_min.given || target_max.given ? Measure::DIHEDRAL_RANGE : measure.or_default(base.measure);
+    return Settings{m, max_expansions.or_default(base.max_expansions),
                     passes.or_default(base.passes), placement.or_default(base.placement),
                     initial_region.or_default(base.initial_region), requeue.or_default(base.requeue),
                     from_boundary_vertex.or_default(base.from_boundary_vertex),
@@ -171,7 +174,16 @@ struct Options
                     retry_other_regions.or_default(base.retry_other_regions),
                     relocate_vertices.or_default(base.relocate_vertices)};
   }
-  double run_threshold() const { return threshold.or_default(default_threshold(settings().measure)); }
+  // The measure of the target dihedral angles.
+  MB::Dihedral_angle_range_3 range_measure() const
+  {
+    return MB::Dihedral_angle_range_3(target_min.or_default(0.), target_max.or_default(180.));
+  }
+  double run_threshold() const
+  {
+    const Measure m = settings().measure;
+    return threshold.or_default(m == Measure::DIHEDRAL_RANGE ? range_measure().default_threshold() : default_threshold(m));
+  }
   double run_final_threshold() const { return final_threshold.or_default(run_threshold()); }
   double run_time_limit() const { return time_limit.or_default(MB::Default_settings::maximum_running_time); }
 };
@@ -189,6 +201,7 @@ const char* measure_name(Measure m)
   case Measure::ALPHA: return "alpha";
   case Measure::DIHEDRAL: return "dihedral";
   case Measure::MEAN_RATIO: return "mean-ratio";
+  case Measure::DIHEDRAL_RANGE: return "dihedral-range";
   }
   return "?";
 }
@@ -248,6 +261,11 @@ void print_help(std::ostream& os)
      << "  --report-csv FILE      the same as CSV\n"
      << "  --histogram FILE       draw the radius ratio histograms before and after with gnuplot\n"
      << "                         (FILE ends with .png or .svg)\n"
+     << "  --target-min-dihedral DEG, --target-max-dihedral DEG\n"
+     << "                         aim at dihedral angles in [DEG, DEG] (either or both): the measure\n"
+     << "                         becomes dihedral-range (both ends of the range; instead of\n"
+     << "                         --measure) and the default threshold is met by the cells that\n"
+     << "                         meet the targets; the report says how far the run got\n"
      << "  --leftovers FILE.vtu   write the cells left below the threshold, with their quality,\n"
      << "                         the reason they are left (cell data 'reason', numbered as in\n"
      << "                         the report) and the bound that proves it ('bound', else -1)\n"
@@ -465,6 +483,19 @@ Options parse_options(int argc, char** argv, bool& help)
     else if(arg == "--report-csv") o.report_csv = need_value();
     else if(arg == "--histogram") o.histogram = need_value();
     else if(arg == "--leftovers") o.leftovers = need_value();
+    else if(arg == "--target-min-dihedral" || arg == "--target-max-dihedral") {
+      const std::string v = need_value();
+      const double d = parse_number(arg, v);
+      if(arg == "--target-min-dihedral") {
+        if(!(d >= 0. && d < MB::regular_tetrahedron_dihedral_angle))
+          throw Usage_error(arg + ": '" + v + "' is not an angle in [0, 70.53) degrees");
+        o.target_min.set(d);
+      } else {
+        if(!(d > MB::regular_tetrahedron_dihedral_angle && d <= 180.))
+          throw Usage_error(arg + ": '" + v + "' is not an angle in (70.53, 180] degrees");
+        o.target_max.set(d);
+      }
+    }
     else if(arg == "--vtu-encoding") {
       const std::string e = need_value();
       typedef MIO::Mesh_write_options::Vtu_encoding E;
@@ -514,6 +545,11 @@ Options parse_options(int argc, char** argv, bool& help)
     if(e != ".png" && e != ".svg")
       throw Usage_error("--histogram: " + o.histogram + ": expected a .png or .svg file name");
   }
+  if((o.target_min.given || o.target_max.given) && o.measure.given)
+    throw Usage_error("--target-min-dihedral and --target-max-dihedral select the measure (dihedral-range): "
+                      "drop --measure");
+  if(o.target_min.given && o.target_max.given && o.target_min.value == 0. && o.target_max.value == 180.)
+    throw Usage_error("--target-min-dihedral 0 --target-max-dihedral 180: no target");
   if(!o.leftovers.empty() && lower_extension(o.leftovers) != ".vtu")
     throw Usage_error("--leftovers: " + o.leftovers + ": expected a .vtu file name");
   return o;
@@ -611,8 +647,11 @@ void write_json(std::ostream& os, const Options& o, const std::string& input_nam
      << "  \"input\": " << json_string(input_name) << ",\n"
      << "  \"output\": " << (o.output.empty() ? std::string("null") : json_string(o.output)) << ",\n"
      << "  \"options\": {\"paper\": " << boolean(o.paper)
-     << ", \"measure\": " << json_string(measure_name(x.measure))
-     << ", \"threshold\": " << json_number(o.run_threshold())
+     << ", \"measure\": " << json_string(measure_name(x.measure));
+  if(x.measure == Measure::DIHEDRAL_RANGE)
+    os << ", \"target_min_dihedral\": " << json_number(o.target_min.or_default(0.))
+       << ", \"target_max_dihedral\": " << json_number(o.target_max.or_default(180.));
+  os << ", \"threshold\": " << json_number(o.run_threshold())
      << ", \"final_threshold\": " << json_number(o.run_final_threshold()) << ", \"max_expansions\": " << x.max_expansions
      << ", \"passes\": " << x.passes << ", \"time_limit\": " << json_number(o.run_time_limit())
      << ", \"placement\": " << json_string(placement_name(x.placement))
@@ -889,9 +928,9 @@ std::vector<Leftover> classify_leftovers(const Medit_tr& mt, const Measure_type&
     for(int i = 0; i < 4; ++i)
       for(int j = i + 1; j < 4; ++j) {
         double angle = 0.;
-        // The angle plus the rounding error of the arc cosines that computed it.
+        // (The bound allows for the rounding of the arc cosines that computed the angle.)
         if(wedge_angle(mt, c, i, j, angle))
-          edge_bound = (std::min)(edge_bound, MB::quality_upper_bound_for_dihedral_angle(measure, angle + 1e-5));
+          edge_bound = (std::min)(edge_bound, MB::quality_upper_bound_for_dihedral_angle(measure, angle));
       }
     if(triangle_bound < threshold) {
       lo.reason = Leftover_reason::BOUNDARY_TRIANGLE;
@@ -925,6 +964,43 @@ void print_leftovers(std::ostream& os, const std::vector<Leftover>& leftovers, d
   for(int r = 1; r <= number_of_leftover_reasons; ++r)
     if(count[r] > 0)
       os << "  " << std::setw(8) << count[r] << "  " << r << " " << leftover_reason_name(Leftover_reason(r)) << "\n";
+}
+
+// The narrowest wedge of a subdomain along an edge of its boundary (degrees; 180 without one): no
+// mesh that keeps the boundary has a smallest dihedral angle above it.
+double narrowest_wedge(const Medit_tr& mt)
+{
+  double narrowest = 180.;
+  const auto& tr = mt.triangulation();
+  for(auto c = tr.finite_cells_begin(); c != tr.finite_cells_end(); ++c) {
+    if(c->subdomain_index() == 0) continue;
+    for(int f = 0; f < 4; ++f) {
+      if(!is_kept_facet(mt, c, f)) continue;
+      for(int i = 0; i < 4; ++i)
+        for(int j = i + 1; j < 4; ++j) {
+          if(i == f || j == f) continue;
+          double angle = 0.;
+          if(wedge_angle(mt, c, i, j, angle)) narrowest = (std::min)(narrowest, angle);
+        }
+    }
+  }
+  return narrowest;
+}
+
+// How far the run got toward the target dihedral angles.
+void print_targets(std::ostream& os, const Options& o, const Medit_tr& mt, const MB::Quality_report& before,
+                   const MB::Quality_report& after)
+{
+  os << "\ntargets:\n";
+  if(o.target_min.given) {
+    const double wedge = narrowest_wedge(mt);
+    os << "  smallest dihedral angle >= " << o.target_min.value << ": " << before.min_angle << " -> " << after.min_angle
+       << (after.min_angle >= o.target_min.value ? " (reached)" : " (not reached)")
+       << "; the boundary allows at most " << wedge << " (its narrowest wedge along an edge)\n";
+  }
+  if(o.target_max.given)
+    os << "  largest dihedral angle <= " << o.target_max.value << ": " << before.max_angle << " -> " << after.max_angle
+       << (after.max_angle <= o.target_max.value ? " (reached)" : " (not reached)") << "\n";
 }
 
 // The leftovers as a .vtu file: the cells, with the cell data quality, reason and bound.
@@ -1015,7 +1091,12 @@ std::string settings_line(const Options& o)
 {
   const Settings x = o.settings();
   std::ostringstream os;
-  os << "--measure " << measure_name(x.measure) << " --threshold " << o.run_threshold() << " --final-threshold "
+  if(x.measure == Measure::DIHEDRAL_RANGE)
+    os << "--target-min-dihedral " << o.target_min.or_default(0.) << " --target-max-dihedral "
+       << o.target_max.or_default(180.);
+  else
+    os << "--measure " << measure_name(x.measure);
+  os << " --threshold " << o.run_threshold() << " --final-threshold "
      << o.run_final_threshold() << " --max-expansions "
      << x.max_expansions << " --passes " << x.passes << " --time-limit " << o.run_time_limit() << " --placement "
      << placement_name(x.placement) << " --initial-region " << region_name(x.initial_region)
@@ -1101,6 +1182,7 @@ int run(const Options& o)
   case Measure::ALPHA: code = optimize(mt, o, MB::Radius_ratio_3(), st, visitor, leftovers); break;
   case Measure::DIHEDRAL: code = optimize(mt, o, MB::Minimum_dihedral_angle_3(), st, visitor, leftovers); break;
   case Measure::MEAN_RATIO: code = optimize(mt, o, MB::Mean_ratio_3(), st, visitor, leftovers); break;
+  case Measure::DIHEDRAL_RANGE: code = optimize(mt, o, o.range_measure(), st, visitor, leftovers); break;
   }
   visitor.finish();
   g_optimizing = 0;
@@ -1115,6 +1197,7 @@ int run(const Options& o)
     out << "\nback-tracking (" << MIO::return_code_name(code) << "):\n";
     st.print(out);
     print_leftovers(out, leftovers, o.run_threshold());
+    if(o.settings().measure == Measure::DIHEDRAL_RANGE) print_targets(out, o, mt, before, after);
     out << std::flush;
   }
 

@@ -173,7 +173,8 @@ inline void print_triangle_help(std::ostream& os)
      << "  defaults are the triangle optimizers' (--max-expansions "
      << CGAL::Mesh_backtracking::Default_settings::maximum_number_of_expansions_triangles
      << ", --initial-region facet).\n"
-     << "  --measure, --reorient, --demo, --histogram and --leftovers are for tetrahedral meshes.\n";
+     << "  --measure, --target-min/max-dihedral, --reorient, --demo, --histogram and --leftovers are for\n"
+     << "  tetrahedral meshes.\n";
 }
 
 namespace triangles {
@@ -499,6 +500,8 @@ int run_triangle_mesh(const Options& o, Visitor& visitor, volatile std::sig_atom
   if(o.reorient) usage_error("--reorient is for tetrahedral meshes");
   if(!o.histogram.empty()) usage_error("--histogram is for tetrahedral meshes");
   if(!o.leftovers.empty()) usage_error("--leftovers is for tetrahedral meshes");
+  if(o.target_min.given || o.target_max.given)
+    usage_error("--target-min-dihedral and --target-max-dihedral are for tetrahedral meshes");
 
   // The output files, created first (as temporary files) so that an unwritable one is found
   // before the work.

@@ -110,6 +110,8 @@ enum initial_region_t { initial_region };
 enum vertex_placement_t { vertex_placement };
 enum statistics_t { statistics };
 enum remaining_ill_shaped_elements_t { remaining_ill_shaped_elements };
+enum target_minimum_dihedral_angle_t { target_minimum_dihedral_angle };
+enum target_maximum_dihedral_angle_t { target_maximum_dihedral_angle };
 enum do_requeue_new_elements_t { do_requeue_new_elements };
 enum do_remesh_from_boundary_vertex_t { do_remesh_from_boundary_vertex };
 enum do_expand_when_not_better_t { do_expand_when_not_better };
@@ -151,6 +153,8 @@ struct Named_function_parameters : CGAL::Named_function_parameters<T, Tag, Base>
   CGAL_MESH_BACKTRACKING_NP_MEMBER(internal_np::vertex_placement_t, vertex_placement)
   CGAL_MESH_BACKTRACKING_NP_MEMBER(internal_np::statistics_t, statistics)
   CGAL_MESH_BACKTRACKING_NP_MEMBER(internal_np::remaining_ill_shaped_elements_t, remaining_ill_shaped_elements)
+  CGAL_MESH_BACKTRACKING_NP_MEMBER(internal_np::target_minimum_dihedral_angle_t, target_minimum_dihedral_angle)
+  CGAL_MESH_BACKTRACKING_NP_MEMBER(internal_np::target_maximum_dihedral_angle_t, target_maximum_dihedral_angle)
   CGAL_MESH_BACKTRACKING_NP_MEMBER(internal_np::do_requeue_new_elements_t, do_requeue_new_elements)
   CGAL_MESH_BACKTRACKING_NP_MEMBER(internal_np::do_remesh_from_boundary_vertex_t, do_remesh_from_boundary_vertex)
   CGAL_MESH_BACKTRACKING_NP_MEMBER(internal_np::do_expand_when_not_better_t, do_expand_when_not_better)
@@ -207,6 +211,8 @@ CGAL_MESH_BACKTRACKING_NP_FREE(internal_np::initial_region_t, initial_region)
 CGAL_MESH_BACKTRACKING_NP_FREE(internal_np::vertex_placement_t, vertex_placement)
 CGAL_MESH_BACKTRACKING_NP_FREE(internal_np::statistics_t, statistics)
 CGAL_MESH_BACKTRACKING_NP_FREE(internal_np::remaining_ill_shaped_elements_t, remaining_ill_shaped_elements)
+CGAL_MESH_BACKTRACKING_NP_FREE(internal_np::target_minimum_dihedral_angle_t, target_minimum_dihedral_angle)
+CGAL_MESH_BACKTRACKING_NP_FREE(internal_np::target_maximum_dihedral_angle_t, target_maximum_dihedral_angle)
 CGAL_MESH_BACKTRACKING_NP_FREE(internal_np::do_requeue_new_elements_t, do_requeue_new_elements)
 CGAL_MESH_BACKTRACKING_NP_FREE(internal_np::do_remesh_from_boundary_vertex_t, do_remesh_from_boundary_vertex)
 CGAL_MESH_BACKTRACKING_NP_FREE(internal_np::do_expand_when_not_better_t, do_expand_when_not_better)

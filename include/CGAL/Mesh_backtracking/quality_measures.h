@@ -17,6 +17,7 @@
 #include <array>
 #include <cmath>
 #include <limits>
+#include <stdexcept>
 #include <type_traits>
 #include <utility>
 
@@ -219,6 +220,10 @@ Triangle_lengths triangle_lengths(const Point_3& p, const Point_3& q, const Poin
   return t;
 }
 
+// The error allowed for in a dihedral angle given to the bounds for a dihedral angle, in degrees:
+// that of an angle computed with an arc cosine near 0 or 180 degrees.
+constexpr double dihedral_angle_tolerance = 1e-5;
+
 // A computed upper bound made safe against the rounding of its formula (a relative 1e-9), and
 // kept within [0, 1].
 inline double safe_upper_bound(double b)
@@ -329,13 +334,13 @@ struct Radius_ratio_3
     return internal::safe_upper_bound(24. * t.area * t.area / (t.perimeter * t.product));
   }
 
-  /// An upper bound of the measure over the tetrahedra that have a dihedral angle of `degrees`:
-  /// `6*s / (1 + s)` with `s = sin(degrees/2)`. Proof: the centre of the inscribed sphere is at the
-  /// distance `r_i / s` from the line of that edge, and at most `2*R_c - r_i` from it, since the
-  /// inscribed ball lies in the circumscribed one, through which the edge passes.
+  /// An upper bound of the measure over the tetrahedra that have a dihedral angle of at most
+  /// `degrees`: `6*s / (1 + s)` with `s = sin(degrees/2)`. Proof: the centre of the inscribed sphere
+  /// is at the distance `r_i / s` from the line of that edge, and at most `2*R_c - r_i` from it,
+  /// since the inscribed ball lies in the circumscribed one, through which the edge passes.
   static double upper_bound_for_dihedral_angle(double degrees)
   {
-    const double s = std::sin(degrees * CGAL_PI / 360.);
+    const double s = std::sin((std::min)(180., degrees + internal::dihedral_angle_tolerance) * CGAL_PI / 360.);
     return internal::safe_upper_bound(6. * s / (1. + s));
   }
 };
@@ -378,12 +383,12 @@ struct Minimum_dihedral_angle_3
     return min_dihedral_angle_degrees(v[0], v[1], v[2], v[3]);
   }
 
-  /// The largest value of the measure over the tetrahedra that have a dihedral angle of
+  /// The largest value of the measure over the tetrahedra that have a dihedral angle of at most
   /// `degrees` (the measure of that angle). There is no bound on a triangle below 1: some
   /// tetrahedron on any triangle has all its dihedral angles above 50 degrees.
   static double upper_bound_for_dihedral_angle(double degrees)
   {
-    return internal::safe_upper_bound(degrees / regular_tetrahedron_dihedral_angle);
+    return internal::safe_upper_bound((degrees + internal::dihedral_angle_tolerance) / regular_tetrahedron_dihedral_angle);
   }
 };
 
@@ -533,13 +538,87 @@ struct Mean_ratio_3
   }
 };
 
+/*!
+\ingroup PkgMeshBacktrackingQuality
+
+A measure of both ends of the range of the dihedral angles of a tetrahedron, for target angles
+`min_degrees` and `max_degrees` (finite-element solvers care about both: small angles spoil the
+interpolation, large ones the conditioning of the stiffness matrix). With `t_min` and `t_max` the
+smallest and largest dihedral angles, the raw value is the smaller of `t_min / min_degrees` and
+`(180 - t_max) / (180 - max_degrees)` (the first alone when `max_degrees` is 180, the second alone
+when `min_degrees` is 0): at least 1 exactly when the tetrahedron meets both targets. The measure is
+that raw value divided by the regular tetrahedron's (so that the regular tetrahedron has 1), at most
+1, 0 for a flat tetrahedron and negative for an inverted one; `default_threshold()` is the value at
+the targets, so that the cells below it are those that miss a target.
+
+`parameters::target_minimum_dihedral_angle()` and `parameters::target_maximum_dihedral_angle()`
+select this measure.
+
+\cgalModels `TetrahedronQualityMeasure_3`
+*/
+class Dihedral_angle_range_3
+{
+public:
+  /// The targets: `0 <= min_degrees < 70.53` (the regular tetrahedron's angle) `< max_degrees <= 180`,
+  /// and not both `0` and `180`; throws `std::invalid_argument` otherwise.
+  explicit Dihedral_angle_range_3(double min_degrees = 30., double max_degrees = 140.)
+    : m_min(min_degrees), m_max(max_degrees)
+  {
+    if(!(min_degrees >= 0. && min_degrees < regular_tetrahedron_dihedral_angle &&
+         max_degrees > regular_tetrahedron_dihedral_angle && max_degrees <= 180.) ||
+       (min_degrees == 0. && max_degrees == 180.))
+      throw std::invalid_argument("Dihedral_angle_range_3: the targets must satisfy 0 <= min < 70.53 < max <= 180, "
+                                  "not both 0 and 180");
+    m_regular = raw(regular_tetrahedron_dihedral_angle, regular_tetrahedron_dihedral_angle);
+  }
+
+  double target_minimum_dihedral_angle() const { return m_min; }
+  double target_maximum_dihedral_angle() const { return m_max; }
+
+  /// The value of a tetrahedron whose smallest and largest dihedral angles are the targets.
+  double default_threshold() const { return 1. / m_regular; }
+
+  template <class Point_3>
+  double operator()(const Point_3& p, const Point_3& q, const Point_3& r, const Point_3& s) const
+  {
+    using namespace internal;
+    const std::array<Vec3, 4> v = normalized_tetrahedron(p, q, r, s);
+    const double vol = signed_volume(v[0], v[1], v[2], v[3]);
+    if(vol == 0.) return 0.;
+    double max_cos, min_cos;
+    if(!dihedral_cosine_range(v[0], v[1], v[2], v[3], max_cos, min_cos)) return 0.;
+    const double smallest = std::acos(max_cos) * 180. / CGAL_PI, largest = std::acos(min_cos) * 180. / CGAL_PI;
+    return sign_of(vol) * (std::min)(1., finite_or_zero(raw(smallest, largest) / m_regular));
+  }
+
+  /// An upper bound for a dihedral angle of at most `degrees`: the smallest angle is at most
+  /// `degrees` (the largest may be anything), so the value is at most `degrees / min_degrees`, and
+  /// there is no bound without a minimum target.
+  double upper_bound_for_dihedral_angle(double degrees) const
+  {
+    if(!(m_min > 0)) return 1.;
+    return internal::safe_upper_bound((degrees + internal::dihedral_angle_tolerance) / m_min / m_regular);
+  }
+
+private:
+  double raw(double smallest, double largest) const
+  {
+    double r = std::numeric_limits<double>::infinity();
+    if(m_min > 0) r = smallest / m_min;
+    if(m_max < 180) r = (std::min)(r, (180. - largest) / (180. - m_max));
+    return r;
+  }
+
+  double m_min, m_max, m_regular = 1.;
+};
+
 namespace internal {
 
 template <class Measure, class Point_3>
-auto upper_bound_on_triangle(const Measure&, const Point_3& p, const Point_3& q, const Point_3& r, int)
-  -> decltype(Measure::upper_bound_on_triangle(p, q, r))
+auto upper_bound_on_triangle(const Measure& m, const Point_3& p, const Point_3& q, const Point_3& r, int)
+  -> decltype(m.upper_bound_on_triangle(p, q, r))
 {
-  return Measure::upper_bound_on_triangle(p, q, r);
+  return m.upper_bound_on_triangle(p, q, r);
 }
 template <class Measure, class Point_3>
 double upper_bound_on_triangle(const Measure&, const Point_3&, const Point_3&, const Point_3&, long)
@@ -547,10 +626,10 @@ double upper_bound_on_triangle(const Measure&, const Point_3&, const Point_3&, c
   return std::numeric_limits<double>::infinity();
 }
 template <class Measure>
-auto upper_bound_for_dihedral_angle(const Measure&, double degrees, int)
-  -> decltype(Measure::upper_bound_for_dihedral_angle(degrees))
+auto upper_bound_for_dihedral_angle(const Measure& m, double degrees, int)
+  -> decltype(m.upper_bound_for_dihedral_angle(degrees))
 {
-  return Measure::upper_bound_for_dihedral_angle(degrees);
+  return m.upper_bound_for_dihedral_angle(degrees);
 }
 template <class Measure>
 double upper_bound_for_dihedral_angle(const Measure&, double, long)
@@ -562,7 +641,7 @@ double upper_bound_for_dihedral_angle(const Measure&, double, long)
 
 /// \ingroup PkgMeshBacktrackingQuality
 /// An upper bound of `measure` over every tetrahedron that has the triangle `(p, q, r)` as a face,
-/// whatever its fourth vertex: `Measure::upper_bound_on_triangle(p, q, r)` where the measure has
+/// whatever its fourth vertex: `measure.upper_bound_on_triangle(p, q, r)` where the measure has
 /// it (the measures of this package but `Minimum_dihedral_angle_3`), else infinity (no bound).
 /// A cell on a boundary triangle that must stay cannot be made better than this bound.
 template <class Measure, class Point_3>
@@ -572,9 +651,11 @@ double quality_upper_bound_on_triangle(const Measure& measure, const Point_3& p,
 }
 
 /// \ingroup PkgMeshBacktrackingQuality
-/// An upper bound of `measure` over every tetrahedron that has a dihedral angle of `degrees`:
-/// `Measure::upper_bound_for_dihedral_angle(degrees)` where the measure has it
-/// (`Minimum_dihedral_angle_3`, `Dihedral_and_radius_ratio_3`, `Radius_ratio_3`), else infinity.
+/// An upper bound of `measure` over every tetrahedron that has a dihedral angle of at most
+/// `degrees` (computed within 1e-5 degrees):
+/// `measure.upper_bound_for_dihedral_angle(degrees)` where the measure has it
+/// (`Minimum_dihedral_angle_3`, `Dihedral_and_radius_ratio_3`, `Radius_ratio_3`,
+/// `Dihedral_angle_range_3`), else infinity.
 /// Where the boundary meets itself along an edge that must stay at the angle `degrees` inside the
 /// domain, some cell in that wedge has a dihedral angle of at most `degrees` at the edge.
 template <class Measure>

@@ -31,9 +31,9 @@ namespace internal {
 // (`Default_settings::quality_threshold` for tetrahedra, `triangle_quality_threshold` for
 // triangles).
 template <class Measure>
-auto default_threshold_of_impl(const Measure&, int, int) -> decltype(Measure::default_threshold())
+auto default_threshold_of_impl(const Measure& m, int, int) -> decltype(m.default_threshold())
 {
-  return Measure::default_threshold();
+  return m.default_threshold();
 }
 template <class Measure>
 double default_threshold_of_impl(const Measure&, long, int dimension)
@@ -109,9 +109,25 @@ Mesh_optimization_return_code run_backtracking(Adaptor& adaptor, const NamedPara
   constexpr int dimension = Adaptor::dimension;
   typedef typename Default_measure<dimension>::type Default_measure_type;
 
+  // The target dihedral angles select Dihedral_angle_range_3.
+  constexpr bool has_targets =
+    !std::is_same<decltype(get_parameter(np, mnp::target_minimum_dihedral_angle)), CGAL::internal_np::Param_not_found>::value ||
+    !std::is_same<decltype(get_parameter(np, mnp::target_maximum_dihedral_angle)), CGAL::internal_np::Param_not_found>::value;
+  constexpr bool has_measure =
+    !std::is_same<decltype(get_parameter(np, mnp::quality_measure)), CGAL::internal_np::Param_not_found>::value;
+  static_assert(!has_targets || (dimension == 3 && !has_measure),
+                "the target dihedral angles are for tetrahedra, and select the measure (Dihedral_angle_range_3): "
+                "do not give quality_measure with them");
+  typedef std::conditional_t<has_targets, Dihedral_angle_range_3, Default_measure_type> Default_for_np;
   typedef typename CGAL::internal_np::Lookup_named_param_def<mnp::quality_measure_t, NamedParameters,
-                                                             Default_measure_type>::type Measure;
-  const Measure measure = choose_parameter<Default_measure_type>(get_parameter(np, mnp::quality_measure));
+                                                             Default_for_np>::type Measure;
+  const Measure measure = [&]() {
+    if constexpr(has_targets)
+      return Dihedral_angle_range_3(value_or(get_parameter(np, mnp::target_minimum_dihedral_angle), 0.),
+                                    value_or(get_parameter(np, mnp::target_maximum_dihedral_angle), 180.));
+    else
+      return choose_parameter<Default_for_np>(get_parameter(np, mnp::quality_measure));
+  }();
 
   Driver_options dopt;
   dopt.threshold = value_or(get_parameter(np, mnp::quality_threshold), default_threshold_of(measure, dimension));
