@@ -439,7 +439,9 @@ void test_tetgen_file(const std::string& path)
                  name + " (alpha 0.1, 3 passes, requeue, boundary vertex, 20 expansions)");
   check_round_trip(mt, name + " after");
   (void)st;
-  test_dihedral_targets(m, name);
+  // The target dihedral angles on the quality meshes only (on a -pY mesh nearly every cell misses
+  // them: minutes, more with the sanitizers).
+  if(name.find("_q") != std::string::npos) test_dihedral_targets(m, name);
 }
 
 // ---------------------------------------------------------------------------------------------

@@ -548,8 +548,9 @@ Options parse_options(int argc, char** argv, bool& help)
   if((o.target_min.given || o.target_max.given) && o.measure.given)
     throw Usage_error("--target-min-dihedral and --target-max-dihedral select the measure (dihedral-range): "
                       "drop --measure");
-  if(o.target_min.given && o.target_max.given && o.target_min.value == 0. && o.target_max.value == 180.)
-    throw Usage_error("--target-min-dihedral 0 --target-max-dihedral 180: no target");
+  if((o.target_min.given || o.target_max.given) && o.target_min.or_default(0.) == 0. &&
+     o.target_max.or_default(180.) == 180.)
+    throw Usage_error("--target-min-dihedral 0 and --target-max-dihedral 180 are no target");
   if(!o.leftovers.empty() && lower_extension(o.leftovers) != ".vtu")
     throw Usage_error("--leftovers: " + o.leftovers + ": expected a .vtu file name");
   return o;

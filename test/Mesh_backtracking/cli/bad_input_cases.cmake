@@ -23,7 +23,7 @@ set(MB_CLI_BAD_INPUT_CASES
   two_inputs demo_and_input zero_passes bad_threads unknown_placement unknown_output_format bad_histogram_format
   no_gnuplot output_directory_missing
   final_threshold_negative final_threshold_not_a_number final_threshold_nan final_threshold_below_threshold
-  target_min_out_of_range target_with_measure unknown_vtu_encoding unknown_msh_version leftovers_not_vtu
+  target_min_out_of_range target_none target_with_measure unknown_vtu_encoding unknown_msh_version leftovers_not_vtu
   # other formats: .vtu, Gmsh .msh, TetGen
   vtu_truncated vtu_bad_number vtu_nan vtu_index_out_of_range vtu_wrong_count vtu_lying_count vtu_hexahedron
   vtu_big_endian vtu_bad_base64 vtu_zlib_error
