@@ -1,5 +1,5 @@
 // The reading and checking of the triangle meshes of backtrack_mesh (triangle_meshes.h): a
-// .off, .obj, .ply or .stl file read with CGAL's readers, or the triangles of a .vtu, .msh or
+// .off file (read_off()), a .obj, .ply or .stl file read with CGAL's readers, or the triangles of a .vtu, .msh or
 // MEDIT file of triangles and no tetrahedron, into a Surface_mesh checked to be a valid manifold
 // triangle mesh with finite coordinates and no degenerate triangle; a 2D mesh (z all 0) checked
 // and made into a constrained triangulation by make_planar(). Any problem throws Input_error.
@@ -24,7 +24,9 @@
 #include <array>
 #include <cctype>
 #include <cmath>
+#include <cstdint>
 #include <cstdlib>
+#include <cstring>
 #include <cstddef>
 #include <filesystem>
 #include <fstream>
@@ -134,68 +136,176 @@ inline void check_ply_header(const std::string& path)
   fail("no 'end_header'");
 }
 
-// The face indices of an ASCII .off file, checked before CGAL's reader sees them: that reader
-// reads each index as a floating-point number and converts it to an unsigned integer, which is
-// undefined behaviour for a negative, too large or non-finite value. Each index must be a whole
-// number in [0, number of vertices). The layout is CGAL's: a header (the keyword, ending with
-// "OFF", then the three counts), one line a vertex, one line a face; '#' starts a comment. A binary
-// file (reading 32-bit integers) and a file that does not follow this layout are left to CGAL.
-inline void check_off_face_indices(const std::string& path)
+// Reads a .off file into `points` and `polygons` (indices from 0), in the layout CGAL reads and
+// writes, more strictly than CGAL's reader: that reader converts each face size and index, read as
+// a floating-point number, to an unsigned integer (undefined behaviour for a negative, too large or
+// non-finite value), reads texture coordinates past the end of a short line, and takes a count from
+// a binary header as it is (a face of 2^31 vertices is an allocation of 16 GiB). Here:
+// - the keyword is [ST][C][N][4][n]OFF, followed by a blank, or `BINARY`;
+// - ASCII: then the counts (of vertices, faces and edges; a dimension of 3 first for nOFF), one line
+//   a vertex (its x y z, and w for 4OFF, then normals, colours or texture coordinates, ignored), one
+//   line a face (its size k, k vertex indices, then a colour, ignored); `#` starts a comment; every
+//   word of these lines is a finite number, each size and index a whole number, each index in
+//   [0, number of vertices);
+// - binary (big-endian 32-bit integers and floats): OFF and 4OFF only (the colours, normals and
+//   texture coordinates of the other kinds are not read), the counts, the coordinates of each
+//   vertex, then of each face its size, its indices, and the number (0 to 4) of its colour values
+//   and these values; the counts must fit in the file.
+// Any problem throws Input_error naming the line (ASCII) or the vertex or face.
+inline void read_off(const std::string& path, std::vector<K::Point_3>& points,
+                     std::vector<std::vector<std::size_t>>& polygons)
 {
   std::ifstream in(path, std::ios::binary);
+  if(!in) throw Input_error(path + ": cannot be opened");
   std::string line;
   std::size_t line_number = 0;
-  // The next line with a token, split into tokens; false at the end of the file.
-  auto next_tokens = [&](std::vector<std::string>& tokens) {
-    tokens.clear();
-    while(tokens.empty() && std::getline(in, line)) {
+  auto fail = [&](const std::string& why) {
+    throw Input_error(path + ":" + std::to_string(line_number) + ": " + why);
+  };
+  // The words of the next line that has one (comments removed); false at the end of the file.
+  std::vector<std::string> words;
+  auto next_line = [&]() {
+    words.clear();
+    while(words.empty() && std::getline(in, line)) {
       ++line_number;
       const std::size_t hash = line.find('#');
       if(hash != std::string::npos) line.erase(hash);
-      std::istringstream words(line);
-      for(std::string w; words >> w;) tokens.push_back(w);
+      std::istringstream split(line);
+      for(std::string w; split >> w;) words.push_back(w);
     }
-    return !tokens.empty();
+    return !words.empty();
   };
-  auto as_number = [](const std::string& w, double& x) {
+  auto number = [&](const std::string& w, const std::string& what) {
     char* end = nullptr;
-    x = std::strtod(w.c_str(), &end);
-    return end != w.c_str() && *end == '\0' && std::isfinite(x);
+    const double x = std::strtod(w.c_str(), &end);
+    if(end == w.c_str() || *end != '\0' || !std::isfinite(x))
+      fail(what + " '" + w + "' is not a finite number");
+    return x;
   };
-  std::vector<std::string> tokens;
-  if(!next_tokens(tokens)) return;
-  const std::string& keyword = tokens.front();
-  if(keyword.size() < 3 || keyword.compare(keyword.size() - 3, 3, "OFF") != 0) return;
-  std::size_t t = 1;
-  if(t < tokens.size() && tokens[t] == "BINARY") return;
-  std::vector<double> counts;
-  while(counts.size() < 3) {
-    if(t == tokens.size()) {
-      if(!next_tokens(tokens)) return;
-      t = 0;
+  // A whole number in [0, bound).
+  auto whole = [&](const std::string& w, double bound, const std::string& what) {
+    char* end = nullptr;
+    const double x = std::strtod(w.c_str(), &end);
+    if(end == w.c_str() || *end != '\0' || !(x >= 0) || !(x < bound) || x != std::floor(x))
+      fail(what + " '" + w + "' is not a whole number in [0, " +
+           (bound > 1e18 ? std::string("inf") : std::to_string(static_cast<long long>(bound))) + ")");
+    return static_cast<std::size_t>(x);
+  };
+  if(!next_line()) throw Input_error(path + ": empty, not an OFF file");
+  const std::string keyword = words.front();
+  std::size_t j = 0;
+  if(keyword.compare(0, 2, "ST") == 0) j += 2;
+  if(j < keyword.size() && keyword[j] == 'C') ++j;
+  if(j < keyword.size() && keyword[j] == 'N') ++j;
+  const bool homogeneous = j < keyword.size() && keyword[j] == '4';
+  if(homogeneous) ++j;
+  const bool dimensional = j < keyword.size() && keyword[j] == 'n';
+  if(dimensional) ++j;
+  if(keyword.substr(j) != "OFF")
+    fail("'" + keyword + "' is not an OFF keyword ([ST][C][N][4][n]OFF followed by a blank)");
+  std::size_t w = 1;
+  // The next word of the header, on this line or the next ones.
+  auto header_word = [&]() {
+    while(w == words.size()) {
+      if(!next_line()) throw Input_error(path + ": the file ends in the OFF header");
+      w = 0;
     }
-    double x;
-    if(!as_number(tokens[t++], x)) return;
-    counts.push_back(x);
+    return words[w++];
+  };
+  if(w < words.size() && words[w] == "BINARY") {
+    if(w + 1 != words.size()) fail("'BINARY' ends the line of the keyword");
+    if(keyword != "OFF" && keyword != "4OFF")
+      fail("a binary " + keyword + " file (its colours, normals or texture coordinates) is not read: "
+           "write it as ASCII, or as OFF BINARY");
+    // The rest of the file, big-endian.
+    const std::string data((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    std::size_t at = 0;
+    auto int32 = [&](const char* what) {
+      if(data.size() - at < 4) throw Input_error(path + ": binary OFF: the file ends in " + std::string(what));
+      std::uint32_t u = 0;
+      for(int b = 0; b < 4; ++b) u = (u << 8) | static_cast<unsigned char>(data[at++]);
+      return static_cast<std::int32_t>(u);
+    };
+    auto float32 = [&](const char* what) {
+      const std::int32_t i = int32(what);
+      float f;
+      std::memcpy(&f, &i, 4);
+      return double(f);
+    };
+    const std::int32_t nv = int32("the header"), nf = int32("the header");
+    int32("the header");
+    const std::size_t per_vertex = homogeneous ? 16 : 12;
+    if(nv < 0 || nf < 0 || std::size_t(nv) > (data.size() - at) / per_vertex ||
+       std::size_t(nf) > (data.size() - at - std::size_t(nv) * per_vertex) / 8)
+      throw Input_error(path + ": binary OFF: " + std::to_string(nv) + " vertices and " + std::to_string(nf) +
+                        " faces do not fit in the file");
+    points.clear();
+    points.reserve(std::size_t(nv));
+    for(std::int32_t v = 0; v < nv; ++v) {
+      const double x = float32("a vertex"), y = float32("a vertex"), z = float32("a vertex");
+      const double h = homogeneous ? float32("a vertex") : 1.;
+      if(h == 0 || !std::isfinite(x / h) || !std::isfinite(y / h) || !std::isfinite(z / h))
+        throw Input_error(path + ": binary OFF: vertex " + std::to_string(v + 1) + " is not a finite point");
+      points.emplace_back(x / h, y / h, z / h);
+    }
+    polygons.assign(std::size_t(nf), {});
+    for(std::int32_t f = 0; f < nf; ++f) {
+      const std::string name = path + ": binary OFF: face " + std::to_string(f + 1);
+      const std::int32_t k = int32("a face");
+      if(k < 0 || std::size_t(k) > (data.size() - at) / 4)
+        throw Input_error(name + " has " + std::to_string(k) + " vertices, more than the file holds");
+      for(std::int32_t i = 0; i < k; ++i) {
+        const std::int32_t index = int32("a face");
+        if(index < 0 || index >= nv)
+          throw Input_error(name + ": vertex index " + std::to_string(index) + " is not in [0, " +
+                            std::to_string(nv) + ")");
+        polygons[std::size_t(f)].push_back(std::size_t(index));
+      }
+      const std::int32_t colours = int32("a face");
+      if(colours < 0 || colours > 4)
+        throw Input_error(name + ": " + std::to_string(colours) + " colour values (0 to 4 expected)");
+      for(std::int32_t c = 0; c < colours; ++c) float32("a face");
+    }
+    return;
   }
-  if(counts[0] < 0 || counts[1] < 0 || counts[0] > 1e15 || counts[1] > 1e15) return;
-  const double vertices = counts[0];
-  for(double v = 0; v < vertices; ++v)
-    if(!next_tokens(tokens)) return;
-  for(std::size_t f = 1; double(f) <= counts[1]; ++f) {
-    if(!next_tokens(tokens)) return;
-    const std::string at = path + ":" + std::to_string(line_number) + ": face " + std::to_string(f);
-    double k;
-    if(!as_number(tokens[0], k) || k < 0 || k != std::floor(k))
-      throw Input_error(at + ": the number of its vertices is not a whole number ('" + tokens[0] + "')");
-    if(double(tokens.size() - 1) < k)
-      throw Input_error(at + ": " + tokens[0] + " vertices announced, " + std::to_string(tokens.size() - 1) + " given");
-    for(std::size_t j = 1; double(j) <= k; ++j) {
-      double x;
-      if(!as_number(tokens[j], x) || x < 0 || x >= vertices || x != std::floor(x))
-        throw Input_error(at + ": vertex index '" + tokens[j] + "' is not a whole number in [0, " +
-                          std::to_string(static_cast<long long>(vertices)) + ")");
+  if(dimensional && whole(header_word(), 1e18, "the dimension") != 3)
+    fail("only the dimension 3 is read");
+  const double nv = double(whole(header_word(), 1e15, "the number of vertices"));
+  const double nf = double(whole(header_word(), 1e15, "the number of faces"));
+  whole(header_word(), 1e15, "the number of edges");
+  if(w != words.size()) fail("'" + words[w] + "' after the three counts of the header");
+  points.clear();
+  polygons.clear();
+  const std::size_t coordinates = homogeneous ? 4 : 3;
+  for(std::size_t v = 1; double(v) <= nv; ++v) {
+    if(!next_line())
+      throw Input_error(path + ": the file ends after " + std::to_string(v - 1) + " of " +
+                        std::to_string(static_cast<long long>(nv)) + " vertices");
+    const std::string name = "vertex " + std::to_string(v);
+    if(words.size() < coordinates)
+      fail(name + ": " + std::to_string(words.size()) + " numbers, " + std::to_string(coordinates) + " coordinates expected");
+    double c[4] = {0, 0, 0, 1};
+    for(std::size_t i = 0; i < words.size(); ++i) {
+      const double x = number(words[i], name + ": the value");
+      if(i < coordinates) c[i] = x;
     }
+    if(c[3] == 0 || !std::isfinite(c[0] / c[3]) || !std::isfinite(c[1] / c[3]) || !std::isfinite(c[2] / c[3]))
+      fail(name + " is not a finite point (homogeneous coordinate 0)");
+    points.emplace_back(c[0] / c[3], c[1] / c[3], c[2] / c[3]);
+  }
+  for(std::size_t f = 1; double(f) <= nf; ++f) {
+    if(!next_line())
+      throw Input_error(path + ": the file ends after " + std::to_string(f - 1) + " of " +
+                        std::to_string(static_cast<long long>(nf)) + " faces");
+    const std::string name = "face " + std::to_string(f);
+    const std::size_t k = whole(words[0], 1e15, name + ": the number of its vertices");
+    if(words.size() - 1 < k)
+      fail(name + ": " + words[0] + " vertices announced, " + std::to_string(words.size() - 1) + " given");
+    std::vector<std::size_t> face;
+    face.reserve(k);
+    for(std::size_t i = 1; i <= k; ++i) face.push_back(whole(words[i], nv, name + ": vertex index"));
+    for(std::size_t i = k + 1; i < words.size(); ++i) number(words[i], name + ": the colour value");
+    polygons.push_back(std::move(face));
   }
 }
 
@@ -252,12 +362,18 @@ inline Surface read_triangle_mesh(const std::string& path, bool& planar, std::si
     if(!probe) throw Input_error(path + ": cannot be opened");
   }
   if(lower_extension(path) == ".ply") check_ply_header(path);
-  if(lower_extension(path) == ".off") check_off_face_indices(path);
   std::vector<K::Point_3> points;
   std::vector<std::vector<std::size_t>> polygons;
   bool ok = false;
   try {
-    ok = CGAL::IO::read_polygon_soup(path, points, polygons, CGAL::parameters::verbose(false));
+    if(lower_extension(path) == ".off") {
+      read_off(path, points, polygons);
+      ok = true;
+    } else {
+      ok = CGAL::IO::read_polygon_soup(path, points, polygons, CGAL::parameters::verbose(false));
+    }
+  } catch(const Input_error&) {
+    throw;
   } catch(const std::exception& e) {
     throw Input_error(path + ": cannot be read as " + lower_extension(path) + ": " + e.what());
   }

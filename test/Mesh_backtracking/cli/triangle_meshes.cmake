@@ -178,6 +178,27 @@ elseif(CASE STREQUAL "surface_man_stl")
   set(options --triangle-measure min-angle --threshold 0.25)
   set(good TRUE)
   set(improves TRUE)
+elseif(CASE STREQUAL "surface_cow_binary_off")
+  # CGAL's cow.off written as a binary OFF file (big-endian) by /usr/bin/python3.
+  data_mesh(cow cow.off)
+  if(NOT PYTHON OR NOT EXISTS "${PYTHON}")
+    message("SKIPPED: no Python interpreter (${PYTHON}) to write binary files")
+    return()
+  endif()
+  set(in "${dir}/cow_binary.off")
+  string(CONCAT script "import struct,sys\n"
+         "w=[l.split('#')[0].split() for l in open(sys.argv[1])]\nw=[x for x in w if x][1:]\n"
+         "nv,nf=int(w[0][0]),int(w[0][1])\n"
+         "b=b'OFF BINARY\\n'+struct.pack('>3i',nv,nf,0)\n"
+         "b+=b''.join(struct.pack('>3f',*map(float,l[:3])) for l in w[1:1+nv])\n"
+         "b+=b''.join(struct.pack('>4i',3,*map(int,l[1:4]))+struct.pack('>i',0) for l in w[1+nv:1+nv+nf])\n"
+         "open(sys.argv[2],'wb').write(b)\n")
+  execute_process(COMMAND "${PYTHON}" -c "${script}" "${cow}" "${in}" RESULT_VARIABLE s ERROR_VARIABLE e)
+  if(NOT s EQUAL 0)
+    message(FATAL_ERROR "${CASE}: writing ${in} failed: ${e}")
+  endif()
+  set(good TRUE)
+  set(improves TRUE)
 elseif(CASE STREQUAL "surface_sphere_stl_input")
   data_mesh(in sphere.stl)
   set(out "${dir}/out.off")
@@ -257,7 +278,7 @@ elseif(CASE STREQUAL "missing_file")
   set(expect "in\\.off: no such file$")
 elseif(CASE STREQUAL "not_a_mesh")
   file(WRITE "${in}" "hello\n")
-  set(expect "in\\.off: cannot be read as a \\.off file of polygons")
+  set(expect "in\\.off:1: 'hello' is not an OFF keyword \\(\\[ST\\]\\[C\\]\\[N\\]\\[4\\]\\[n\\]OFF followed by a blank\\)$")
 elseif(CASE STREQUAL "empty_mesh")
   file(WRITE "${in}" "OFF\n0 0 0\n")
   set(expect "in\\.off: (no faces|cannot be read)")
@@ -281,7 +302,7 @@ elseif(CASE STREQUAL "quadrilaterals")
   set(expect "in\\.off: 6 of 6 faces are not triangles")
 elseif(CASE STREQUAL "nan_coordinate")
   file(WRITE "${in}" "OFF\n4 4 0\n0 0 0\n1 0 0\nnan 1 0\n0 0 1\n3 0 2 1\n3 0 1 3\n3 0 3 2\n3 1 2 3\n")
-  set(expect "in\\.off: (cannot be read|vertex 2 has a coordinate that is not finite)")
+  set(expect "in\\.off:5: vertex 3: the value 'nan' is not a finite number$")
 elseif(CASE STREQUAL "degenerate_triangle")
   file(WRITE "${in}" "OFF\n4 2 0\n0 0 1\n1 0 1\n2 0 1\n0 1 1\n3 0 1 2\n3 0 3 1\n")
   set(expect "in\\.off: 1 degenerate triangles \\(zero area")
@@ -309,6 +330,32 @@ elseif(CASE STREQUAL "off_index_out_of_range" OR CASE STREQUAL "obj_index_out_of
                        "element face 4\nproperty list uchar int vertex_indices\nend_header\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n"
                        "3 0 2 1\n3 0 1 3\n3 0 3 2\n3 1 2 -5\n")
     set(expect "in\\.ply: face 4 has a vertex out of range \\(index [0-9]+, 4 vertices\\)$")
+  endif()
+elseif(CASE STREQUAL "off_keyword_glued")
+  # "OFF" then a control character: CGAL's reader takes the keyword and goes on (found by the
+  # reader fuzz target, with a negative index further on).
+  string(ASCII 14 so)
+  file(WRITE "${in}" "OFF${so}4 4 0\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n3 0 2 1\n3 0 1 3\n3 0 3 2\n3 1 -2 3\n")
+  set(expect "in\\.off:1: 'OFF${so}4' is not an OFF keyword")
+elseif(CASE STREQUAL "off_truncated" OR CASE STREQUAL "binary_off_truncated")
+  if(CASE STREQUAL "off_truncated")
+    file(WRITE "${in}" "OFF\n4 4 0\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n3 0 2 1\n3 0 1 3\n")
+    set(expect "in\\.off: the file ends after 2 of 4 faces$")
+  else()
+    if(NOT PYTHON OR NOT EXISTS "${PYTHON}")
+      message("SKIPPED: no Python interpreter (${PYTHON}) to write binary files")
+      return()
+    endif()
+    # The tetrahedron's four faces announced, two given; then a face of 2^31 - 1 vertices announced.
+    string(CONCAT script "import struct,sys\np=[(0,0,0),(1,0,0),(0,1,0),(0,0,1)]\nt=[(0,2,1),(0,1,3)]\n"
+               "b=b'OFF BINARY\\n'+struct.pack('>3i',4,4,0)+b''.join(struct.pack('>3f',*v) for v in p)\n"
+               "b+=b''.join(struct.pack('>4i',3,*f)+struct.pack('>i',0) for f in t)\n"
+               "open(sys.argv[1],'wb').write(b+struct.pack('>i',2**31-1))\n")
+    execute_process(COMMAND "${PYTHON}" -c "${script}" "${in}" RESULT_VARIABLE s ERROR_VARIABLE e)
+    if(NOT s EQUAL 0)
+      message(FATAL_ERROR "${CASE}: writing ${in} failed: ${e}")
+    endif()
+    set(expect "in\\.off: binary OFF: face 3 has 2147483647 vertices, more than the file holds$")
   endif()
 elseif(CASE STREQUAL "non_manifold_vertex")
   file(WRITE "${in}" "OFF\n5 2 0\n0 0 1\n1 0 1\n0 1 1\n-1 0 1\n0 -1 1\n3 0 1 2\n3 0 3 4\n")

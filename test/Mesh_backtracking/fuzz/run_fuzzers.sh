@@ -7,7 +7,11 @@
 # the number of executions of each. Exits non-zero when a target fails: the failing input is then in
 # BUILD_DIR/fuzz-run/<target>/artifacts/ and belongs in regressions/<target>/.
 #
-#   run_fuzzers.sh BUILD_DIR [SECONDS_PER_TARGET]     (default 60)
+#   run_fuzzers.sh BUILD_DIR [SECONDS_PER_TARGET [SEED]]     (default 60 s, seed 0)
+#
+# SEED is libFuzzer's -seed: 0 lets libFuzzer pick one (each run explores anew); any other value
+# makes the inputs tried in the given time the first ones of a fixed sequence (for a given build), so
+# that a run is repeatable and a longer run with the same seed tries every input a shorter one does.
 #
 # BUILD_DIR is a build configured with Clang and -DMESH_BACKTRACKING_BUILD_FUZZERS=ON, where
 # the targets fuzz_medit_reader and fuzz_optimizer were built.
@@ -15,6 +19,7 @@ set -euo pipefail
 
 build="${1:?usage: run_fuzzers.sh BUILD_DIR [SECONDS_PER_TARGET]}"
 seconds="${2:-60}"
+seed="${3:-0}"
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
 work="$build/fuzz-run"
 rm -rf "$work"
@@ -32,7 +37,7 @@ run_target() {
   find "$here/corpus/$target" "$here/regressions/$target" -type f ! -name README.md -exec cp {} "$dir/corpus/" \;
   local dict=()
   if [ "$target" = medit_reader ]; then dict=(-dict="$here/medit.dict"); fi
-  "$exe" -max_total_time="$seconds" -print_final_stats=1 -rss_limit_mb=4096 -timeout=60 \
+  "$exe" -max_total_time="$seconds" -seed="$seed" -print_final_stats=1 -rss_limit_mb=4096 -timeout=60 \
     -artifact_prefix="$dir/artifacts/" "${dict[@]}" "$dir/corpus" > "$dir/log" 2>&1
 }
 
@@ -50,7 +55,7 @@ for i in "${!targets[@]}"; do
   if wait "${pids[$i]}"; then
     runs="$(sed -n 's/^stat::number_of_executed_units: *//p' "$dir/log")"
     added="$(sed -n 's/^stat::new_units_added: *//p' "$dir/log")"
-    echo "fuzz_$target: ${runs:-?} executions in $seconds s, ${added:-?} new inputs, no failure"
+    echo "fuzz_$target: ${runs:-?} executions in $seconds s (seed $seed), ${added:-?} new inputs, no failure"
   else
     status=1
     echo "fuzz_$target: FAILED; the input is in $dir/artifacts/; the end of the log:" >&2
