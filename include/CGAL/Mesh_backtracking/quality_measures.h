@@ -322,9 +322,9 @@ struct Radius_ratio_3
   /// An upper bound of the measure over the tetrahedra that have the triangle `(p, q, r)` as a
   /// face: `3*r/R`, where `r` and `R` are the inscribed and circumscribed radii of the triangle
   /// (1.5 times its radius ratio `2*r/R`). Proof: for an apex at the height `h`, the volume is
-  /// `A*h/3`, the area of the faces is at least `A + h*P/2` (`A` the area and `P` the perimeter of
-  /// the triangle), and the circumscribed radius is at least `(h^2 + R^2) / (2h)`, so that the
-  /// ratio is at most `6*r*h / (h^2 + R^2)`, at most `3*r/R`.
+  /// `A*h/3` and the area of the faces is at least `A + h*P/2` (`A` the area and `P` the perimeter
+  /// of the triangle), so that the inscribed radius, `3V` over that area, is below `2A/P = r`; the
+  /// circumscribed sphere passes through the triangle's circle, so its radius is at least `R`.
   template <class Point_3>
   static double upper_bound_on_triangle(const Point_3& p, const Point_3& q, const Point_3& r)
   {
