@@ -172,6 +172,7 @@ py::dict statistics_dict(const MB::Backtracking_statistics& s)
   MB_FIELD(number_of_regions_remeshed)
   MB_FIELD(number_of_regions_remeshed_without_new_vertex)
   MB_FIELD(number_of_vertex_relocations)
+  MB_FIELD(number_of_edge_removals)
   MB_FIELD(number_of_regions_refused_step_cap)
   MB_FIELD(number_of_regions_refused_constraints)
   MB_FIELD(number_of_regions_refused_not_a_ball)
@@ -231,7 +232,7 @@ struct Options
   std::optional<MB::Vertex_placement> vertex_placement;
   std::optional<MB::Initial_region> initial_region;
   std::optional<bool> do_requeue_new_elements, do_remesh_from_boundary_vertex, do_expand_when_not_better,
-    do_retry_other_initial_regions, do_relocate_vertices;
+    do_retry_other_initial_regions, do_relocate_vertices, do_remove_edges;
 };
 
 Options read_options(const py::dict& o)
@@ -251,6 +252,7 @@ Options read_options(const py::dict& o)
   get("do_expand_when_not_better", x.do_expand_when_not_better);
   get("do_retry_other_initial_regions", x.do_retry_other_initial_regions);
   get("do_relocate_vertices", x.do_relocate_vertices);
+  get("do_remove_edges", x.do_remove_edges);
   if(o.contains("vertex_placement") && !o["vertex_placement"].is_none()) {
     const std::string p = o["vertex_placement"].cast<std::string>();
     if(p == "centroid") x.vertex_placement = MB::Vertex_placement::CENTROID;
@@ -349,6 +351,7 @@ auto named_parameters(const Options& o, const Measure& measure, MB::Backtracking
     .do_expand_when_not_better(o.do_expand_when_not_better)
     .do_retry_other_initial_regions(o.do_retry_other_initial_regions)
     .do_relocate_vertices(o.do_relocate_vertices)
+    .do_remove_edges(o.do_remove_edges)
     .statistics(st);
 }
 

@@ -281,6 +281,21 @@ too.
     \cgalParamType{`bool`}
     \cgalParamDefault{`true`}
   \cgalParamNEnd
+  \cgalParamNBegin{do_remove_edges}
+    \cgalParamDescription{before anything else, try to remove each edge of an ill-shaped cell: the
+                          ring of cells around the edge (at most 10, all in the cell's subdomain, the
+                          edge and the facets between them not constrained) is replaced by the best
+                          triangulation of the polygon of its vertices, two cells on each triangle
+                          (Klincsek's dynamic programming, which maximizes the worst new cell; every
+                          new cell positively oriented with exact predicates, the faces checked to
+                          pair up). The best removal among the six edges is kept when it passes the
+                          same acceptance as a region. No vertex is added or moved, and the cells
+                          are fewer (a ring of n cells becomes 2n - 4): on Mesh_3 output, half the
+                          time of the run without it and 1% to 3% fewer cells, for the same worst
+                          cell}
+    \cgalParamType{`bool`}
+    \cgalParamDefault{`true` (`false` in `parameters::paper_settings()`)}
+  \cgalParamNEnd
   \cgalParamNBegin{number_of_iterations}
     \cgalParamDescription{the maximum number of passes at each threshold (see
                           `final_quality_threshold`); after the first, every cell still ill-shaped is

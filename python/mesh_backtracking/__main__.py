@@ -47,7 +47,8 @@ def _parser():
                          ("from-boundary-vertex", "do_remesh_from_boundary_vertex"),
                          ("expand-when-not-better", "do_expand_when_not_better"),
                          ("retry-other-regions", "do_retry_other_initial_regions"),
-                         ("relocate-vertices", "do_relocate_vertices")):
+                         ("relocate-vertices", "do_relocate_vertices"),
+                         ("remove-edges", "do_remove_edges")):
         g = p.add_mutually_exclusive_group()
         g.add_argument("--" + name, dest=option, action="store_const", const=True, help=option + "=True")
         g.add_argument("--no-" + name, dest=option, action="store_const", const=False, help=option + "=False")
@@ -62,7 +63,7 @@ def _options(a):
          "maximum_running_time": a.time_limit, "vertex_placement": a.placement,
          "initial_region": a.initial_region}
     for name in ("do_requeue_new_elements", "do_remesh_from_boundary_vertex", "do_expand_when_not_better",
-                 "do_retry_other_initial_regions", "do_relocate_vertices"):
+                 "do_retry_other_initial_regions", "do_relocate_vertices", "do_remove_edges"):
         o[name] = getattr(a, name)
     return {k: v for k, v in o.items() if v is not None}
 

@@ -246,6 +246,22 @@ void test_relocation_and_raised_rounds()
   MB_CHECK_MSG(sr.worst_quality_after >= sw.worst_quality_after,
                "raised rounds: worst " << sr.worst_quality_after << ", below the run at the threshold ("
                                         << sw.worst_quality_after << ")");
+  // Edge removal, tried first by default (the run `with`): every invariant (the interface between
+  // the balls kept); removals are made, each a region without a new vertex; none when it is off;
+  // the parallel mode follows them.
+  C3t3 no_edges = input;
+  const MB::Backtracking_statistics sn = run_and_check(no_edges, MB::Dihedral_and_radius_ratio_3(), dthr,
+                                                       params::do_remove_edges(false), "two subdomains (no edge removal)");
+  std::cout << "edge removals " << sw.number_of_edge_removals << " of " << sw.number_of_regions_remeshed
+            << " regions; cells " << input.number_of_cells_in_complex() << " -> " << with.number_of_cells_in_complex()
+            << ", " << no_edges.number_of_cells_in_complex() << " without" << std::endl;
+  MB_CHECK(sw.number_of_edge_removals > 0);
+  MB_CHECK(sw.number_of_edge_removals <= sw.number_of_regions_remeshed_without_new_vertex);
+  MB_CHECK_EQUAL(sn.number_of_edge_removals, std::size_t(0));
+#ifdef CGAL_LINKED_WITH_TBB
+  check_parallel(input, MB::Dihedral_and_radius_ratio_3(), dthr, params::do_remove_edges(true),
+                 "two subdomains (edge removal)");
+#endif
   // A final threshold not above the threshold: no raised round, the same mesh as without it.
   C3t3 same = input;
   run_and_check(same, MB::Dihedral_and_radius_ratio_3(), dthr, params::final_quality_threshold(0.2),
@@ -349,6 +365,7 @@ int main()
     // Each ill-shaped cell of the original mesh examined once, worst first.
     MB_CHECK(st.number_of_regions_tried + st.number_of_elements_already_removed == st.number_of_ill_shaped_elements);
     MB_CHECK_EQUAL(st.number_of_vertex_relocations, std::size_t(0)); // not in the paper
+    MB_CHECK_EQUAL(st.number_of_edge_removals, std::size_t(0));
     // The defaults (minimum dihedral angle and radius ratio, 0.3).
     st = run_and_check(c3t3, MB::Dihedral_and_radius_ratio_3(), MB::Dihedral_and_radius_ratio_3::default_threshold(),
                        params::default_values(), "sphere (defaults)");

@@ -93,6 +93,7 @@ struct Settings
   bool expand_when_not_better;
   bool retry_other_regions;
   bool relocate_vertices;
+  bool remove_edges;
 };
 
 // The measure of each preset is the measure type the library uses: Dihedral_and_radius_ratio_3 by
@@ -103,7 +104,7 @@ Settings library_defaults()
   return Settings{Measure::DIHEDRAL_ALPHA, D::maximum_number_of_expansions_3, D::number_of_iterations,
                   D::vertex_placement, D::initial_region, D::do_requeue_new_elements,
                   D::do_remesh_from_boundary_vertex, D::do_expand_when_not_better,
-                  D::do_retry_other_initial_regions, D::do_relocate_vertices};
+                  D::do_retry_other_initial_regions, D::do_relocate_vertices, D::do_remove_edges};
 }
 
 Settings paper_settings()
@@ -112,7 +113,7 @@ Settings paper_settings()
   return Settings{Measure::GAMMA, P::maximum_number_of_expansions, P::number_of_iterations,
                   P::vertex_placement, P::initial_region_3, P::do_requeue_new_elements,
                   P::do_remesh_from_boundary_vertex, P::do_expand_when_not_better,
-                  P::do_retry_other_initial_regions, P::do_relocate_vertices};
+                  P::do_retry_other_initial_regions, P::do_relocate_vertices, P::do_remove_edges};
 }
 
 // The default threshold of a measure: the library's (the measure's default_threshold()).
@@ -152,7 +153,8 @@ struct Options
   Given<double> time_limit;
   Given<MB::Vertex_placement> placement;
   Given<MB::Initial_region> initial_region;
-  Given<bool> requeue, from_boundary_vertex, expand_when_not_better, retry_other_regions, relocate_vertices;
+  Given<bool> requeue, from_boundary_vertex, expand_when_not_better, retry_other_regions, relocate_vertices,
+    remove_edges;
   bool reorient = false;
   bool quiet = false;
   std::size_t threads = 1; // 1: sequential; otherwise the parallel mode on that many threads (0: all)
@@ -172,7 +174,8 @@ struct Options
                     from_boundary_vertex.or_default(base.from_boundary_vertex),
                     expand_when_not_better.or_default(base.expand_when_not_better),
                     retry_other_regions.or_default(base.retry_other_regions),
-                    relocate_vertices.or_default(base.relocate_vertices)};
+                    relocate_vertices.or_default(base.relocate_vertices),
+                    remove_edges.or_default(base.remove_edges)};
   }
   // The measure of the target dihedral angles.
   MB::Dihedral_angle_range_3 range_measure() const
@@ -312,6 +315,10 @@ void print_help(std::ostream& os)
      << "                         before growing a region around an ill-shaped tetrahedron, try moving\n"
      << "                         each of its vertices: the star of the vertex re-meshed from an\n"
      << "                         optimized point " << both(on_off(d.relocate_vertices), on_off(p.relocate_vertices)) << "\n"
+     << "  --remove-edges, --no-remove-edges\n"
+     << "                         first try removing each edge of an ill-shaped tetrahedron: its ring\n"
+     << "                         of cells re-meshed by the best triangulation of the ring\n"
+     << "                         " << both(on_off(d.remove_edges), on_off(p.remove_edges)) << "\n"
      << "  --threads N            1 for the sequential mode (default); N >= 2 for the parallel mode\n"
      << "                         (CGAL::Parallel_tag) on N threads, 0 on every core; the parallel\n"
      << "                         mode gives the same mesh whatever the number of threads"
@@ -386,7 +393,8 @@ Given<bool>* on_off_option(Options& o, const std::string& arg, bool& on)
     {"from-boundary-vertex", &Options::from_boundary_vertex},
     {"expand-when-not-better", &Options::expand_when_not_better},
     {"retry-other-regions", &Options::retry_other_regions},
-    {"relocate-vertices", &Options::relocate_vertices}};
+    {"relocate-vertices", &Options::relocate_vertices},
+    {"remove-edges", &Options::remove_edges}};
   for(const auto& option : options) {
     const std::string name = option.first;
     if(arg == "--" + name || arg == "--no-" + name) {
@@ -662,6 +670,7 @@ void write_json(std::ostream& os, const Options& o, const std::string& input_nam
      << ", \"expand_when_not_better\": " << boolean(x.expand_when_not_better)
      << ", \"retry_other_regions\": " << boolean(x.retry_other_regions)
      << ", \"relocate_vertices\": " << boolean(x.relocate_vertices)
+     << ", \"remove_edges\": " << boolean(x.remove_edges)
      << ", \"threads\": " << o.threads
      << ", \"reorient\": " << boolean(o.reorient) << "},\n"
      << "  \"result\": " << json_string(result) << ",\n"
@@ -1059,6 +1068,7 @@ CGAL::Mesh_optimization_return_code optimize_run(Medit_tr& mt, const Options& o,
       .do_expand_when_not_better(passed(o.expand_when_not_better, x.expand_when_not_better))
       .do_retry_other_initial_regions(passed(o.retry_other_regions, x.retry_other_regions))
       .do_relocate_vertices(passed(o.relocate_vertices, x.relocate_vertices))
+      .do_remove_edges(passed(o.remove_edges, x.remove_edges))
       .visitor(std::ref(visitor))
       .statistics(&st)
       .remaining_ill_shaped_elements(std::back_inserter(remaining))
@@ -1105,7 +1115,8 @@ std::string settings_line(const Options& o)
      << (x.from_boundary_vertex ? " --from-boundary-vertex" : " --no-from-boundary-vertex")
      << (x.expand_when_not_better ? " --expand-when-not-better" : " --no-expand-when-not-better")
      << (x.retry_other_regions ? " --retry-other-regions" : " --no-retry-other-regions")
-     << (x.relocate_vertices ? " --relocate-vertices" : " --no-relocate-vertices") << " --threads " << o.threads;
+     << (x.relocate_vertices ? " --relocate-vertices" : " --no-relocate-vertices")
+     << (x.remove_edges ? " --remove-edges" : " --no-remove-edges") << " --threads " << o.threads;
   return os.str();
 }
 

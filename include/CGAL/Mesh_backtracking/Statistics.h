@@ -121,6 +121,9 @@ struct Backtracking_statistics
   /// from the vertex (a relocation of the vertex, see `do_relocate_vertices`) or from a vertex of
   /// the star's boundary (then also counted above)
   std::size_t number_of_vertex_relocations = 0;
+  /// of which the removal of an edge of the ill-shaped element (see `do_remove_edges`; also
+  /// counted as without a new vertex)
+  std::size_t number_of_edge_removals = 0;
   /// regions left as they were, by reason
   std::size_t number_of_regions_refused_step_cap = 0;
   std::size_t number_of_regions_refused_constraints = 0;
@@ -174,7 +177,8 @@ struct Backtracking_statistics
        << "regions postponed         " << number_of_regions_postponed << "\n"
        << "regions re-meshed         " << number_of_regions_remeshed << " ("
        << number_of_regions_remeshed_without_new_vertex << " without a new vertex, "
-       << number_of_vertex_relocations << " vertex relocations)\n"
+       << number_of_vertex_relocations << " vertex relocations, " << number_of_edge_removals
+       << " edge removals)\n"
        << "regions refused           " << number_of_regions_refused()
        << " (step cap " << number_of_regions_refused_step_cap
        << ", constraints " << number_of_regions_refused_constraints
@@ -223,6 +227,7 @@ void for_each_statistic(const Backtracking_statistics& s, F&& f)
   f("number_of_regions_remeshed", s.number_of_regions_remeshed);
   f("number_of_regions_remeshed_without_new_vertex", s.number_of_regions_remeshed_without_new_vertex);
   f("number_of_vertex_relocations", s.number_of_vertex_relocations);
+  f("number_of_edge_removals", s.number_of_edge_removals);
   f("number_of_regions_refused_step_cap", s.number_of_regions_refused_step_cap);
   f("number_of_regions_refused_constraints", s.number_of_regions_refused_constraints);
   f("number_of_regions_refused_not_a_ball", s.number_of_regions_refused_not_a_ball);

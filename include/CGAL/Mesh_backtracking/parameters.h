@@ -71,6 +71,7 @@ struct Default_settings
   static constexpr bool do_expand_when_not_better = true;
   static constexpr bool do_retry_other_initial_regions = true;
   static constexpr bool do_relocate_vertices = true;
+  static constexpr bool do_remove_edges = true;
   /// the step between the thresholds of the raised rounds (`final_quality_threshold`)
   static constexpr double threshold_step = 0.05;
   /// the threshold of a measure without `default_threshold()`
@@ -96,6 +97,7 @@ struct Paper_settings
   static constexpr bool do_expand_when_not_better = false;
   static constexpr bool do_retry_other_initial_regions = false;
   static constexpr bool do_relocate_vertices = false;
+  static constexpr bool do_remove_edges = false;
 };
 
 namespace internal_np {
@@ -117,6 +119,7 @@ enum do_remesh_from_boundary_vertex_t { do_remesh_from_boundary_vertex };
 enum do_expand_when_not_better_t { do_expand_when_not_better };
 enum do_retry_other_initial_regions_t { do_retry_other_initial_regions };
 enum do_relocate_vertices_t { do_relocate_vertices };
+enum do_remove_edges_t { do_remove_edges };
 
 } // namespace internal_np
 
@@ -160,6 +163,7 @@ struct Named_function_parameters : CGAL::Named_function_parameters<T, Tag, Base>
   CGAL_MESH_BACKTRACKING_NP_MEMBER(internal_np::do_expand_when_not_better_t, do_expand_when_not_better)
   CGAL_MESH_BACKTRACKING_NP_MEMBER(internal_np::do_retry_other_initial_regions_t, do_retry_other_initial_regions)
   CGAL_MESH_BACKTRACKING_NP_MEMBER(internal_np::do_relocate_vertices_t, do_relocate_vertices)
+  CGAL_MESH_BACKTRACKING_NP_MEMBER(internal_np::do_remove_edges_t, do_remove_edges)
   // CGAL's names that the package reads, so that a chain started with the package's
   // parameters stays a chain of this type.
   CGAL_MESH_BACKTRACKING_NP_MEMBER(CGAL::internal_np::number_of_iterations_t, number_of_iterations)
@@ -218,6 +222,7 @@ CGAL_MESH_BACKTRACKING_NP_FREE(internal_np::do_remesh_from_boundary_vertex_t, do
 CGAL_MESH_BACKTRACKING_NP_FREE(internal_np::do_expand_when_not_better_t, do_expand_when_not_better)
 CGAL_MESH_BACKTRACKING_NP_FREE(internal_np::do_retry_other_initial_regions_t, do_retry_other_initial_regions)
 CGAL_MESH_BACKTRACKING_NP_FREE(internal_np::do_relocate_vertices_t, do_relocate_vertices)
+CGAL_MESH_BACKTRACKING_NP_FREE(internal_np::do_remove_edges_t, do_remove_edges)
 CGAL_MESH_BACKTRACKING_NP_FREE(CGAL::internal_np::number_of_iterations_t, number_of_iterations)
 CGAL_MESH_BACKTRACKING_NP_FREE(CGAL::internal_np::maximum_running_time_t, maximum_running_time)
 CGAL_MESH_BACKTRACKING_NP_FREE(CGAL::internal_np::visitor_t, visitor)
@@ -247,6 +252,7 @@ inline auto paper_procedure(Initial_region initial_region)
     .do_expand_when_not_better(Paper_settings::do_expand_when_not_better)
     .do_retry_other_initial_regions(Paper_settings::do_retry_other_initial_regions)
     .do_relocate_vertices(Paper_settings::do_relocate_vertices)
+    .do_remove_edges(Paper_settings::do_remove_edges)
     .do_remesh_from_boundary_vertex(Paper_settings::do_remesh_from_boundary_vertex);
 }
 

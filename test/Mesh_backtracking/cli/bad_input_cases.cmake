@@ -31,7 +31,7 @@ set(MB_CLI_BAD_INPUT_CASES
   tetgen_no_ele tetgen_index_out_of_range tetgen_numbering tetgen_truncated tetgen_nan tetgen_bad_output)
 # Runs that must succeed.
 set(MB_CLI_GOOD_CASES valid_cube control_characters reorient gmsh_style cgal_style help
-  final_threshold final_threshold_demo no_relocate_vertices paper_relocate_vertices write_formats tetgen_zero_based
+  final_threshold final_threshold_demo no_relocate_vertices remove_edges paper_relocate_vertices write_formats tetgen_zero_based
   vtu_triangles_only dihedral_targets)
 # The parallel mode, when the program is built with TBB (without it, --threads 2 is refused).
 if(TARGET CGAL::TBB_support)

@@ -136,6 +136,7 @@ struct Run_options
   bool requeue = true, from_boundary_vertex = true, expand_when_not_better = true, retry_other_regions = true;
   bool parallel = false; // CGAL::Parallel_tag (when the program is linked with TBB)
   bool relocate = true;
+  bool remove_edges = false;
   double final_threshold = -1.; // below 0: the threshold (no raised round)
   std::size_t passes = 2;
   std::size_t stop_after = (std::numeric_limits<std::size_t>::max)(); // the visitor stops the run at this region
@@ -147,7 +148,7 @@ struct Run_options
     os << "measure " << measure << ", threshold " << threshold << ", cap " << max_expansions << ", placement "
        << static_cast<int>(placement) << ", region " << static_cast<int>(region) << ", requeue " << requeue
        << ", boundary vertex " << from_boundary_vertex << ", expand " << expand_when_not_better << ", retry " << retry_other_regions << ", parallel " << parallel
-       << ", relocate " << relocate << ", final threshold " << final_threshold << ", passes "
+       << ", relocate " << relocate << ", remove edges " << remove_edges << ", final threshold " << final_threshold << ", passes "
        << passes << ", stop after " << stop_after << ", time limit " << time_limit;
     return os.str();
   }
@@ -178,6 +179,7 @@ Run_options random_run_options(Rng& rng)
   // A raised final threshold in a quarter of the runs (a threshold above it means no raise).
   if(coin(rng) && coin(rng)) o.final_threshold = std::uniform_real_distribution<double>(0.1, 0.7)(rng);
   o.passes = std::uniform_int_distribution<std::size_t>(1, 3)(rng);
+  o.remove_edges = coin(rng) != 0;
   return o;
 }
 
@@ -331,6 +333,7 @@ Run_result optimize_and_check_with(Robust_tr& mt, const Measure& m, const Run_op
                     .do_expand_when_not_better(o.expand_when_not_better)
                     .do_retry_other_initial_regions(o.retry_other_regions)
                     .do_relocate_vertices(o.relocate)
+                    .do_remove_edges(o.remove_edges)
                     .final_quality_threshold(o.final_threshold < 0 ? threshold : o.final_threshold)
                     .number_of_iterations(o.passes)
                     .maximum_running_time(o.time_limit)

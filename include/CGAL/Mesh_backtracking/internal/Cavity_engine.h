@@ -89,6 +89,9 @@ struct Cavity_options
   // Before growing a region, try to relocate each vertex of the ill-shaped element: the star of
   // the vertex re-meshed from a better point.
   bool relocate_vertices = Default_settings::do_relocate_vertices;
+  // Before anything else (tetrahedra), try to remove each edge of the ill-shaped element: its ring
+  // of cells re-meshed by the best triangulation of the ring (Klincsek's dynamic programming).
+  bool remove_edges = Default_settings::do_remove_edges;
   double threshold = 0.;
 };
 
@@ -301,6 +304,7 @@ public:
   std::size_t number_of_vertices_removed() const { return m_vertices_removed; }
   std::size_t number_of_regions_without_new_vertex() const { return m_regions_without_new_vertex; }
   std::size_t number_of_relocations() const { return m_relocations; }
+  std::size_t number_of_edge_removals() const { return m_edge_removals; }
 
   // The sequential step: grow and decide the region of `seed`, and apply it if it is accepted.
   template <class OnRemoved, class OnCreated>
@@ -321,14 +325,24 @@ public:
   {
     for(Element c : g.m_cells) on_removed(c);
     m_new.clear();
-    const bool new_vertex = g.m_apex == m_ad.null_vertex();
-    m_vertices_removed += m_ad.commit(g.m_cells, g.m_boundary, g.m_topology, g.m_apex, g.m_point, m_new);
+    const bool new_vertex = g.m_apex == m_ad.null_vertex() && !g.m_explicit;
+    m_vertices_removed += commit(g);
+    if(g.m_explicit) ++m_edge_removals;
     m_deleted += g.m_cells.size();
     m_created += m_new.size();
     if(new_vertex) ++m_vertices_created;
     else ++m_regions_without_new_vertex;
     if(g.m_relocation) ++m_relocations;
     for(Element c : m_new) on_created(c, quality(c));
+  }
+
+  // Replaces the accepted region of `g` by the star of its apex or point, or by its tetrahedra
+  // (an edge removal). Returns the number of vertices removed.
+  std::size_t commit(Region_grower& g)
+  {
+    if constexpr(D == 3)
+      if(g.m_explicit) return m_ad.commit_cells(g.m_cells, g.m_boundary, g.m_tets, m_new);
+    return m_ad.commit(g.m_cells, g.m_boundary, g.m_topology, g.m_apex, g.m_point, m_new);
   }
 
   const Adaptor& adaptor() const { return m_ad; }
@@ -353,6 +367,10 @@ public:
     std::pair<bool, Refusal_reason> grow(Element seed, Region_info& info)
     {
       m_read.clear();
+      m_explicit = false;
+      m_relocation = false;
+      if constexpr(D == 3)
+        if(m_e->m_opt.remove_edges && remove_best_edge(seed, info)) return std::make_pair(true, Refusal_reason::NOT_BETTER);
       m_relocation = m_e->m_opt.relocate_vertices;
       if(m_relocation)
         for(int k = 0; k < N; ++k) {
@@ -838,6 +856,227 @@ public:
       return best;
     }
 
+    // ---------------------------------------------------------------- edge removal
+    // A face of a tetrahedron, for fills_ring(): a new tetrahedron's, or an old cell's on the
+    // boundary of the cavity (`old`).
+    struct Oriented_face
+    {
+      std::array<std::uint64_t, 3> key;
+      int side; // which side of the face the tetrahedron lies on (see `oriented_face()`)
+      bool old;
+      bool operator<(const Oriented_face& o) const
+      {
+        return key < o.key || (key == o.key && (side < o.side || (side == o.side && old < o.old)));
+      }
+    };
+
+    // The largest ring of an edge removal (Klincsek's dynamic programming is cubic in it).
+    static constexpr std::size_t maximum_ring = 10;
+
+    // Tries the removal of each edge of `seed` and keeps the best acceptable one (its cells in
+    // `m_cells`, its boundary in `m_boundary`, its tetrahedra in `m_tets`, `m_explicit` set).
+    bool remove_best_edge(Element seed, Region_info& info)
+    {
+      constexpr double refused = -(std::numeric_limits<double>::max)();
+      double best = refused;
+      int best_edge = -1;
+      for(int r = 0; r < Adaptor::number_of_ridges; ++r) {
+        const double q = remove_edge(seed, r);
+        m_read.insert(m_read.end(), m_cells.begin(), m_cells.end());
+        if(q > best) {
+          best = q;
+          best_edge = r;
+          m_best_tets = m_tets;
+        }
+      }
+      if(best_edge < 0) return false;
+      remove_edge(seed, best_edge); // its cells and boundary again
+      m_tets = m_best_tets;
+      m_explicit = true;
+      m_apex = m_ad->null_vertex();
+      info.size = m_cells.size();
+      info.expansions = 0;
+      info.worst_old_quality = m_ring_worst;
+      info.worst_new_quality = best;
+      return true;
+    }
+
+    // The face of the tetrahedron `t` (positively oriented) opposite to its vertex `k`: its vertex
+    // keys sorted, and 0 or 1 by the side of the face, in that order, the tetrahedron lies on. Two
+    // tetrahedra on a face lie on opposite sides of it exactly when their sides differ.
+    template <class Vertices>
+    Oriented_face oriented_face(const Vertices& t, int k, bool old) const
+    {
+      Oriented_face f;
+      int idx = 0;
+      for(int j = 0; j < 4; ++j)
+        if(j != k) f.key[idx++] = Adaptor::vertex_key(t[j]);
+      int parity = 0; // of the sort of the three keys
+      for(int i = 0; i < 3; ++i)
+        for(int j = i + 1; j < 3; ++j)
+          if(f.key[j] < f.key[i]) parity ^= 1;
+      std::sort(f.key.begin(), f.key.end());
+      // The orientation of (the other vertices in order, t[k]) is that of t times (-1)^(3-k).
+      f.side = (k + 1 + parity) % 2;
+      f.old = old;
+      return f;
+    }
+
+    // The removal of the edge `r` of `seed`: its ring of cells (all changeable, of the seed's
+    // region, the edge and the facets between them not constrained, at most `maximum_ring`) is
+    // replaced by two tetrahedra on each triangle of the best triangulation of the polygon of the
+    // ring's vertices, one towards each end of the edge (Klincsek's dynamic programming, which
+    // maximizes the worst new tetrahedron). Every new tetrahedron is positively oriented (exact
+    // predicates), and their faces pair up with one another and with the ring's boundary facets
+    // from the right sides (fills_ring()): the new cells fill the ring exactly. Returns the worst
+    // new quality when the removal is acceptable (better than the worst cell of the ring, and no
+    // more cells below any threshold of the run), else minus the largest double. The new
+    // tetrahedra are in `m_tets`.
+    double remove_edge(Element seed, int r)
+    {
+      constexpr double refused = -(std::numeric_limits<double>::max)();
+      m_cells.clear();
+      m_marks.clear();
+      m_tets.clear();
+      if(m_ad->has_ridge_constraints() && m_ad->is_ridge_constrained(seed, r)) return refused;
+      m_ad->ring(seed, r, m_ring);
+      const std::size_t n = m_ring.size();
+      if(n < 3 || n > maximum_ring) return refused;
+      const Region_index reg = m_ad->region(seed);
+      const Vertex a = m_ad->vertex(seed, Adaptor::ridge_vertices(r)[0]);
+      const Vertex b = m_ad->vertex(seed, Adaptor::ridge_vertices(r)[1]);
+      for(Element c : m_ring) {
+        if(!m_ad->is_changeable(c) || !(m_ad->region(c) == reg) || in_cavity(c)) return refused;
+        add(c);
+      }
+      for(Element c : m_cells)
+        for(int j = 0; j < N; ++j)
+          if(in_cavity(m_ad->neighbor(c, j)) && m_ad->is_facet_constrained(c, j)) return refused;
+      compute_boundary();
+      // The ring polygon: each cell (a, b, x, y), positively oriented, links x to y.
+      m_links.clear();
+      for(Element c : m_cells) {
+        Vertex x = m_ad->null_vertex(), y = m_ad->null_vertex();
+        for(int k = 0; k < N; ++k) {
+          const Vertex v = m_ad->vertex(c, k);
+          if(v == a || v == b) continue;
+          (x == m_ad->null_vertex() ? x : y) = v;
+        }
+        if(m_ad->orientation({m_ad->point(a), m_ad->point(b), m_ad->point(x), m_ad->point(y)}) != CGAL::POSITIVE)
+          std::swap(x, y);
+        m_links.emplace_back(x, y);
+      }
+      m_polygon.clear();
+      Vertex v = m_links.front().first;
+      for(std::size_t k = 0; k < n; ++k) {
+        m_polygon.push_back(v);
+        auto it = std::find_if(m_links.begin(), m_links.end(), [v](const std::pair<Vertex, Vertex>& l) { return l.first == v; });
+        if(it == m_links.end()) return refused;
+        v = it->second;
+      }
+      if(v != m_polygon.front()) return refused;
+      const Run_thresholds& th = m_e->m_thresholds;
+      const double worst_old = scan_old_cells();
+      m_ring_worst = worst_old;
+      // The two tetrahedra on the triangle (i, j, k) of the polygon: (vi, vj, vk, b) and
+      // (vj, vi, vk, a), or their mirror images for `flip`; their worst quality, or `refused` when
+      // one is not positively oriented.
+      std::array<Vertex, 4> t1, t2;
+      auto pair_of = [&](std::size_t i, std::size_t j, std::size_t k, bool flip) {
+        const Vertex vi = m_polygon[i], vj = m_polygon[j], vk = m_polygon[k];
+        t1 = {vi, vj, vk, flip ? a : b};
+        t2 = {vj, vi, vk, flip ? b : a};
+        Points p1, p2;
+        for(int q = 0; q < 4; ++q) {
+          p1[q] = m_ad->point(t1[q]);
+          p2[q] = m_ad->point(t2[q]);
+        }
+        if(m_ad->orientation(p1) != CGAL::POSITIVE || m_ad->orientation(p2) != CGAL::POSITIVE) return refused;
+        return (std::min)(m_e->evaluate(p1), m_e->evaluate(p2));
+      };
+      double best = refused;
+      for(bool flip : {false, true}) {
+        // m_dp[i*n + j]: the best worst tetrahedron over the triangulations of the sub-polygon
+        // i..j (i < j); m_split[i*n + j]: the apex of the triangle on (i, j) that reaches it.
+        m_dp.assign(n * n, (std::numeric_limits<double>::max)());
+        m_split.assign(n * n, -1);
+        for(std::size_t len = 2; len < n; ++len)
+          for(std::size_t i = 0; i + len < n; ++i) {
+            const std::size_t j = i + len;
+            double bij = refused;
+            for(std::size_t k = i + 1; k < j; ++k) {
+              const double sub = (std::min)(m_dp[i * n + k], m_dp[k * n + j]);
+              if(!(sub > bij) || !(sub > worst_old)) continue;
+              const double w = (std::min)(sub, pair_of(i, k, j, flip));
+              if(w > bij) {
+                bij = w;
+                m_split[i * n + j] = static_cast<int>(k);
+              }
+            }
+            m_dp[i * n + j] = bij;
+          }
+        const double w = m_dp[n - 1];
+        if(!(w > worst_old) || !(w > best)) continue;
+        // The triangulation, from the splits.
+        m_tets.clear();
+        m_stack.assign(1, std::make_pair(std::size_t(0), n - 1));
+        bool complete = true;
+        while(!m_stack.empty()) {
+          const std::pair<std::size_t, std::size_t> e = m_stack.back();
+          m_stack.pop_back();
+          if(e.second - e.first < 2) continue;
+          const int k = m_split[e.first * n + e.second];
+          if(k < 0) {
+            complete = false;
+            break;
+          }
+          pair_of(e.first, std::size_t(k), e.second, flip);
+          m_tets.push_back(t1);
+          m_tets.push_back(t2);
+          m_stack.emplace_back(e.first, std::size_t(k));
+          m_stack.emplace_back(std::size_t(k), e.second);
+        }
+        if(!complete || !fills_ring()) continue;
+        th.reset(m_ill_new);
+        for(const std::array<Vertex, 4>& t : m_tets) {
+          Points p;
+          for(int q = 0; q < 4; ++q) p[q] = m_ad->point(t[q]);
+          th.count(m_e->evaluate(p), m_ill_new);
+        }
+        if(!Run_thresholds::not_more(m_ill_new, m_ill_old)) continue;
+        best = w;
+        m_best_flip_tets = m_tets;
+      }
+      m_tets.clear();
+      if(best == refused) return refused;
+      m_tets = m_best_flip_tets;
+      return best;
+    }
+
+    // Whether the faces of `m_tets` pair up, each exactly once: two new tetrahedra on opposite
+    // sides of a face, or a new tetrahedron and a boundary facet of the cavity on the side of the
+    // cell it replaces.
+    bool fills_ring()
+    {
+      m_oriented.clear();
+      for(const std::array<Vertex, 4>& t : m_tets)
+        for(int k = 0; k < 4; ++k) m_oriented.push_back(oriented_face(t, k, false));
+      for(const Facet& f : m_boundary) {
+        std::array<Vertex, 4> t;
+        for(int k = 0; k < 4; ++k) t[k] = m_ad->vertex(f.first, k);
+        m_oriented.push_back(oriented_face(t, f.second, true));
+      }
+      if(m_oriented.size() % 2 != 0) return false;
+      std::sort(m_oriented.begin(), m_oriented.end());
+      for(std::size_t k = 0; k < m_oriented.size(); k += 2) {
+        const Oriented_face &x = m_oriented[k], &y = m_oriented[k + 1];
+        if(x.key != y.key || (k + 2 < m_oriented.size() && m_oriented[k + 2].key == x.key)) return false;
+        if(x.old && y.old) return false;
+        if((x.old || y.old) ? x.side != y.side : x.side == y.side) return false;
+      }
+      return true;
+    }
+
     // ---------------------------------------------------------------- the procedure
     std::pair<bool, Refusal_reason> grow_and_decide(Element seed, Region_info& info, Initial_region kind)
     {
@@ -970,7 +1209,9 @@ public:
       return decide(p, pp, info);
     }
 
-    std::pair<bool, Refusal_reason> decide(const Point& p0, const Plane_point& pp0, Region_info& info)
+    // The worst quality of the cells of the cavity; their counts below each threshold of the run
+    // in `m_ill_old`.
+    double scan_old_cells()
     {
       const Run_thresholds& th = m_e->m_thresholds;
       double worst_old = (std::numeric_limits<double>::max)();
@@ -980,6 +1221,13 @@ public:
         worst_old = (std::min)(worst_old, q);
         th.count(q, m_ill_old);
       }
+      return worst_old;
+    }
+
+    std::pair<bool, Refusal_reason> decide(const Point& p0, const Plane_point& pp0, Region_info& info)
+    {
+      const Run_thresholds& th = m_e->m_thresholds;
+      const double worst_old = scan_old_cells();
       info.worst_old_quality = worst_old;
 
       cache_boundary_points();
@@ -1073,6 +1321,15 @@ public:
     Vertex m_apex = Vertex();
     Point m_point;
     bool m_relocation = false; // the region accepted is the star of a vertex of the seed
+    bool m_explicit = false;   // the region accepted is re-meshed by `m_tets` (an edge removal)
+    std::vector<std::array<Vertex, 4>> m_tets, m_best_tets, m_best_flip_tets;
+    std::vector<Vertex> m_polygon;
+    std::vector<std::pair<Vertex, Vertex>> m_links;
+    std::vector<std::pair<std::size_t, std::size_t>> m_stack;
+    std::vector<double> m_dp;
+    std::vector<int> m_split;
+    double m_ring_worst = 0.; // the worst cell of the last ring of remove_edge()
+    std::vector<Oriented_face> m_oriented;
   };
 
 private:
@@ -1084,7 +1341,7 @@ private:
   std::vector<Element> m_new;
 
   std::size_t m_deleted = 0, m_created = 0, m_vertices_created = 0, m_vertices_removed = 0,
-              m_regions_without_new_vertex = 0, m_relocations = 0;
+              m_regions_without_new_vertex = 0, m_relocations = 0, m_edge_removals = 0;
 };
 
 } // namespace internal

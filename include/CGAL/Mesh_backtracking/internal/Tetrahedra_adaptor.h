@@ -209,6 +209,39 @@ public:
     return m_interior.size();
   }
 
+  // Replaces the cavity (no vertex inside it) by the tetrahedra `tets`, each positively oriented,
+  // whose faces pair up with one another and with the boundary facets (the engine checked it:
+  // an edge removal). Returns the number of vertices removed (none).
+  std::size_t commit_cells(const std::vector<Element>& cells, const std::vector<Facet>& boundary,
+                           const std::vector<std::array<Vertex, 4>>& tets, std::vector<Element>& new_cells)
+  {
+    auto& tds = m_tr.tds();
+    const Region_index r = m_domain.region(cells.front());
+    m_domain.before_remove(cells);
+    m_new_outside.clear();
+    m_outside.clear();
+    m_faces.clear();
+    // The outside side of every boundary facet, read before anything is deleted.
+    for(const Facet& f : boundary) {
+      const Element n = f.first->neighbor(f.second);
+      m_outside.emplace_back(n, n->index(f.first));
+      register_face(n, n->index(f.first), f.first, f.second);
+    }
+    for(const std::array<Vertex, 4>& t : tets) {
+      const Element nc = tds.create_cell(t[0], t[1], t[2], t[3]);
+      new_cells.push_back(nc);
+      for(int k = 0; k < 4; ++k) register_new_face(nc, k);
+    }
+    pair_faces(new_cells);
+    for(const auto& o : m_outside) {
+      const Element nc = o.first->neighbor(o.second);
+      m_new_outside.push_back(Facet(nc, nc->index(o.first)));
+    }
+    for(Element c : cells) tds.delete_cell(c);
+    m_domain.after_insert(Vertex(), new_cells, m_new_outside, r);
+    return 0;
+  }
+
 private:
   // The boundary of the cavity is a ball's: see `check_topology()`.
   static bool is_ball(const std::vector<Facet>& boundary, Topology& t)
@@ -328,6 +361,20 @@ private:
     }
     // Match the faces that contain the apex (they pair up: `star_faces_pair_up()` accepted the
     // region).
+    pair_faces(new_cells);
+    // The faces of new cells matched with an outside cell (boundary facets incident to the apex).
+    for(const Facet& of : m_outside_faces) {
+      Element nc = of.first->neighbor(of.second);
+      m_new_outside.push_back(Facet(nc, nc->index(of.first)));
+    }
+    for(Element c : cells) tds.delete_cell(c);
+  }
+
+  // Makes the faces registered in `m_faces` neighbours, two by two (each key twice), and points
+  // the vertices of the new cells to them.
+  void pair_faces(const std::vector<Element>& new_cells)
+  {
+    auto& tds = m_tr.tds();
     std::sort(m_faces.begin(), m_faces.end(), [](const Face_entry& a, const Face_entry& b) { return a.key < b.key; });
     CGAL_assertion(m_faces.size() % 2 == 0);
     for(std::size_t k = 0; k + 1 < m_faces.size(); k += 2) {
@@ -336,12 +383,6 @@ private:
     }
     for(Element nc : new_cells)
       for(int k = 0; k < 4; ++k) nc->vertex(k)->set_cell(nc);
-    // The faces of new cells matched with an outside cell (boundary facets incident to the apex).
-    for(const Facet& of : m_outside_faces) {
-      Element nc = of.first->neighbor(of.second);
-      m_new_outside.push_back(Facet(nc, nc->index(of.first)));
-    }
-    for(Element c : cells) tds.delete_cell(c);
   }
 
   struct Face_entry
