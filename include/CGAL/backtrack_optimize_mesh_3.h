@@ -291,8 +291,8 @@ too.
                           pair up). The best removal among the six edges is kept when it passes the
                           same acceptance as a region. No vertex is added or moved, and the cells
                           are fewer (a ring of n cells becomes 2n - 4): on Mesh_3 output, half the
-                          time of the run without it and 1% to 3% fewer cells, for the same worst
-                          cell}
+                          time of the run without it for the same worst cell and about as many
+                          cells; on TetGen meshes, 1% to 6% fewer cells}
     \cgalParamType{`bool`}
     \cgalParamDefault{`true` (`false` in `parameters::paper_settings()`)}
   \cgalParamNEnd
