@@ -758,19 +758,17 @@ double worst_cell(const Robust_triangulation& tr, const Engine_3& engine)
   return w;
 }
 
-// The sliver's region, with the paper's options (a new vertex at the centroid), with the defaults
-// but the edge removal (relocation and fans included), and with the defaults (edge removal tried
-// first; where one is accepted, the ring of n cells is replaced by 2n - 4, no vertex added, the
-// mesh checked as below): accepted; the new cells are the star of the apex over
+// The sliver's region, with the paper's options (a new vertex at the centroid) and with the
+// defaults but the edge removal (relocation and fans included; no edge removal is accepted on this
+// sliver, and the removals are checked by test_c3t3_implicit and the random runs): accepted; the new cells are the star of the apex over
 // the region's boundary, every one positive (each boundary facet strictly visible from the apex,
 // exact), better than the worst old cell; the triangulation is valid, every cell positive, the
 // volume the same exact number (64); the counts of cells and vertices add up.
 int test_engine_sliver()
 {
-  for(int variant = 0; variant < 3; ++variant) {
-    const bool defaults = variant > 0;
-    MB::test::failure_context() = std::string("engine 3D: the sliver, ") +
-                                  (variant == 2 ? "the defaults" : defaults ? "the defaults but the edge removal" : "the paper's options");
+  for(int defaults = 0; defaults < 2; ++defaults) {
+    MB::test::failure_context() =
+      std::string("engine 3D: the sliver, ") + (defaults ? "the defaults but the edge removal" : "the paper's options");
     Rng rng(1);
     mb_test::Robust_tr mt(mb_test::delaunay_mesh(cube_and_sliver(), {}, mb_test::Listed_constraints(), rng, "sliver"));
     Robust_triangulation& tr = mt.triangulation();
@@ -783,7 +781,7 @@ int test_engine_sliver()
     // region (17 cells) has a worst cell of 0.092 but more cells below 0.3 than the region had,
     // and is refused (NOT_BETTER).
     o.threshold = defaults ? 0.3 : 0.06;
-    o.remove_edges = variant == 2;
+    o.remove_edges = false;
     if(!defaults) {
       o.maximum_number_of_expansions = 10;
       o.initial_region = MB::Initial_region::FACET_AND_EDGE_NEIGHBORS;
@@ -842,19 +840,7 @@ int test_engine_sliver()
     MB_CHECK_EQUAL(worst_new, info.worst_new_quality);
     MB_CHECK(info.worst_new_quality > info.worst_old_quality);
     MB_CHECK_EQUAL(info.worst_old_quality, worst_before);
-    if(engine.number_of_edge_removals() == 1) {
-      MB_CHECK_EQUAL(created.size(), 2 * region_size - 4);
-      MB_CHECK(tr.is_valid());
-      mb_test::check_triangulation(tr);
-      MB_CHECK(exact_volume(tr) == volume_before);
-      MB_CHECK_EQUAL(tr.number_of_finite_cells() + region_size, cells_before + created.size());
-      MB_CHECK_EQUAL(tr.number_of_vertices(), vertices_before);
-      const double worst_after = worst_cell(tr, engine);
-      MB_CHECK_MSG(worst_after > worst_before, worst_before << " -> " << worst_after);
-      std::cout << "engine 3D, the sliver (defaults): the removal of an edge in " << region_size << " cells, "
-                << created.size() << " new cells, worst " << worst_before << " -> " << worst_after << std::endl;
-      continue;
-    }
+    MB_CHECK_EQUAL(engine.number_of_edge_removals(), std::size_t(0));
     // The apex: the vertex common to every new cell.
     Robust_vertex apex;
     for(int k = 0; k < 4; ++k) {
