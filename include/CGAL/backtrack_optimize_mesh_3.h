@@ -292,7 +292,24 @@ too.
                           same acceptance as a region. No vertex is added or moved, and the cells
                           are fewer (a ring of n cells becomes 2n - 4): on Mesh_3 output, half the
                           time of the run without it for the same worst cell and about as many
-                          cells; on TetGen meshes, 1% to 6% fewer cells}
+                          cells; on TetGen meshes, 1% to 6% fewer cells. A removal that lifts
+                          every new cell to the threshold is kept at once; a lesser one only when
+                          the relocations and the regions that follow are refused}
+    \cgalParamType{`bool`}
+    \cgalParamDefault{`true` (`false` in `parameters::paper_settings()`)}
+  \cgalParamNEnd
+  \cgalParamNBegin{do_remove_faces}
+    \cgalParamDescription{with the edge removals, also try the multi-face removal through each
+                          facet of an ill-shaped cell, the inverse of an edge removal: with a and b
+                          the two vertices opposite the facet, the faces sandwiched between them
+                          (each the facet of a cell with a and of a cell with b, all changeable, in
+                          the cell's subdomain, the facets and inner edges not constrained, at most
+                          8, found from the facet through their edges) whose polygon gives the best
+                          worst cell are replaced, with their 2k cells, by the k + 2 cells around
+                          the new edge ab (dynamic programming on the tree of the faces found; the
+                          2-3 flip is the case of one face). The new cells are checked as for an
+                          edge removal, and the best removal of either kind is kept. No vertex is
+                          added or moved and the cells are fewer}
     \cgalParamType{`bool`}
     \cgalParamDefault{`true` (`false` in `parameters::paper_settings()`)}
   \cgalParamNEnd

@@ -37,7 +37,7 @@ the radius ratio),
 ``"facet_neighbors"``, ``"facet_and_edge_neighbors"``), ``do_requeue_new_elements``,
 ``do_remesh_from_boundary_vertex``, ``do_expand_when_not_better``,
 ``do_retry_other_initial_regions``, ``do_relocate_vertices``; for tetrahedra also
-``do_remove_edges`` and ``reorient`` (reorient inverted input cells instead of refusing them).
+``do_remove_edges``, ``do_remove_faces`` and ``reorient`` (reorient inverted input cells instead of refusing them).
 """
 
 import numbers as _numbers
@@ -71,7 +71,8 @@ OPTIONS = {
     "do_retry_other_initial_regions": _BOOL,
     "do_relocate_vertices": _BOOL,
 }
-_TETRAHEDRA_OPTIONS = dict(OPTIONS, measure=MEASURES, do_remove_edges=_BOOL, reorient=_BOOL)
+_TETRAHEDRA_OPTIONS = dict(OPTIONS, measure=MEASURES, do_remove_edges=_BOOL, do_remove_faces=_BOOL,
+                           reorient=_BOOL)
 # The triangle measures: Triangle_radius_ratio (the default), Triangle_minimum_angle,
 # Triangle_mean_ratio.
 TRIANGLE_MEASURES = ("radius_ratio", "min_angle", "mean_ratio")

@@ -48,7 +48,8 @@ def _parser():
                          ("expand-when-not-better", "do_expand_when_not_better"),
                          ("retry-other-regions", "do_retry_other_initial_regions"),
                          ("relocate-vertices", "do_relocate_vertices"),
-                         ("remove-edges", "do_remove_edges")):
+                         ("remove-edges", "do_remove_edges"),
+                         ("remove-faces", "do_remove_faces")):
         g = p.add_mutually_exclusive_group()
         g.add_argument("--" + name, dest=option, action="store_const", const=True, help=option + "=True")
         g.add_argument("--no-" + name, dest=option, action="store_const", const=False, help=option + "=False")
@@ -63,7 +64,8 @@ def _options(a):
          "maximum_running_time": a.time_limit, "vertex_placement": a.placement,
          "initial_region": a.initial_region}
     for name in ("do_requeue_new_elements", "do_remesh_from_boundary_vertex", "do_expand_when_not_better",
-                 "do_retry_other_initial_regions", "do_relocate_vertices", "do_remove_edges"):
+                 "do_retry_other_initial_regions", "do_relocate_vertices", "do_remove_edges",
+                 "do_remove_faces"):
         o[name] = getattr(a, name)
     return {k: v for k, v in o.items() if v is not None}
 

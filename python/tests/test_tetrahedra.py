@@ -98,10 +98,14 @@ def run(path):
                                initial_region="facet_and_edge_neighbors", do_relocate_vertices=False)
     check(q["statistics"]["number_of_passes"] <= 1 and q["statistics"]["number_of_vertex_relocations"] == 0,
           name + ": options passed on (one pass, no relocation)")
-    e0 = mb.optimize_tetrahedra(points, tets, refs, do_remove_edges=False)["statistics"]["number_of_edge_removals"]
-    e1 = mb.optimize_tetrahedra(points, tets, refs)["statistics"]["number_of_edge_removals"]
+    s0 = mb.optimize_tetrahedra(points, tets, refs, do_remove_edges=False, do_remove_faces=False)["statistics"]
+    s1 = mb.optimize_tetrahedra(points, tets, refs)["statistics"]
+    e0, e1 = s0["number_of_edge_removals"], s1["number_of_edge_removals"]
     check(e0 == 0 and e1 > 0, "%s: do_remove_edges reaches the library (%d removals without, %d by default)"
           % (name, e0, e1))
+    f0, f1 = s0["number_of_multi_face_removals"], s1["number_of_multi_face_removals"]
+    check(f0 == 0 and f1 > 0, "%s: do_remove_faces reaches the library (%d multi-face removals without, %d by default)"
+          % (name, f0, f1))
     g0 = before["measures"]["normalized_gamma"]["min"]
     g1 = mb.quality_report(q["points"], q["cells"])["measures"]["normalized_gamma"]["min"]
     check(g1 >= g0, "%s: measure='gamma': worst gamma not worse (%.4f -> %.4f)" % (name, g0, g1))

@@ -223,20 +223,25 @@ void test_relocation_and_raised_rounds()
 {
   const double dthr = MB::Dihedral_and_radius_ratio_3::default_threshold();
   const C3t3 input = mesh_two_balls(0.12);
-  C3t3 with = input, without = input, raised = input;
+  C3t3 with = input, relocated = input, without = input, raised = input;
   const MB::Backtracking_statistics sw =
-    run_and_check(with, MB::Dihedral_and_radius_ratio_3(), dthr, params::default_values(), "two subdomains (relocation)");
+    run_and_check(with, MB::Dihedral_and_radius_ratio_3(), dthr, params::default_values(), "two subdomains (defaults)");
+  // The relocations without the edge and multi-face removals (which leave few to do on this input).
+  const MB::Backtracking_statistics sl =
+    run_and_check(relocated, MB::Dihedral_and_radius_ratio_3(), dthr, params::do_remove_edges(false).do_remove_faces(false),
+                  "two subdomains (relocation, no removal)");
   const MB::Backtracking_statistics so =
-    run_and_check(without, MB::Dihedral_and_radius_ratio_3(), dthr, params::do_relocate_vertices(false),
-                  "two subdomains (no relocation)");
-  std::cout << "relocations " << sw.number_of_vertex_relocations << " of " << sw.number_of_regions_remeshed
+    run_and_check(without, MB::Dihedral_and_radius_ratio_3(), dthr,
+                  params::do_relocate_vertices(false).do_remove_edges(false).do_remove_faces(false),
+                  "two subdomains (no relocation, no removal)");
+  std::cout << "relocations " << sl.number_of_vertex_relocations << " of " << sl.number_of_regions_remeshed
             << " regions; cells " << input.number_of_cells_in_complex() << " -> "
-            << with.number_of_cells_in_complex() << " with relocation, " << without.number_of_cells_in_complex()
+            << relocated.number_of_cells_in_complex() << " with relocation, " << without.number_of_cells_in_complex()
             << " without" << std::endl;
-  MB_CHECK(sw.number_of_vertex_relocations > 0);
-  MB_CHECK(sw.number_of_vertex_relocations <= sw.number_of_regions_remeshed);
+  MB_CHECK(sl.number_of_vertex_relocations > 0);
+  MB_CHECK(sl.number_of_vertex_relocations <= sl.number_of_regions_remeshed);
   MB_CHECK_EQUAL(so.number_of_vertex_relocations, std::size_t(0));
-  MB_CHECK(with.number_of_cells_in_complex() <= without.number_of_cells_in_complex());
+  MB_CHECK(relocated.number_of_cells_in_complex() <= without.number_of_cells_in_complex());
 
   const MB::Backtracking_statistics sr =
     run_and_check(raised, MB::Dihedral_and_radius_ratio_3(), dthr, params::final_quality_threshold(0.4),
@@ -258,6 +263,25 @@ void test_relocation_and_raised_rounds()
   MB_CHECK(sw.number_of_edge_removals > 0);
   MB_CHECK(sw.number_of_edge_removals <= sw.number_of_regions_remeshed_without_new_vertex);
   MB_CHECK_EQUAL(sn.number_of_edge_removals, std::size_t(0));
+  // Multi-face removal, tried with the edge removals by default: the same checks, alone (without
+  // edge removal) and off.
+  C3t3 faces_only = input, no_faces = input;
+  const MB::Backtracking_statistics sfo =
+    run_and_check(faces_only, MB::Dihedral_and_radius_ratio_3(), dthr, params::do_remove_edges(false),
+                  "two subdomains (multi-face removal without edge removal)");
+  const MB::Backtracking_statistics snf =
+    run_and_check(no_faces, MB::Dihedral_and_radius_ratio_3(), dthr, params::do_remove_faces(false),
+                  "two subdomains (no multi-face removal)");
+  std::cout << "multi-face removals " << sw.number_of_multi_face_removals << " with edge removals, "
+            << sfo.number_of_multi_face_removals << " without; cells " << with.number_of_cells_in_complex() << ", "
+            << faces_only.number_of_cells_in_complex() << " without edge removal, "
+            << no_faces.number_of_cells_in_complex() << " without multi-face removal" << std::endl;
+  MB_CHECK(sw.number_of_multi_face_removals > 0);
+  MB_CHECK(sfo.number_of_multi_face_removals > 0);
+  MB_CHECK_EQUAL(sfo.number_of_edge_removals, std::size_t(0));
+  MB_CHECK_EQUAL(snf.number_of_multi_face_removals, std::size_t(0));
+  MB_CHECK(snf.number_of_edge_removals > 0);
+  MB_CHECK(sw.number_of_edge_removals + sw.number_of_multi_face_removals <= sw.number_of_regions_remeshed_without_new_vertex);
 #ifdef CGAL_LINKED_WITH_TBB
   check_parallel(input, MB::Dihedral_and_radius_ratio_3(), dthr, params::do_remove_edges(true),
                  "two subdomains (edge removal)");
@@ -366,6 +390,7 @@ int main()
     MB_CHECK(st.number_of_regions_tried + st.number_of_elements_already_removed == st.number_of_ill_shaped_elements);
     MB_CHECK_EQUAL(st.number_of_vertex_relocations, std::size_t(0)); // not in the paper
     MB_CHECK_EQUAL(st.number_of_edge_removals, std::size_t(0));
+    MB_CHECK_EQUAL(st.number_of_multi_face_removals, std::size_t(0));
     // The defaults (minimum dihedral angle and radius ratio, 0.3).
     st = run_and_check(c3t3, MB::Dihedral_and_radius_ratio_3(), MB::Dihedral_and_radius_ratio_3::default_threshold(),
                        params::default_values(), "sphere (defaults)");

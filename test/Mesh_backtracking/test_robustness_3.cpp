@@ -210,13 +210,14 @@ int test_degenerate()
     all_ill.threshold = 0.95;
     all_ill.placement = MB::Vertex_placement::CENTROID;
     all_ill.from_boundary_vertex = false;
-    // The edge removals first, at a high threshold.
+    // The edge and multi-face removals first, at a high threshold.
     mb_test::Run_options edges;
     edges.remove_edges = true;
+    edges.remove_faces = true;
     edges.threshold = 0.4;
     const std::vector<std::pair<std::string, mb_test::Run_options>> runs = {
       {"defaults", mb_test::Run_options()}, {"paper", paper_like()}, {"dihedral 0.4", dihedral},
-      {"all ill, centroid", all_ill}, {"edge removal 0.4", edges}};
+      {"all ill, centroid", all_ill}, {"edge and face removal 0.4", edges}};
     std::size_t remeshed = 0, ill = 0;
     for(const auto& run : runs) {
       CGAL::Mesh_backtracking::test::failure_context() = name + ", " + run.first + ": " + run.second.describe();
@@ -782,6 +783,7 @@ int test_engine_sliver()
     // and is refused (NOT_BETTER).
     o.threshold = defaults ? 0.3 : 0.06;
     o.remove_edges = false;
+    o.remove_faces = false;
     if(!defaults) {
       o.maximum_number_of_expansions = 10;
       o.initial_region = MB::Initial_region::FACET_AND_EDGE_NEIGHBORS;
@@ -1021,6 +1023,7 @@ struct Scripted_engine
   std::size_t number_of_regions_without_new_vertex() const { return 0; }
   std::size_t number_of_relocations() const { return 0; }
   std::size_t number_of_edge_removals() const { return 0; }
+  std::size_t number_of_multi_face_removals() const { return 0; }
 };
 
 // Worst first, whatever the memory layout: the region of element 0 (0.01) deletes element 1

@@ -677,7 +677,8 @@ void test_tetrahedral_remeshing_after_backtracking()
   for(auto v = tr.finite_vertices_begin(); v != tr.finite_vertices_end(); ++v) old_vertices.insert(mb_test::coords(tr, v));
 
   MB::Backtracking_statistics st;
-  CGAL::backtrack_optimize_mesh_3(tr, params::statistics(&st));
+  // Without the removals, which leave no region to re-mesh from a new vertex on this input.
+  CGAL::backtrack_optimize_mesh_3(tr, params::statistics(&st).do_remove_edges(false).do_remove_faces(false));
   MB_CHECK(st.number_of_regions_remeshed > 0);
   const Boundary_content<Tr> after(tr);
   std::size_t differ = 0;

@@ -94,6 +94,7 @@ struct Settings
   bool retry_other_regions;
   bool relocate_vertices;
   bool remove_edges;
+  bool remove_faces;
 };
 
 // The measure of each preset is the measure type the library uses: Dihedral_and_radius_ratio_3 by
@@ -104,7 +105,8 @@ Settings library_defaults()
   return Settings{Measure::DIHEDRAL_ALPHA, D::maximum_number_of_expansions_3, D::number_of_iterations,
                   D::vertex_placement, D::initial_region, D::do_requeue_new_elements,
                   D::do_remesh_from_boundary_vertex, D::do_expand_when_not_better,
-                  D::do_retry_other_initial_regions, D::do_relocate_vertices, D::do_remove_edges};
+                  D::do_retry_other_initial_regions, D::do_relocate_vertices, D::do_remove_edges,
+                  D::do_remove_faces};
 }
 
 Settings paper_settings()
@@ -113,7 +115,8 @@ Settings paper_settings()
   return Settings{Measure::GAMMA, P::maximum_number_of_expansions, P::number_of_iterations,
                   P::vertex_placement, P::initial_region_3, P::do_requeue_new_elements,
                   P::do_remesh_from_boundary_vertex, P::do_expand_when_not_better,
-                  P::do_retry_other_initial_regions, P::do_relocate_vertices, P::do_remove_edges};
+                  P::do_retry_other_initial_regions, P::do_relocate_vertices, P::do_remove_edges,
+                  P::do_remove_faces};
 }
 
 // The default threshold of a measure: the library's (the measure's default_threshold()).
@@ -154,7 +157,7 @@ struct Options
   Given<MB::Vertex_placement> placement;
   Given<MB::Initial_region> initial_region;
   Given<bool> requeue, from_boundary_vertex, expand_when_not_better, retry_other_regions, relocate_vertices,
-    remove_edges;
+    remove_edges, remove_faces;
   bool reorient = false;
   bool quiet = false;
   std::size_t threads = 1; // 1: sequential; otherwise the parallel mode on that many threads (0: all)
@@ -175,7 +178,7 @@ struct Options
                     expand_when_not_better.or_default(base.expand_when_not_better),
                     retry_other_regions.or_default(base.retry_other_regions),
                     relocate_vertices.or_default(base.relocate_vertices),
-                    remove_edges.or_default(base.remove_edges)};
+                    remove_edges.or_default(base.remove_edges), remove_faces.or_default(base.remove_faces)};
   }
   // The measure of the target dihedral angles.
   MB::Dihedral_angle_range_3 range_measure() const
@@ -319,6 +322,11 @@ void print_help(std::ostream& os)
      << "                         first try removing each edge of an ill-shaped tetrahedron: its ring\n"
      << "                         of cells re-meshed by the best triangulation of the ring\n"
      << "                         " << both(on_off(d.remove_edges), on_off(p.remove_edges)) << "\n"
+     << "  --remove-faces, --no-remove-faces\n"
+     << "                         also try the multi-face removal through each facet of an\n"
+     << "                         ill-shaped tetrahedron: the faces sandwiched between its two\n"
+     << "                         apices replaced by the ring of a new edge (the 2-3 flip for one)\n"
+     << "                         " << both(on_off(d.remove_faces), on_off(p.remove_faces)) << "\n"
      << "  --threads N            1 for the sequential mode (default); N >= 2 for the parallel mode\n"
      << "                         (CGAL::Parallel_tag) on N threads, 0 on every core; the parallel\n"
      << "                         mode gives the same mesh whatever the number of threads"
@@ -394,7 +402,8 @@ Given<bool>* on_off_option(Options& o, const std::string& arg, bool& on)
     {"expand-when-not-better", &Options::expand_when_not_better},
     {"retry-other-regions", &Options::retry_other_regions},
     {"relocate-vertices", &Options::relocate_vertices},
-    {"remove-edges", &Options::remove_edges}};
+    {"remove-edges", &Options::remove_edges},
+    {"remove-faces", &Options::remove_faces}};
   for(const auto& option : options) {
     const std::string name = option.first;
     if(arg == "--" + name || arg == "--no-" + name) {
@@ -671,6 +680,7 @@ void write_json(std::ostream& os, const Options& o, const std::string& input_nam
      << ", \"retry_other_regions\": " << boolean(x.retry_other_regions)
      << ", \"relocate_vertices\": " << boolean(x.relocate_vertices)
      << ", \"remove_edges\": " << boolean(x.remove_edges)
+     << ", \"remove_faces\": " << boolean(x.remove_faces)
      << ", \"threads\": " << o.threads
      << ", \"reorient\": " << boolean(o.reorient) << "},\n"
      << "  \"result\": " << json_string(result) << ",\n"
@@ -1069,6 +1079,7 @@ CGAL::Mesh_optimization_return_code optimize_run(Medit_tr& mt, const Options& o,
       .do_retry_other_initial_regions(passed(o.retry_other_regions, x.retry_other_regions))
       .do_relocate_vertices(passed(o.relocate_vertices, x.relocate_vertices))
       .do_remove_edges(passed(o.remove_edges, x.remove_edges))
+      .do_remove_faces(passed(o.remove_faces, x.remove_faces))
       .visitor(std::ref(visitor))
       .statistics(&st)
       .remaining_ill_shaped_elements(std::back_inserter(remaining))
@@ -1116,7 +1127,8 @@ std::string settings_line(const Options& o)
      << (x.expand_when_not_better ? " --expand-when-not-better" : " --no-expand-when-not-better")
      << (x.retry_other_regions ? " --retry-other-regions" : " --no-retry-other-regions")
      << (x.relocate_vertices ? " --relocate-vertices" : " --no-relocate-vertices")
-     << (x.remove_edges ? " --remove-edges" : " --no-remove-edges") << " --threads " << o.threads;
+     << (x.remove_edges ? " --remove-edges" : " --no-remove-edges")
+     << (x.remove_faces ? " --remove-faces" : " --no-remove-faces") << " --threads " << o.threads;
   return os.str();
 }
 

@@ -499,6 +499,7 @@ int run_triangle_mesh(const Options& o, Visitor& visitor, volatile std::sig_atom
     usage_error("--measure is a tetrahedron measure; for triangles give --triangle-measure");
   if(o.reorient) usage_error("--reorient is for tetrahedral meshes");
   if(o.remove_edges.given) usage_error("--remove-edges and --no-remove-edges are for tetrahedral meshes");
+  if(o.remove_faces.given) usage_error("--remove-faces and --no-remove-faces are for tetrahedral meshes");
   if(!o.histogram.empty()) usage_error("--histogram is for tetrahedral meshes");
   if(!o.leftovers.empty()) usage_error("--leftovers is for tetrahedral meshes");
   if(o.target_min.given || o.target_max.given)

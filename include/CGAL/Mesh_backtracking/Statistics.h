@@ -124,6 +124,9 @@ struct Backtracking_statistics
   /// of which the removal of an edge of the ill-shaped element (see `do_remove_edges`; also
   /// counted as without a new vertex)
   std::size_t number_of_edge_removals = 0;
+  /// of which a multi-face removal through a facet of the ill-shaped element (see
+  /// `do_remove_faces`; also counted as without a new vertex)
+  std::size_t number_of_multi_face_removals = 0;
   /// regions left as they were, by reason
   std::size_t number_of_regions_refused_step_cap = 0;
   std::size_t number_of_regions_refused_constraints = 0;
@@ -178,7 +181,7 @@ struct Backtracking_statistics
        << "regions re-meshed         " << number_of_regions_remeshed << " ("
        << number_of_regions_remeshed_without_new_vertex << " without a new vertex, "
        << number_of_vertex_relocations << " vertex relocations, " << number_of_edge_removals
-       << " edge removals)\n"
+       << " edge removals, " << number_of_multi_face_removals << " multi-face removals)\n"
        << "regions refused           " << number_of_regions_refused()
        << " (step cap " << number_of_regions_refused_step_cap
        << ", constraints " << number_of_regions_refused_constraints
@@ -228,6 +231,7 @@ void for_each_statistic(const Backtracking_statistics& s, F&& f)
   f("number_of_regions_remeshed_without_new_vertex", s.number_of_regions_remeshed_without_new_vertex);
   f("number_of_vertex_relocations", s.number_of_vertex_relocations);
   f("number_of_edge_removals", s.number_of_edge_removals);
+  f("number_of_multi_face_removals", s.number_of_multi_face_removals);
   f("number_of_regions_refused_step_cap", s.number_of_regions_refused_step_cap);
   f("number_of_regions_refused_constraints", s.number_of_regions_refused_constraints);
   f("number_of_regions_refused_not_a_ball", s.number_of_regions_refused_not_a_ball);

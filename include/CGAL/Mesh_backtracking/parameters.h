@@ -72,6 +72,7 @@ struct Default_settings
   static constexpr bool do_retry_other_initial_regions = true;
   static constexpr bool do_relocate_vertices = true;
   static constexpr bool do_remove_edges = true;
+  static constexpr bool do_remove_faces = true;
   /// the step between the thresholds of the raised rounds (`final_quality_threshold`)
   static constexpr double threshold_step = 0.05;
   /// the threshold of a measure without `default_threshold()`
@@ -98,6 +99,7 @@ struct Paper_settings
   static constexpr bool do_retry_other_initial_regions = false;
   static constexpr bool do_relocate_vertices = false;
   static constexpr bool do_remove_edges = false;
+  static constexpr bool do_remove_faces = false;
 };
 
 namespace internal_np {
@@ -120,6 +122,7 @@ enum do_expand_when_not_better_t { do_expand_when_not_better };
 enum do_retry_other_initial_regions_t { do_retry_other_initial_regions };
 enum do_relocate_vertices_t { do_relocate_vertices };
 enum do_remove_edges_t { do_remove_edges };
+enum do_remove_faces_t { do_remove_faces };
 
 } // namespace internal_np
 
@@ -164,6 +167,7 @@ struct Named_function_parameters : CGAL::Named_function_parameters<T, Tag, Base>
   CGAL_MESH_BACKTRACKING_NP_MEMBER(internal_np::do_retry_other_initial_regions_t, do_retry_other_initial_regions)
   CGAL_MESH_BACKTRACKING_NP_MEMBER(internal_np::do_relocate_vertices_t, do_relocate_vertices)
   CGAL_MESH_BACKTRACKING_NP_MEMBER(internal_np::do_remove_edges_t, do_remove_edges)
+  CGAL_MESH_BACKTRACKING_NP_MEMBER(internal_np::do_remove_faces_t, do_remove_faces)
   // CGAL's names that the package reads, so that a chain started with the package's
   // parameters stays a chain of this type.
   CGAL_MESH_BACKTRACKING_NP_MEMBER(CGAL::internal_np::number_of_iterations_t, number_of_iterations)
@@ -223,6 +227,7 @@ CGAL_MESH_BACKTRACKING_NP_FREE(internal_np::do_expand_when_not_better_t, do_expa
 CGAL_MESH_BACKTRACKING_NP_FREE(internal_np::do_retry_other_initial_regions_t, do_retry_other_initial_regions)
 CGAL_MESH_BACKTRACKING_NP_FREE(internal_np::do_relocate_vertices_t, do_relocate_vertices)
 CGAL_MESH_BACKTRACKING_NP_FREE(internal_np::do_remove_edges_t, do_remove_edges)
+CGAL_MESH_BACKTRACKING_NP_FREE(internal_np::do_remove_faces_t, do_remove_faces)
 CGAL_MESH_BACKTRACKING_NP_FREE(CGAL::internal_np::number_of_iterations_t, number_of_iterations)
 CGAL_MESH_BACKTRACKING_NP_FREE(CGAL::internal_np::maximum_running_time_t, maximum_running_time)
 CGAL_MESH_BACKTRACKING_NP_FREE(CGAL::internal_np::visitor_t, visitor)
@@ -253,6 +258,7 @@ inline auto paper_procedure(Initial_region initial_region)
     .do_retry_other_initial_regions(Paper_settings::do_retry_other_initial_regions)
     .do_relocate_vertices(Paper_settings::do_relocate_vertices)
     .do_remove_edges(Paper_settings::do_remove_edges)
+    .do_remove_faces(Paper_settings::do_remove_faces)
     .do_remesh_from_boundary_vertex(Paper_settings::do_remesh_from_boundary_vertex);
 }
 

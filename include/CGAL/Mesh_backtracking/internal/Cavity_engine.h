@@ -92,6 +92,9 @@ struct Cavity_options
   // Before anything else (tetrahedra), try to remove each edge of the ill-shaped element: its ring
   // of cells re-meshed by the best triangulation of the ring (Klincsek's dynamic programming).
   bool remove_edges = Default_settings::do_remove_edges;
+  // With them, the multi-face removals through each facet of the ill-shaped element (the 2-3 flip
+  // for one face).
+  bool remove_faces = Default_settings::do_remove_faces;
   double threshold = 0.;
 };
 
@@ -305,6 +308,7 @@ public:
   std::size_t number_of_regions_without_new_vertex() const { return m_regions_without_new_vertex; }
   std::size_t number_of_relocations() const { return m_relocations; }
   std::size_t number_of_edge_removals() const { return m_edge_removals; }
+  std::size_t number_of_multi_face_removals() const { return m_face_removals; }
 
   // The sequential step: grow and decide the region of `seed`, and apply it if it is accepted.
   template <class OnRemoved, class OnCreated>
@@ -327,7 +331,7 @@ public:
     m_new.clear();
     const bool new_vertex = g.m_apex == m_ad.null_vertex() && !g.m_explicit;
     m_vertices_removed += commit(g);
-    if(g.m_explicit) ++m_edge_removals;
+    if(g.m_explicit) ++(g.m_face_removal ? m_face_removals : m_edge_removals);
     m_deleted += g.m_cells.size();
     m_created += m_new.size();
     if(new_vertex) ++m_vertices_created;
@@ -368,9 +372,31 @@ public:
     {
       m_read.clear();
       m_explicit = false;
+      m_face_removal = false;
       m_relocation = false;
+      // A removal that lifts the seed's neighbourhood above the threshold is kept at once; a
+      // lesser one only when the other ways refuse the seed.
+      bool removal = false;
       if constexpr(D == 3)
-        if(m_e->m_opt.remove_edges && remove_best_edge(seed, info)) return std::make_pair(true, Refusal_reason::NOT_BETTER);
+        if(m_e->m_opt.remove_edges || m_e->m_opt.remove_faces) {
+          removal = remove_best_edge(seed, info);
+          if(removal && (info.worst_new_quality >= m_e->m_thresholds.current()))
+            return std::make_pair(true, Refusal_reason::NOT_BETTER);
+          m_explicit = false;
+          m_face_removal = false;
+        }
+      const std::pair<bool, Refusal_reason> res = grow_without_removal(seed, info);
+      if constexpr(D == 3)
+        if(!res.first && removal) {
+          remove_best_edge(seed, info);
+          return std::make_pair(true, Refusal_reason::NOT_BETTER);
+        }
+      return res;
+    }
+
+    // `grow()` after the removals.
+    std::pair<bool, Refusal_reason> grow_without_removal(Element seed, Region_info& info)
+    {
       m_relocation = m_e->m_opt.relocate_vertices;
       if(m_relocation)
         for(int k = 0; k < N; ++k) {
@@ -873,26 +899,35 @@ public:
     // The largest ring of an edge removal (Klincsek's dynamic programming is cubic in it).
     static constexpr std::size_t maximum_ring = 10;
 
-    // Tries the removal of each edge of `seed` and keeps the best acceptable one (its cells in
-    // `m_cells`, its boundary in `m_boundary`, its tetrahedra in `m_tets`, `m_explicit` set).
+    // Tries the removal of each edge of `seed` and, with `remove_faces`, the multi-face removal
+    // through each of its facets, and keeps the best acceptable one (its cells in `m_cells`, its
+    // boundary in `m_boundary`, its tetrahedra in `m_tets`, `m_explicit` set).
     bool remove_best_edge(Element seed, Region_info& info)
     {
       constexpr double refused = -(std::numeric_limits<double>::max)();
       double best = refused;
-      int best_edge = -1;
-      for(int r = 0; r < Adaptor::number_of_ridges; ++r) {
-        const double q = remove_edge(seed, r);
+      int best_op = -1; // 0..5: an edge; 6..9: a facet
+      const int ops = Adaptor::number_of_ridges + (m_e->m_opt.remove_faces ? N : 0);
+      const int first = m_e->m_opt.remove_edges ? 0 : Adaptor::number_of_ridges;
+      for(int op = first; op < ops; ++op) {
+        const double q = op < Adaptor::number_of_ridges ? remove_edge(seed, op)
+                                                       : remove_faces(seed, op - Adaptor::number_of_ridges);
         m_read.insert(m_read.end(), m_cells.begin(), m_cells.end());
         if(q > best) {
           best = q;
-          best_edge = r;
+          best_op = op;
           m_best_tets = m_tets;
         }
       }
-      if(best_edge < 0) return false;
-      remove_edge(seed, best_edge); // its cells and boundary again
+      if(best_op < 0) return false;
+      // Its cells and boundary again.
+      const double again = best_op < Adaptor::number_of_ridges ? remove_edge(seed, best_op)
+                                                               : remove_faces(seed, best_op - Adaptor::number_of_ridges);
+      CGAL_assertion(again == best);
+      CGAL_USE(again);
       m_tets = m_best_tets;
       m_explicit = true;
+      m_face_removal = best_op >= Adaptor::number_of_ridges;
       m_apex = m_ad->null_vertex();
       info.size = m_cells.size();
       info.expansions = 0;
@@ -1051,6 +1086,213 @@ public:
       if(best == refused) return refused;
       m_tets = m_best_flip_tets;
       return best;
+    }
+
+    // ---------------------------------------------------------------- multi-face removal
+    // A face sandwiched between the two apices `a` and `b` of a multi-face removal: the cells
+    // (a, face) and (b, face), its vertices (`ca`'s other three), the face of the search tree it
+    // was reached from (and through which of its edges), and, per edge (opposite `v[k]`), the next
+    // sandwiched face (-1: none) and the best worst cell of the removal below it.
+    struct Sandwiched_face
+    {
+      Element ca, cb;
+      std::array<Vertex, 3> v;
+      int parent, parent_edge;
+      std::array<int, 3> child;
+      std::array<bool, 3> go;
+      double value;
+    };
+
+    static int ridge_of(int i, int j)
+    {
+      for(int r = 0; r < Adaptor::number_of_ridges; ++r) {
+        const std::array<int, 2>& e = Adaptor::ridge_vertices(r);
+        if((e[0] == i && e[1] == j) || (e[0] == j && e[1] == i)) return r;
+      }
+      return -1;
+    }
+
+    // The cell across the facet of `c` opposite its vertex `w`, when it may join a removal of the
+    // seed's region: changeable, of region `reg`, the facet between them not constrained, not yet
+    // in the removal.
+    Element joinable_neighbor(Element c, Vertex w, const Region_index& reg) const
+    {
+      const int iw = index_of(*m_ad, c, w);
+      const Element n = m_ad->neighbor(c, iw);
+      if(n == m_ad->null_element() || !m_ad->is_changeable(n) || !(m_ad->region(n) == reg) ||
+         m_ad->is_facet_constrained(c, iw))
+        return m_ad->null_element();
+      return n;
+    }
+
+    // The vertex of `c` that is none of `x`, `y` and `z`.
+    Vertex other_vertex(Element c, Vertex x, Vertex y, Vertex z) const
+    {
+      for(int k = 0; k < N; ++k) {
+        const Vertex v = m_ad->vertex(c, k);
+        if(v != x && v != y && v != z) return v;
+      }
+      return m_ad->null_vertex();
+    }
+
+    // The multi-face removal through the facet `i` of `seed` (the inverse of an edge removal, the
+    // 2-3 flip for a single face): `a` is the seed's vertex `i`, `b` the vertex across the facet.
+    // The faces sandwiched between them (each face of two cells (a, face) and (b, face)) are found
+    // from the facet through their edges, at most `maximum_ring` - 2 of them; the cells on a
+    // connected set of them are replaced by one tetrahedron (a, b, e) per edge e of the set's
+    // polygon, all around the new edge ab. The set is the one whose worst new tetrahedron is best
+    // (dynamic programming on the tree of the search, after Shewchuk): below every face, each of
+    // its edges is either an edge of the polygon or leads to the next face. Every new tetrahedron
+    // is positively oriented (exact predicates), their faces pair up with one another and with the
+    // boundary facets (fills_ring()), and every vertex of the cells replaced is a vertex of a new
+    // one. Returns the worst new quality when the removal is acceptable, as `remove_edge()`.
+    double remove_faces(Element seed, int i)
+    {
+      constexpr double refused = -(std::numeric_limits<double>::max)();
+      m_cells.clear();
+      m_marks.clear();
+      m_tets.clear();
+      const Region_index reg = m_ad->region(seed);
+      const Vertex a = m_ad->vertex(seed, i);
+      const Element cb0 = joinable_neighbor(seed, a, reg);
+      if(cb0 == m_ad->null_element()) return refused;
+      std::vector<Sandwiched_face>& F = m_sandwich;
+      F.clear();
+      Sandwiched_face root;
+      root.ca = seed;
+      root.cb = cb0;
+      for(int k = 0, idx = 0; k < N; ++k)
+        if(k != i) root.v[idx++] = m_ad->vertex(seed, k);
+      root.parent = -1;
+      root.parent_edge = -1;
+      root.child = {-1, -1, -1};
+      const Vertex b = other_vertex(cb0, root.v[0], root.v[1], root.v[2]);
+      if(b == m_ad->null_vertex()) return refused;
+      F.push_back(root);
+      m_sandwich_keys.clear();
+      m_sandwich_keys.push_back(face_key3(root.v[0], root.v[1], root.v[2]));
+      // Breadth first: children after their parents.
+      for(std::size_t f = 0; f < F.size() && F.size() < maximum_ring - 2; ++f)
+        for(int k = 0; k < 3 && F.size() < maximum_ring - 2; ++k) {
+          if(static_cast<int>(k) == F[f].parent_edge) continue;
+          const Vertex w = F[f].v[k], u = F[f].v[(k + 1) % 3], x = F[f].v[(k + 2) % 3];
+          if(m_ad->has_ridge_constraints() &&
+             m_ad->is_ridge_constrained(F[f].ca, ridge_of(index_of(*m_ad, F[f].ca, u), index_of(*m_ad, F[f].ca, x))))
+            continue;
+          const Element na = joinable_neighbor(F[f].ca, w, reg);
+          const Element nb = joinable_neighbor(F[f].cb, w, reg);
+          if(na == m_ad->null_element() || nb == m_ad->null_element() || na == nb) continue;
+          const Vertex y = other_vertex(na, a, u, x);
+          if(y == m_ad->null_vertex() || y == b || y != other_vertex(nb, b, u, x)) continue;
+          if(m_ad->is_facet_constrained(na, index_of(*m_ad, na, a))) continue;
+          const std::array<std::uint64_t, 3> key = face_key3(u, x, y);
+          if(std::find(m_sandwich_keys.begin(), m_sandwich_keys.end(), key) != m_sandwich_keys.end()) continue;
+          m_sandwich_keys.push_back(key);
+          Sandwiched_face c;
+          c.ca = na;
+          c.cb = nb;
+          for(int q = 0, idx = 0; q < N; ++q) {
+            const Vertex v = m_ad->vertex(na, q);
+            if(v != a) c.v[idx++] = v;
+          }
+          c.parent = static_cast<int>(f);
+          c.parent_edge = (c.v[0] == y) ? 0 : (c.v[1] == y ? 1 : 2); // the edge (u, x) is opposite y
+          c.child = {-1, -1, -1};
+          F[f].child[k] = static_cast<int>(F.size());
+          F.push_back(c);
+        }
+      for(const Sandwiched_face& f : F) {
+        m_read.push_back(f.ca);
+        m_read.push_back(f.cb);
+      }
+      // The new tetrahedron on the edge opposite `v[k]` of face `f`: `ca` with that vertex replaced
+      // by `b`; its quality, or `refused` when it is not positively oriented.
+      auto stop = [&](const Sandwiched_face& f, int k, std::array<Vertex, 4>* out) {
+        std::array<Vertex, 4> t;
+        Points p;
+        for(int q = 0; q < N; ++q) {
+          const Vertex v = m_ad->vertex(f.ca, q);
+          t[q] = (v == f.v[k]) ? b : v;
+          p[q] = m_ad->point(t[q]);
+        }
+        if(out) *out = t;
+        if(m_ad->orientation(p) != CGAL::POSITIVE) return refused;
+        return m_e->evaluate(p);
+      };
+      for(std::size_t j = F.size(); j-- > 0;) {
+        Sandwiched_face& f = F[j];
+        f.value = (std::numeric_limits<double>::max)();
+        for(int k = 0; k < 3; ++k) {
+          if(k == f.parent_edge) continue;
+          const double s = stop(f, k, nullptr);
+          const double c = f.child[k] >= 0 ? F[f.child[k]].value : refused;
+          f.go[k] = c > s;
+          f.value = (std::min)(f.value, (std::max)(s, c));
+        }
+      }
+      const double w = F.front().value;
+      if(!(w > refused)) return refused;
+      // The chosen faces, their cells and the new tetrahedra.
+      m_stack.assign(1, std::make_pair(std::size_t(0), std::size_t(0)));
+      while(!m_stack.empty()) {
+        const Sandwiched_face& f = F[m_stack.back().first];
+        m_stack.pop_back();
+        if(in_cavity(f.ca) || in_cavity(f.cb)) return refused;
+        add(f.ca);
+        add(f.cb);
+        for(int k = 0; k < 3; ++k) {
+          if(k == f.parent_edge) continue;
+          if(f.go[k]) {
+            m_stack.emplace_back(std::size_t(f.child[k]), std::size_t(0));
+          } else {
+            std::array<Vertex, 4> t;
+            stop(f, k, &t);
+            m_tets.push_back(t);
+          }
+        }
+      }
+      for(Element c : m_cells)
+        for(int j = 0; j < N; ++j)
+          if(in_cavity(m_ad->neighbor(c, j)) && m_ad->is_facet_constrained(c, j)) return refused;
+      compute_boundary();
+      const double worst_old = scan_old_cells();
+      m_ring_worst = worst_old;
+      if(!(w > worst_old) || !fills_ring() || !keeps_vertices()) {
+        m_tets.clear();
+        return refused;
+      }
+      const Run_thresholds& th = m_e->m_thresholds;
+      th.reset(m_ill_new);
+      for(const std::array<Vertex, 4>& t : m_tets) {
+        Points p;
+        for(int q = 0; q < 4; ++q) p[q] = m_ad->point(t[q]);
+        th.count(m_e->evaluate(p), m_ill_new);
+      }
+      if(!Run_thresholds::not_more(m_ill_new, m_ill_old)) {
+        m_tets.clear();
+        return refused;
+      }
+      return w;
+    }
+
+    std::array<std::uint64_t, 3> face_key3(Vertex x, Vertex y, Vertex z) const
+    {
+      std::array<std::uint64_t, 3> k = {Adaptor::vertex_key(x), Adaptor::vertex_key(y), Adaptor::vertex_key(z)};
+      std::sort(k.begin(), k.end());
+      return k;
+    }
+
+    // Whether every vertex of the cells of the cavity is a vertex of a tetrahedron of `m_tets`
+    // (none would be left without a cell).
+    bool keeps_vertices()
+    {
+      m_candidates.clear();
+      for(const std::array<Vertex, 4>& t : m_tets) m_candidates.insert(m_candidates.end(), t.begin(), t.end());
+      std::sort(m_candidates.begin(), m_candidates.end());
+      for(Element c : m_cells)
+        for(int k = 0; k < N; ++k)
+          if(!std::binary_search(m_candidates.begin(), m_candidates.end(), m_ad->vertex(c, k))) return false;
+      return true;
     }
 
     // Whether the faces of `m_tets` pair up, each exactly once: two new tetrahedra on opposite
@@ -1321,7 +1563,10 @@ public:
     Vertex m_apex = Vertex();
     Point m_point;
     bool m_relocation = false; // the region accepted is the star of a vertex of the seed
-    bool m_explicit = false;   // the region accepted is re-meshed by `m_tets` (an edge removal)
+    bool m_explicit = false;   // the region accepted is re-meshed by `m_tets` (an edge or multi-face removal)
+    bool m_face_removal = false; // ... a multi-face removal
+    std::vector<Sandwiched_face> m_sandwich;
+    std::vector<std::array<std::uint64_t, 3>> m_sandwich_keys;
     std::vector<std::array<Vertex, 4>> m_tets, m_best_tets, m_best_flip_tets;
     std::vector<Vertex> m_polygon;
     std::vector<std::pair<Vertex, Vertex>> m_links;
@@ -1341,7 +1586,7 @@ private:
   std::vector<Element> m_new;
 
   std::size_t m_deleted = 0, m_created = 0, m_vertices_created = 0, m_vertices_removed = 0,
-              m_regions_without_new_vertex = 0, m_relocations = 0, m_edge_removals = 0;
+              m_regions_without_new_vertex = 0, m_relocations = 0, m_edge_removals = 0, m_face_removals = 0;
 };
 
 } // namespace internal

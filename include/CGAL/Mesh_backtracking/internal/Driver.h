@@ -111,7 +111,7 @@ bool is_stale_region(const Engine& engine, const Grower& grower, bool accepted, 
     void set_threshold(double);                           // between rounds of passes
     the counters number_of_elements_deleted(), ..._created(), number_of_vertices_created(),
     ..._removed(), number_of_regions_without_new_vertex(), number_of_relocations(),
-    number_of_edge_removals();
+    number_of_edge_removals(), number_of_multi_face_removals();
     and, for the parallel mode, region growers that only read the mesh, so that several regions
     can be grown at the same time:
     Region_grower make_grower() const;
@@ -274,6 +274,7 @@ public:
     stats.number_of_regions_remeshed_without_new_vertex = m_engine.number_of_regions_without_new_vertex();
     stats.number_of_vertex_relocations = m_engine.number_of_relocations();
     stats.number_of_edge_removals = m_engine.number_of_edge_removals();
+    stats.number_of_multi_face_removals = m_engine.number_of_multi_face_removals();
     double worst = (std::numeric_limits<double>::max)();
     std::size_t ill = 0, n = 0;
     scan([&](Element_handle h, double q) {

@@ -153,6 +153,7 @@ Mesh_optimization_return_code run_backtracking(Adaptor& adaptor, const NamedPara
     value_or(get_parameter(np, mnp::do_retry_other_initial_regions), S::do_retry_other_initial_regions);
   copt.relocate_vertices = value_or(get_parameter(np, mnp::do_relocate_vertices), S::do_relocate_vertices);
   copt.remove_edges = value_or(get_parameter(np, mnp::do_remove_edges), S::do_remove_edges);
+  copt.remove_faces = value_or(get_parameter(np, mnp::do_remove_faces), S::do_remove_faces);
 
   typedef typename CGAL::internal_np::Lookup_named_param_def<cnp::visitor_t, NamedParameters, Default_visitor>::type
     Visitor_param;
