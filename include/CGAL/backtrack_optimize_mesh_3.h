@@ -313,6 +313,16 @@ too.
     \cgalParamType{`bool`}
     \cgalParamDefault{`true` (`false` in `parameters::paper_settings()`)}
   \cgalParamNEnd
+  \cgalParamNBegin{do_reuse_refusals}
+    \cgalParamDescription{in the sequential mode, an ill-shaped cell whose last region was refused
+                          and whose neighbourhood has not changed since (no cell that the refused
+                          growth read, nor a neighbour of one, was deleted, and the thresholds are the
+                          same) gets that refusal again without a new growth: the decision is a
+                          function of these cells alone, so the mesh and the statistics are those of
+                          growing it again (`false`), only faster (the statistics count the reuses)}
+    \cgalParamType{`bool`}
+    \cgalParamDefault{`true`}
+  \cgalParamNEnd
   \cgalParamNBegin{number_of_iterations}
     \cgalParamDescription{the maximum number of passes at each threshold (see
                           `final_quality_threshold`); after the first, every cell still ill-shaped is

@@ -282,6 +282,26 @@ void test_relocation_and_raised_rounds()
   MB_CHECK_EQUAL(snf.number_of_multi_face_removals, std::size_t(0));
   MB_CHECK(snf.number_of_edge_removals > 0);
   MB_CHECK(sw.number_of_edge_removals + sw.number_of_multi_face_removals <= sw.number_of_regions_remeshed_without_new_vertex);
+  // Refusals reused while nothing they read changed: the same mesh and the same decisions as
+  // growing every refused region again, at a threshold that leaves refusals for the later passes.
+  {
+    C3t3 reused = input, regrown = input;
+    const auto np = params::quality_threshold(0.5).number_of_iterations(4);
+    const MB::Backtracking_statistics s1 =
+      run_and_check(reused, MB::Dihedral_and_radius_ratio_3(), 0.5, np, "two subdomains (0.5, refusals reused)");
+    const MB::Backtracking_statistics s2 = run_and_check(regrown, MB::Dihedral_and_radius_ratio_3(), 0.5,
+                                                         np.do_reuse_refusals(false), "two subdomains (0.5, grown again)");
+    std::cout << "refusals reused " << s1.number_of_refusals_reused << " of " << s1.number_of_regions_refused()
+              << std::endl;
+    MB_CHECK(s1.number_of_refusals_reused > 0);
+    MB_CHECK_EQUAL(s2.number_of_refusals_reused, std::size_t(0));
+    MB_CHECK_MSG(dump(reused) == dump(regrown), "reusing the refusals changed the mesh");
+    MB_CHECK_EQUAL(s1.number_of_regions_tried, s2.number_of_regions_tried);
+    MB_CHECK_EQUAL(s1.number_of_regions_remeshed, s2.number_of_regions_remeshed);
+    MB_CHECK_EQUAL(s1.number_of_regions_refused_step_cap, s2.number_of_regions_refused_step_cap);
+    MB_CHECK_EQUAL(s1.number_of_regions_refused_not_better, s2.number_of_regions_refused_not_better);
+    MB_CHECK_EQUAL(s1.number_of_ill_shaped_elements_after, s2.number_of_ill_shaped_elements_after);
+  }
 #ifdef CGAL_LINKED_WITH_TBB
   check_parallel(input, MB::Dihedral_and_radius_ratio_3(), dthr, params::do_remove_edges(true),
                  "two subdomains (edge removal)");

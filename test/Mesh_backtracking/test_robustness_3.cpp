@@ -968,6 +968,7 @@ struct Scripted_engine
   typedef int Element_handle;
   typedef std::hash<int> Element_hash;
   static constexpr int number_of_neighbors = 1;
+  static constexpr bool has_local_decisions = false;
   struct Region_grower {};
   struct Step
   {

@@ -133,6 +133,9 @@ struct Backtracking_statistics
   std::size_t number_of_regions_refused_not_a_ball = 0;
   std::size_t number_of_regions_refused_not_better = 0;
   std::size_t number_of_regions_refused_faces_not_paired = 0;
+  /// of the refusals, those that repeated the last refusal of their element without growing it
+  /// again, since nothing it read had changed (see `do_reuse_refusals`)
+  std::size_t number_of_refusals_reused = 0;
   /// elements deleted (the sum of the accepted cavities' sizes) and created
   std::size_t number_of_elements_deleted = 0;
   std::size_t number_of_elements_created = 0;
@@ -187,7 +190,8 @@ struct Backtracking_statistics
        << ", constraints " << number_of_regions_refused_constraints
        << ", not a ball " << number_of_regions_refused_not_a_ball
        << ", not better " << number_of_regions_refused_not_better
-       << ", faces not paired " << number_of_regions_refused_faces_not_paired << ")\n"
+       << ", faces not paired " << number_of_regions_refused_faces_not_paired << "; "
+       << number_of_refusals_reused << " reused)\n"
        << "elements deleted/created  " << number_of_elements_deleted << " / "
        << number_of_elements_created << "\n"
        << "vertices created/removed  " << number_of_vertices_created << " / "
@@ -232,6 +236,7 @@ void for_each_statistic(const Backtracking_statistics& s, F&& f)
   f("number_of_vertex_relocations", s.number_of_vertex_relocations);
   f("number_of_edge_removals", s.number_of_edge_removals);
   f("number_of_multi_face_removals", s.number_of_multi_face_removals);
+  f("number_of_refusals_reused", s.number_of_refusals_reused);
   f("number_of_regions_refused_step_cap", s.number_of_regions_refused_step_cap);
   f("number_of_regions_refused_constraints", s.number_of_regions_refused_constraints);
   f("number_of_regions_refused_not_a_ball", s.number_of_regions_refused_not_a_ball);

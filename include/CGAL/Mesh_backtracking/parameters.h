@@ -73,6 +73,8 @@ struct Default_settings
   static constexpr bool do_relocate_vertices = true;
   static constexpr bool do_remove_edges = true;
   static constexpr bool do_remove_faces = true;
+  /// the refusals reused while nothing they read changed (the same result, faster)
+  static constexpr bool do_reuse_refusals = true;
   /// the step between the thresholds of the raised rounds (`final_quality_threshold`)
   static constexpr double threshold_step = 0.05;
   /// the threshold of a measure without `default_threshold()`
@@ -123,6 +125,7 @@ enum do_retry_other_initial_regions_t { do_retry_other_initial_regions };
 enum do_relocate_vertices_t { do_relocate_vertices };
 enum do_remove_edges_t { do_remove_edges };
 enum do_remove_faces_t { do_remove_faces };
+enum do_reuse_refusals_t { do_reuse_refusals };
 
 } // namespace internal_np
 
@@ -168,6 +171,7 @@ struct Named_function_parameters : CGAL::Named_function_parameters<T, Tag, Base>
   CGAL_MESH_BACKTRACKING_NP_MEMBER(internal_np::do_relocate_vertices_t, do_relocate_vertices)
   CGAL_MESH_BACKTRACKING_NP_MEMBER(internal_np::do_remove_edges_t, do_remove_edges)
   CGAL_MESH_BACKTRACKING_NP_MEMBER(internal_np::do_remove_faces_t, do_remove_faces)
+  CGAL_MESH_BACKTRACKING_NP_MEMBER(internal_np::do_reuse_refusals_t, do_reuse_refusals)
   // CGAL's names that the package reads, so that a chain started with the package's
   // parameters stays a chain of this type.
   CGAL_MESH_BACKTRACKING_NP_MEMBER(CGAL::internal_np::number_of_iterations_t, number_of_iterations)
@@ -228,6 +232,7 @@ CGAL_MESH_BACKTRACKING_NP_FREE(internal_np::do_retry_other_initial_regions_t, do
 CGAL_MESH_BACKTRACKING_NP_FREE(internal_np::do_relocate_vertices_t, do_relocate_vertices)
 CGAL_MESH_BACKTRACKING_NP_FREE(internal_np::do_remove_edges_t, do_remove_edges)
 CGAL_MESH_BACKTRACKING_NP_FREE(internal_np::do_remove_faces_t, do_remove_faces)
+CGAL_MESH_BACKTRACKING_NP_FREE(internal_np::do_reuse_refusals_t, do_reuse_refusals)
 CGAL_MESH_BACKTRACKING_NP_FREE(CGAL::internal_np::number_of_iterations_t, number_of_iterations)
 CGAL_MESH_BACKTRACKING_NP_FREE(CGAL::internal_np::maximum_running_time_t, maximum_running_time)
 CGAL_MESH_BACKTRACKING_NP_FREE(CGAL::internal_np::visitor_t, visitor)

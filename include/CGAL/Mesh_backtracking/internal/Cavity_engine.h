@@ -310,6 +310,13 @@ public:
   std::size_t number_of_edge_removals() const { return m_edge_removals; }
   std::size_t number_of_multi_face_removals() const { return m_face_removals; }
 
+  // Whether a refused decision depends only on the elements its growth read, their neighbours and
+  // the thresholds (tetrahedra; on a surface, a star from a boundary vertex also looks at the edges
+  // around that vertex): the driver may then reuse it while none of them changed.
+  static constexpr bool has_local_decisions = (D == 3);
+  // The elements the last sequential decision read (see `Region_grower::cells_read()`).
+  const std::vector<Element>& last_cells_read() const { return m_grower.cells_read(); }
+
   // The sequential step: grow and decide the region of `seed`, and apply it if it is accepted.
   template <class OnRemoved, class OnCreated>
   std::pair<bool, Refusal_reason> try_region(Element seed, Region_info& info, OnRemoved on_removed,

@@ -48,6 +48,9 @@ struct Driver_options
   std::size_t maximum_number_of_passes = Default_settings::number_of_iterations; // in each round
   double maximum_running_time = Default_settings::maximum_running_time; // 0: no limit
   bool requeue_new_elements = Default_settings::do_requeue_new_elements;
+  // Sequential mode, engines whose decisions are local: a seed refused again while nothing it read
+  // changed gets its last refusal without a new growth (see `Driver::m_memo`).
+  bool reuse_refusals = Default_settings::do_reuse_refusals;
   bool verbose = false;
 };
 
@@ -112,6 +115,9 @@ bool is_stale_region(const Engine& engine, const Grower& grower, bool accepted, 
     the counters number_of_elements_deleted(), ..._created(), number_of_vertices_created(),
     ..._removed(), number_of_regions_without_new_vertex(), number_of_relocations(),
     number_of_edge_removals(), number_of_multi_face_removals();
+    static constexpr bool has_local_decisions;  // with it, const std::vector<Element_handle>&
+        // last_cells_read() const (the elements the last try_region() read), for the reuse of
+        // refusals in the sequential mode (see `remember_refusal()`);
     and, for the parallel mode, region growers that only read the mesh, so that several regions
     can be grown at the same time:
     Region_grower make_grower() const;
@@ -150,6 +156,8 @@ public:
   Mesh_optimization_return_code run(Backtracking_statistics& stats)
   {
     stats = Backtracking_statistics();
+    m_memo.clear();
+    m_watchers.clear();
     CGAL::Real_timer timer;
     timer.start();
 
@@ -183,6 +191,7 @@ public:
     auto on_removed = [&](Element_handle h) {
       m_pending.erase(h);
       if(track_refusals) m_refused.erase(h);
+      if(m_reuse) forget_refusals_that_read(h);
     };
     auto on_created = [&](Element_handle h, double q) {
       if constexpr(is_parallel) m_created.insert(h);
@@ -229,7 +238,21 @@ public:
           if(!m_visitor.region_attempted(info)) { code = TIME_LIMIT_REACHED; stop = true; break; }
           ++stats.number_of_regions_tried;
 
-          const std::pair<bool, Refusal_reason> res = m_engine.try_region(h, info, on_removed, on_created);
+          std::pair<bool, Refusal_reason> res;
+          const auto memo = m_reuse ? m_memo.find(h) : m_memo.end();
+          if(memo != m_memo.end()) {
+            // Nothing the last refusal of `h` read has changed since: the growth would decide the same.
+            res = std::make_pair(false, memo->second.second.reason);
+            ++stats.number_of_refusals_reused;
+            const Region_info& last = memo->second.second.info;
+            info.size = last.size;
+            info.expansions = last.expansions;
+            info.worst_old_quality = last.worst_old_quality;
+            info.worst_new_quality = last.worst_new_quality;
+          } else {
+            res = m_engine.try_region(h, info, on_removed, on_created);
+            if(m_reuse && !res.first) remember_refusal(h, res.second, info);
+          }
           if(!record(h, res, info, remeshed_in_pass, stats)) { code = TIME_LIMIT_REACHED; stop = true; break; }
         }
         if(m_options.verbose)
@@ -353,6 +376,50 @@ private:
   {
     m_options.threshold = t;
     m_engine.set_threshold(t);
+    // The decisions depend on the thresholds of the run.
+    m_memo.clear();
+    m_watchers.clear();
+  }
+
+  // A refusal kept for reuse: its reason, and the region's figures for the visitor.
+  struct Refusal
+  {
+    Refusal_reason reason;
+    Region_info info;
+  };
+
+  // Keeps the refusal of `seed`, valid as long as no element that its growth read
+  // (`last_cells_read()`, which holds `seed`) or a neighbour of one is deleted: the decision is a
+  // function of these elements (their vertices, points, neighbours and constraints) and of the
+  // thresholds, and an element that gets a new neighbour lost its old one. (A handle reused for a
+  // new element was deleted first, so its watchers were already told.)
+  void remember_refusal(Element_handle seed, Refusal_reason reason, const Region_info& info)
+  {
+    if constexpr(Engine::has_local_decisions) {
+    const std::size_t stamp = ++m_memo_stamp;
+    m_memo[seed] = std::make_pair(stamp, Refusal{reason, info});
+    auto watch = [&](Element_handle c) {
+      std::vector<std::pair<Element_handle, std::size_t>>& w = m_watchers[c];
+      if(w.empty() || w.back().first != seed || w.back().second != stamp) w.emplace_back(seed, stamp);
+    };
+    watch(seed);
+    for(const Element_handle& c : m_engine.last_cells_read()) {
+      watch(c);
+      for(int j = 0; j < Engine::number_of_neighbors; ++j) watch(m_engine.neighbor(c, j));
+    }
+    }
+  }
+
+  // `h` is deleted: every refusal that read it, or a neighbour of it, no longer holds.
+  void forget_refusals_that_read(Element_handle h)
+  {
+    auto it = m_watchers.find(h);
+    if(it == m_watchers.end()) return;
+    for(const auto& w : it->second) {
+      auto m = m_memo.find(w.first);
+      if(m != m_memo.end() && m->second.first == w.second) m_memo.erase(m);
+    }
+    m_watchers.erase(it);
   }
 
   // The statistics and the visitor after a decision; false stops the run.
@@ -450,6 +517,13 @@ private:
   // each element (kept only when they go somewhere).
   std::function<void(Element_handle, double, bool, Refusal_reason)> m_remaining;
   std::unordered_map<Element_handle, Refusal_reason, typename Engine::Element_hash> m_refused;
+  // The refusals kept for reuse (each with the stamp of its growth) and, per element, the
+  // refusals (seed, stamp) that read it.
+  const bool m_reuse = !is_parallel && Engine::has_local_decisions && m_options.reuse_refusals;
+  std::unordered_map<Element_handle, std::pair<std::size_t, Refusal>, typename Engine::Element_hash> m_memo;
+  std::unordered_map<Element_handle, std::vector<std::pair<Element_handle, std::size_t>>, typename Engine::Element_hash>
+    m_watchers;
+  std::size_t m_memo_stamp = 0;
 
   // The parallel mode's buffers.
   std::vector<std::pair<Element_handle, double>> m_batch;
