@@ -413,6 +413,7 @@ public:
         }
       m_relocation = false;
       const Cavity_options& o = m_e->m_opt;
+      m_seen_regions.clear();
       const std::pair<bool, Refusal_reason> res = attempt(seed, info, o.initial_region);
       if(res.first || !o.retry_other_initial_regions) return res;
       for(Initial_region other : {Initial_region::ELEMENT_ONLY, Initial_region::FACET_NEIGHBORS,
@@ -456,6 +457,17 @@ public:
     {
       m_marks.insert(Adaptor::element_key(e));
       m_cells.push_back(e);
+      m_set_hash += mix(Adaptor::element_key(e));
+    }
+
+    // A hash of a key (splitmix64's finalizer); their sum identifies a set of elements whatever
+    // the order they were added in.
+    static std::uint64_t mix(std::uint64_t x)
+    {
+      x += 0x9e3779b97f4a7c15ULL;
+      x = (x ^ (x >> 30)) * 0xbf58476d1ce4e5b9ULL;
+      x = (x ^ (x >> 27)) * 0x94d049bb133111ebULL;
+      return x ^ (x >> 31);
     }
 
     static int index_of(const Adaptor& ad, Element e, Vertex v)
@@ -1331,11 +1343,22 @@ public:
     {
       m_cells.clear();
       m_marks.clear();
+      m_set_hash = 0;
       const Cavity_options& o = m_e->m_opt;
       const Region_index r = m_ad->region(seed);
       initial_region(seed, r, kind);
       std::size_t expansions = 0;
+      const bool first_attempt = m_seen_regions.empty();
       for(;;) {
+        // A retry that reaches a region that an earlier attempt of the seed reached with no fewer
+        // expansions left would grow as that one did, which was refused.
+        // (A hash collision only ends a retry early.)
+        const std::uint64_t h = m_set_hash ^ (std::uint64_t(m_cells.size()) << 48);
+        auto seen = std::find_if(m_seen_regions.begin(), m_seen_regions.end(),
+                                 [h](const std::pair<std::uint64_t, std::size_t>& x) { return x.first == h; });
+        if(!first_attempt && seen != m_seen_regions.end() && seen->second <= expansions)
+          return std::make_pair(false, Refusal_reason::STEP_CAP_REACHED);
+        if(seen == m_seen_regions.end()) m_seen_regions.emplace_back(h, expansions);
         compute_boundary();
         info.size = m_cells.size();
         info.expansions = expansions;
@@ -1573,6 +1596,8 @@ public:
     bool m_explicit = false;   // the region accepted is re-meshed by `m_tets` (an edge or multi-face removal)
     bool m_face_removal = false; // ... a multi-face removal
     std::vector<Sandwiched_face> m_sandwich;
+    std::uint64_t m_set_hash = 0; // of `m_cells` (see `add()`)
+    std::vector<std::pair<std::uint64_t, std::size_t>> m_seen_regions; // (hash, expansions) of the attempts of a seed
     std::vector<std::array<std::uint64_t, 3>> m_sandwich_keys;
     std::vector<std::array<Vertex, 4>> m_tets, m_best_tets, m_best_flip_tets;
     std::vector<Vertex> m_polygon;
