@@ -381,8 +381,8 @@ public:
       m_explicit = false;
       m_face_removal = false;
       m_relocation = false;
-      // A removal that lifts the seed's neighbourhood above the threshold is kept at once; a
-      // lesser one only when the other ways refuse the seed.
+      // A removal whose new cells all reach the current threshold is kept at once; a lesser one
+      // only when the relocations and the regions refuse the seed.
       bool removal = false;
       if constexpr(D == 3)
         if(m_e->m_opt.remove_edges || m_e->m_opt.remove_faces) {

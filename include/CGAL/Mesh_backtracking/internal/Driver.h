@@ -396,17 +396,17 @@ private:
   void remember_refusal(Element_handle seed, Refusal_reason reason, const Region_info& info)
   {
     if constexpr(Engine::has_local_decisions) {
-    const std::size_t stamp = ++m_memo_stamp;
-    m_memo[seed] = std::make_pair(stamp, Refusal{reason, info});
-    auto watch = [&](Element_handle c) {
-      std::vector<std::pair<Element_handle, std::size_t>>& w = m_watchers[c];
-      if(w.empty() || w.back().first != seed || w.back().second != stamp) w.emplace_back(seed, stamp);
-    };
-    watch(seed);
-    for(const Element_handle& c : m_engine.last_cells_read()) {
-      watch(c);
-      for(int j = 0; j < Engine::number_of_neighbors; ++j) watch(m_engine.neighbor(c, j));
-    }
+      const std::size_t stamp = ++m_memo_stamp;
+      m_memo[seed] = std::make_pair(stamp, Refusal{reason, info});
+      auto watch = [&](Element_handle c) {
+        std::vector<std::pair<Element_handle, std::size_t>>& w = m_watchers[c];
+        if(w.empty() || w.back().first != seed || w.back().second != stamp) w.emplace_back(seed, stamp);
+      };
+      watch(seed);
+      for(const Element_handle& c : m_engine.last_cells_read()) {
+        watch(c);
+        for(int j = 0; j < Engine::number_of_neighbors; ++j) watch(m_engine.neighbor(c, j));
+      }
     }
   }
 
