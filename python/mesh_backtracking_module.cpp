@@ -397,6 +397,15 @@ py::dict optimize_tetrahedra(const Double_array& points, const Index_array& cell
   const Options o = read_options(options);
   MIO::Medit_build_options bo;
   bo.reorient = reorient;
+  // The target dihedral angles select Dihedral_angle_range_3 (its constructor refuses targets out
+  // of range: ValueError), as the named parameters do.
+  std::optional<double> target_min, target_max;
+  if(options.contains("target_minimum_dihedral_angle") && !options["target_minimum_dihedral_angle"].is_none())
+    target_min = options["target_minimum_dihedral_angle"].cast<double>();
+  if(options.contains("target_maximum_dihedral_angle") && !options["target_maximum_dihedral_angle"].is_none())
+    target_max = options["target_maximum_dihedral_angle"].cast<double>();
+  std::optional<MB::Dihedral_angle_range_3> range;
+  if(target_min || target_max) range.emplace(target_min.value_or(0.), target_max.value_or(180.));
 
   MB::Backtracking_statistics st;
   CGAL::Mesh_optimization_return_code code = CGAL::BOUND_REACHED;
@@ -408,7 +417,8 @@ py::dict optimize_tetrahedra(const Double_array& points, const Index_array& cell
     Medit_tr mt(mesh, bo);
     reoriented = mt.number_of_reoriented_tetrahedra();
     unused = mt.number_of_unused_vertices();
-    if(measure == "dihedral_alpha") code = optimize_3(mt, o, MB::Dihedral_and_radius_ratio_3(), st, visitor);
+    if(range) code = optimize_3(mt, o, *range, st, visitor);
+    else if(measure == "dihedral_alpha") code = optimize_3(mt, o, MB::Dihedral_and_radius_ratio_3(), st, visitor);
     else if(measure == "gamma") code = optimize_3(mt, o, MB::Normalized_gamma_3(), st, visitor);
 #ifdef MESH_BACKTRACKING_PYTHON_ALL_MEASURES
     else if(measure == "alpha") code = optimize_3(mt, o, MB::Radius_ratio_3(), st, visitor);

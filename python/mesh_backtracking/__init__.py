@@ -37,7 +37,10 @@ the radius ratio),
 ``"facet_neighbors"``, ``"facet_and_edge_neighbors"``), ``do_requeue_new_elements``,
 ``do_remesh_from_boundary_vertex``, ``do_expand_when_not_better``,
 ``do_retry_other_initial_regions``, ``do_relocate_vertices``; for tetrahedra also
-``do_remove_edges``, ``do_remove_faces`` and ``reorient`` (reorient inverted input cells instead of refusing them).
+``do_remove_edges``, ``do_remove_faces``, ``reorient`` (reorient inverted input cells instead of refusing them),
+``target_minimum_dihedral_angle`` and ``target_maximum_dihedral_angle`` (degrees, either or both:
+the measure becomes ``Dihedral_angle_range_3``, whose default threshold is met exactly by the cells
+whose dihedral angles all lie between the targets; not with ``measure``).
 """
 
 import numbers as _numbers
@@ -72,7 +75,8 @@ OPTIONS = {
     "do_relocate_vertices": _BOOL,
 }
 _TETRAHEDRA_OPTIONS = dict(OPTIONS, measure=MEASURES, do_remove_edges=_BOOL, do_remove_faces=_BOOL,
-                           reorient=_BOOL)
+                           reorient=_BOOL, target_minimum_dihedral_angle=_REAL,
+                           target_maximum_dihedral_angle=_REAL)
 # The triangle measures: Triangle_radius_ratio (the default), Triangle_minimum_angle,
 # Triangle_mean_ratio.
 TRIANGLE_MEASURES = ("radius_ratio", "min_angle", "mean_ratio")
@@ -166,6 +170,10 @@ def optimize_tetrahedra(points, cells, cell_references=None, boundary_triangles=
     result, number_of_reoriented_cells, number_of_unused_points.
     """
     options = _check_options("optimize_tetrahedra", options, _TETRAHEDRA_OPTIONS)
+    targets = [k for k in ("target_minimum_dihedral_angle", "target_maximum_dihedral_angle") if k in options]
+    if targets and "measure" in options:
+        raise ValueError("%s selects the measure (the range of dihedral angles): do not give measure with it"
+                         % " and ".join(targets))
     measure = options.pop("measure", "dihedral_alpha")
     reorient = options.pop("reorient", False)
     p = _points(points, (3,))

@@ -43,6 +43,10 @@ def _parser():
     p.add_argument("--time-limit", type=float, help="maximum_running_time in seconds (0: none)")
     p.add_argument("--placement", choices=mb.OPTIONS["vertex_placement"], help="vertex_placement")
     p.add_argument("--initial-region", choices=mb.OPTIONS["initial_region"], help="initial_region")
+    p.add_argument("--target-min-dihedral", type=float, metavar="DEG",
+                   help="target_minimum_dihedral_angle (tetrahedra; selects the range of dihedral angles as the measure)")
+    p.add_argument("--target-max-dihedral", type=float, metavar="DEG",
+                   help="target_maximum_dihedral_angle (tetrahedra; likewise)")
     for name, option in (("requeue", "do_requeue_new_elements"),
                          ("from-boundary-vertex", "do_remesh_from_boundary_vertex"),
                          ("expand-when-not-better", "do_expand_when_not_better"),
@@ -62,7 +66,8 @@ def _options(a):
     o = {"quality_threshold": a.threshold, "final_quality_threshold": a.final_threshold,
          "maximum_number_of_expansions": a.max_expansions, "number_of_iterations": a.passes,
          "maximum_running_time": a.time_limit, "vertex_placement": a.placement,
-         "initial_region": a.initial_region}
+         "initial_region": a.initial_region, "target_minimum_dihedral_angle": a.target_min_dihedral,
+         "target_maximum_dihedral_angle": a.target_max_dihedral}
     for name in ("do_requeue_new_elements", "do_remesh_from_boundary_vertex", "do_expand_when_not_better",
                  "do_retry_other_initial_regions", "do_relocate_vertices", "do_remove_edges",
                  "do_remove_faces"):
@@ -169,6 +174,9 @@ def run(a):
         if a.measure or a.reorient:
             raise ValueError("--measure and --reorient are for tetrahedra; this mesh has triangles only"
                              " (--triangle-measure for triangles)")
+        if a.target_min_dihedral is not None or a.target_max_dihedral is not None:
+            raise ValueError("--target-min-dihedral and --target-max-dihedral are for tetrahedra; this mesh has"
+                             " triangles only")
         if a.triangle_measure:
             options["measure"] = a.triangle_measure
         others = sorted({c.type for c in mesh.cells} - {"triangle"})
@@ -210,7 +218,10 @@ def run(a):
 
 
 def main(argv=None):
-    a = _parser().parse_args(argv)
+    parser = _parser()
+    a = parser.parse_args(argv)
+    if a.measure and (a.target_min_dihedral is not None or a.target_max_dihedral is not None):
+        parser.error("--target-min-dihedral and --target-max-dihedral select the measure: do not give --measure")
     prog = "python3 -m mesh_backtracking"
     try:
         import meshio  # noqa: F401

@@ -94,6 +94,14 @@ def main():
     check(p.returncode == 0 and len(m.get_cells_type("triangle")) > 0, "a surface: .off -> .obj")
     p = cli(surface, j("s_angle.obj"), "--triangle-measure", "min_angle")
     check(p.returncode == 0 and os.path.exists(j("s_angle.obj")), "a surface with --triangle-measure min_angle")
+    p = cli(tetgen_mesh, j("targets.vtu"), "--target-min-dihedral", "25", "--target-max-dihedral", "150")
+    check(p.returncode == 0 and os.path.exists(j("targets.vtu")), "--target-min-dihedral 25 --target-max-dihedral 150")
+    p = cli(tetgen_mesh, j("tm.vtu"), "--target-min-dihedral", "25", "--measure", "gamma")
+    check(p.returncode == 2 and "--measure" in p.stderr and not os.path.exists(j("tm.vtu")),
+          "targets with --measure: exit status 2, nothing written")
+    p = cli(surface, j("ts.obj"), "--target-max-dihedral", "150")
+    check(p.returncode == 1 and "for tetrahedra" in p.stderr and not os.path.exists(j("ts.obj")),
+          "targets on triangles: exit 1, nothing written")
     p = cli(tetgen_mesh, j("t_angle.vtu"), "--triangle-measure", "min_angle")
     check(p.returncode == 1 and "--triangle-measure" in p.stderr and not os.path.exists(j("t_angle.vtu")),
           "--triangle-measure on tetrahedra: exit 1, nothing written")

@@ -22,6 +22,19 @@ import mesh_backtracking as mb  # noqa: E402
 DIHEDRAL_ALPHA = ("radius_ratio", "minimum_dihedral_angle")
 
 
+def dihedral_angles(points, cells):
+    """The six dihedral angles (degrees) of each cell, shape (m, 6)."""
+    p = np.asarray(points, dtype=np.float64)[np.asarray(cells)]
+    out = []
+    for i, j, k, l in ((0, 1, 2, 3), (0, 2, 1, 3), (0, 3, 1, 2), (1, 2, 0, 3), (1, 3, 0, 2), (2, 3, 0, 1)):
+        e = p[:, j] - p[:, i]
+        n1 = np.cross(e, p[:, k] - p[:, i])
+        n2 = np.cross(e, p[:, l] - p[:, i])
+        c = np.einsum("ij,ij->i", n1, n2) / (np.linalg.norm(n1, axis=1) * np.linalg.norm(n2, axis=1))
+        out.append(np.degrees(np.arccos(np.clip(c, -1, 1))))
+    return np.stack(out, axis=1)
+
+
 def run(path):
     name = os.path.basename(path)
     points, tets, _, tris, tri_refs = read_medit_tetrahedra(path)
@@ -106,6 +119,28 @@ def run(path):
     f0, f1 = s0["number_of_multi_face_removals"], s1["number_of_multi_face_removals"]
     check(f0 == 0 and f1 > 0, "%s: do_remove_faces reaches the library (%d multi-face removals without, %d by default)"
           % (name, f0, f1))
+    # The target dihedral angles: the cells counted ill-shaped before and after are those with a
+    # dihedral angle outside [25, 150], computed here from the points.
+    t = mb.optimize_tetrahedra(points, tets, refs, target_minimum_dihedral_angle=25, target_maximum_dihedral_angle=150)
+    ts = t["statistics"]
+    for label, pts, cs, count in (("before", points, tets, ts["number_of_ill_shaped_elements"]),
+                                  ("after", t["points"], t["cells"], ts["number_of_ill_shaped_elements_after"])):
+        d = dihedral_angles(pts, cs)
+        strict = int(np.count_nonzero((d.min(axis=1) < 25 - 1e-7) | (d.max(axis=1) > 150 + 1e-7)))
+        loose = int(np.count_nonzero((d.min(axis=1) < 25 + 1e-7) | (d.max(axis=1) > 150 - 1e-7)))
+        check(strict <= count <= loose, "%s: targets 25-150 degrees: %d cells outside them %s (%d-%d computed here)"
+              % (name, count, label, strict, loose))
+    check(ts["number_of_ill_shaped_elements_after"] < ts["number_of_ill_shaped_elements"],
+          "%s: targets 25-150 degrees: %d -> %d cells outside them" % (name, ts["number_of_ill_shaped_elements"],
+                                                                        ts["number_of_ill_shaped_elements_after"]))
+    for bad, why in (({"target_minimum_dihedral_angle": 25, "measure": "gamma"}, "with measure"),
+                     ({"target_minimum_dihedral_angle": 80}, "above the regular tetrahedron's angle")):
+        try:
+            mb.optimize_tetrahedra(points, tets, refs, **bad)
+            refused = False
+        except ValueError:
+            refused = True
+        check(refused, "%s: targets %s refused with ValueError" % (name, why))
     g0 = before["measures"]["normalized_gamma"]["min"]
     g1 = mb.quality_report(q["points"], q["cells"])["measures"]["normalized_gamma"]["min"]
     check(g1 >= g0, "%s: measure='gamma': worst gamma not worse (%.4f -> %.4f)" % (name, g0, g1))
