@@ -1508,6 +1508,8 @@ public:
       Plane_point pp = pp0;
       double worst_new = worst_new_quality(p);
       bool valid = is_star_valid(p, pp, none);
+      bool moved = false;
+      const double worst_first = worst_new;
       if(valid && m_e->m_opt.vertex_placement == Vertex_placement::OPTIMIZED) {
         Point q = p;
         Plane_point qq = pp;
@@ -1517,6 +1519,7 @@ public:
           p = q;
           pp = qq;
           worst_new = wq;
+          moved = true;
         } else {
           valid = is_star_close(p, pp, none);
         }
@@ -1526,6 +1529,15 @@ public:
       m_apex = none;
       m_point = p;
       bool ok = valid && worst_new > worst_old && has_no_more_ill_new(p);
+      // The search maximizes the worst new element, not the counts below the thresholds: when the
+      // point it found has more of them than the region, the first point may still pass.
+      if(!ok && moved && worst_first > worst_old && has_no_more_ill_new(p0) && is_star_close(p0, pp0, none)) {
+        p = p0;
+        pp = pp0;
+        worst_new = worst_first;
+        m_point = p;
+        ok = true;
+      }
 
       if(m_e->m_opt.remesh_from_boundary_vertex) {
         // A star from an existing boundary vertex that sees every facet not incident to it.
