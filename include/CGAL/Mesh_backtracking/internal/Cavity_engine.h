@@ -1003,9 +1003,7 @@ public:
         if(!m_ad->is_changeable(c) || !(m_ad->region(c) == reg) || in_cavity(c)) return refused;
         add(c);
       }
-      for(Element c : m_cells)
-        for(int j = 0; j < N; ++j)
-          if(in_cavity(m_ad->neighbor(c, j)) && m_ad->is_facet_constrained(c, j)) return refused;
+      if(has_constrained_inner_facet()) return refused;
       compute_boundary();
       // The ring polygon: each cell (a, b, x, y), positively oriented, links x to y.
       m_links.clear();
@@ -1029,7 +1027,6 @@ public:
         v = it->second;
       }
       if(v != m_polygon.front()) return refused;
-      const Run_thresholds& th = m_e->m_thresholds;
       const double worst_old = scan_old_cells();
       m_ring_worst = worst_old;
       // The two tetrahedra on the triangle (i, j, k) of the polygon: (vi, vj, vk, b) and
@@ -1091,13 +1088,7 @@ public:
           m_stack.emplace_back(std::size_t(k), e.second);
         }
         if(!complete || !fills_ring()) continue;
-        th.reset(m_ill_new);
-        for(const std::array<Vertex, 4>& t : m_tets) {
-          Points p;
-          for(int q = 0; q < 4; ++q) p[q] = m_ad->point(t[q]);
-          th.count(m_e->evaluate(p), m_ill_new);
-        }
-        if(!Run_thresholds::not_more(m_ill_new, m_ill_old)) continue;
+        if(!tets_have_no_more_ill()) continue;
         best = w;
         m_best_flip_tets = m_tets;
       }
@@ -1270,9 +1261,7 @@ public:
           }
         }
       }
-      for(Element c : m_cells)
-        for(int j = 0; j < N; ++j)
-          if(in_cavity(m_ad->neighbor(c, j)) && m_ad->is_facet_constrained(c, j)) return refused;
+      if(has_constrained_inner_facet()) return refused;
       compute_boundary();
       const double worst_old = scan_old_cells();
       m_ring_worst = worst_old;
@@ -1280,6 +1269,26 @@ public:
         m_tets.clear();
         return refused;
       }
+      if(!tets_have_no_more_ill()) {
+        m_tets.clear();
+        return refused;
+      }
+      return w;
+    }
+
+    // Whether a facet between two cells of the cavity is constrained (it would disappear).
+    bool has_constrained_inner_facet() const
+    {
+      for(Element c : m_cells)
+        for(int j = 0; j < N; ++j)
+          if(in_cavity(m_ad->neighbor(c, j)) && m_ad->is_facet_constrained(c, j)) return true;
+      return false;
+    }
+
+    // At no threshold of the run more tetrahedra of `m_tets` below it than cells of the cavity
+    // (`m_ill_old`, from scan_old_cells()).
+    bool tets_have_no_more_ill()
+    {
       const Run_thresholds& th = m_e->m_thresholds;
       th.reset(m_ill_new);
       for(const std::array<Vertex, 4>& t : m_tets) {
@@ -1287,11 +1296,7 @@ public:
         for(int q = 0; q < 4; ++q) p[q] = m_ad->point(t[q]);
         th.count(m_e->evaluate(p), m_ill_new);
       }
-      if(!Run_thresholds::not_more(m_ill_new, m_ill_old)) {
-        m_tets.clear();
-        return refused;
-      }
-      return w;
+      return Run_thresholds::not_more(m_ill_new, m_ill_old);
     }
 
     std::array<std::uint64_t, 3> face_key3(Vertex x, Vertex y, Vertex z) const
