@@ -174,6 +174,7 @@ py::dict statistics_dict(const MB::Backtracking_statistics& s)
   MB_FIELD(number_of_vertex_relocations)
   MB_FIELD(number_of_edge_removals)
   MB_FIELD(number_of_multi_face_removals)
+  MB_FIELD(number_of_vertex_removals)
   MB_FIELD(number_of_refusals_reused)
   MB_FIELD(number_of_regions_refused_step_cap)
   MB_FIELD(number_of_regions_refused_constraints)
@@ -234,7 +235,8 @@ struct Options
   std::optional<MB::Vertex_placement> vertex_placement;
   std::optional<MB::Initial_region> initial_region;
   std::optional<bool> do_requeue_new_elements, do_remesh_from_boundary_vertex, do_expand_when_not_better,
-    do_retry_other_initial_regions, do_relocate_vertices, do_remove_edges, do_remove_faces;
+    do_retry_other_initial_regions, do_relocate_vertices, do_remove_edges, do_remove_faces,
+    do_remove_vertices;
 };
 
 Options read_options(const py::dict& o)
@@ -256,6 +258,7 @@ Options read_options(const py::dict& o)
   get("do_relocate_vertices", x.do_relocate_vertices);
   get("do_remove_edges", x.do_remove_edges);
   get("do_remove_faces", x.do_remove_faces);
+  get("do_remove_vertices", x.do_remove_vertices);
   if(o.contains("vertex_placement") && !o["vertex_placement"].is_none()) {
     const std::string p = o["vertex_placement"].cast<std::string>();
     if(p == "centroid") x.vertex_placement = MB::Vertex_placement::CENTROID;
@@ -356,6 +359,7 @@ auto named_parameters(const Options& o, const Measure& measure, MB::Backtracking
     .do_relocate_vertices(o.do_relocate_vertices)
     .do_remove_edges(o.do_remove_edges)
     .do_remove_faces(o.do_remove_faces)
+    .do_remove_vertices(o.do_remove_vertices)
     .statistics(st);
 }
 

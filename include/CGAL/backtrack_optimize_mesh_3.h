@@ -313,6 +313,21 @@ too.
     \cgalParamType{`bool`}
     \cgalParamDefault{`true` (`false` in `parameters::paper_settings()`)}
   \cgalParamNEnd
+  \cgalParamNBegin{do_remove_vertices}
+    \cgalParamDescription{after the passes, try to remove each vertex of the cells the run created
+                          whose star is made of changeable cells of one subdomain with no
+                          constrained facet, edge or vertex inside it (interior vertices: never a
+                          vertex of the boundary, of an interface or of a feature): the star is
+                          re-meshed from one of the vertices of its boundary (the collapse of an
+                          edge), kept only under the acceptance of a region, every new cell better
+                          than the worst cell of the star and no more cells below any threshold of
+                          the run. The vertices are tried in the lexicographic order of their
+                          points, then those of the cells of each removal. The worst cell is never
+                          worse and the cells are fewer: 4% to 11% on Mesh_3 output, 2% to 6% on
+                          TetGen meshes. Not for triangles (ignored there)}
+    \cgalParamType{`bool`}
+    \cgalParamDefault{`true` (`false` in `parameters::paper_settings()`)}
+  \cgalParamNEnd
   \cgalParamNBegin{do_reuse_refusals}
     \cgalParamDescription{in the sequential mode, an ill-shaped cell whose last region was refused
                           and whose neighbourhood has not changed since (no cell that the refused

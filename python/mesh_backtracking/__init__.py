@@ -37,7 +37,7 @@ the radius ratio),
 ``"facet_neighbors"``, ``"facet_and_edge_neighbors"``), ``do_requeue_new_elements``,
 ``do_remesh_from_boundary_vertex``, ``do_expand_when_not_better``,
 ``do_retry_other_initial_regions``, ``do_relocate_vertices``; for tetrahedra also
-``do_remove_edges``, ``do_remove_faces``, ``reorient`` (reorient inverted input cells instead of refusing them),
+``do_remove_edges``, ``do_remove_faces``, ``do_remove_vertices``, ``reorient`` (reorient inverted input cells instead of refusing them),
 ``target_minimum_dihedral_angle`` and ``target_maximum_dihedral_angle`` (degrees, either or both:
 the measure becomes ``Dihedral_angle_range_3``, whose default threshold is met exactly by the cells
 whose dihedral angles all lie between the targets; not with ``measure``).
@@ -75,7 +75,7 @@ OPTIONS = {
     "do_relocate_vertices": _BOOL,
 }
 _TETRAHEDRA_OPTIONS = dict(OPTIONS, measure=MEASURES, do_remove_edges=_BOOL, do_remove_faces=_BOOL,
-                           reorient=_BOOL, target_minimum_dihedral_angle=_REAL,
+                           do_remove_vertices=_BOOL, reorient=_BOOL, target_minimum_dihedral_angle=_REAL,
                            target_maximum_dihedral_angle=_REAL)
 # The triangle measures: Triangle_radius_ratio (the default), Triangle_minimum_angle,
 # Triangle_mean_ratio.

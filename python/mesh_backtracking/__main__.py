@@ -53,7 +53,8 @@ def _parser():
                          ("retry-other-regions", "do_retry_other_initial_regions"),
                          ("relocate-vertices", "do_relocate_vertices"),
                          ("remove-edges", "do_remove_edges"),
-                         ("remove-faces", "do_remove_faces")):
+                         ("remove-faces", "do_remove_faces"),
+                         ("remove-vertices", "do_remove_vertices")):
         g = p.add_mutually_exclusive_group()
         g.add_argument("--" + name, dest=option, action="store_const", const=True, help=option + "=True")
         g.add_argument("--no-" + name, dest=option, action="store_const", const=False, help=option + "=False")
@@ -70,7 +71,7 @@ def _options(a):
          "target_maximum_dihedral_angle": a.target_max_dihedral}
     for name in ("do_requeue_new_elements", "do_remesh_from_boundary_vertex", "do_expand_when_not_better",
                  "do_retry_other_initial_regions", "do_relocate_vertices", "do_remove_edges",
-                 "do_remove_faces"):
+                 "do_remove_faces", "do_remove_vertices"):
         o[name] = getattr(a, name)
     return {k: v for k, v in o.items() if v is not None}
 

@@ -119,6 +119,15 @@ def run(path):
     f0, f1 = s0["number_of_multi_face_removals"], s1["number_of_multi_face_removals"]
     check(f0 == 0 and f1 > 0, "%s: do_remove_faces reaches the library (%d multi-face removals without, %d by default)"
           % (name, f0, f1))
+    # Vertex removal after the passes: the same passes without it, then one point and at least three
+    # cells fewer for each removal.
+    r1 = mb.optimize_tetrahedra(points, tets, refs)
+    r2 = mb.optimize_tetrahedra(points, tets, refs, do_remove_vertices=False)
+    v1, v2 = r1["statistics"]["number_of_vertex_removals"], r2["statistics"]["number_of_vertex_removals"]
+    check(v2 == 0 and v1 > 0 and len(r1["points"]) + v1 == len(r2["points"])
+          and len(r1["cells"]) + 3 * v1 <= len(r2["cells"]),
+          "%s: do_remove_vertices reaches the library (%d vertex removals, %d points and %d cells against %d and %d)"
+          % (name, v1, len(r1["points"]), len(r1["cells"]), len(r2["points"]), len(r2["cells"])))
     # The target dihedral angles: the cells counted ill-shaped before and after are those with a
     # dihedral angle outside [25, 150], computed here from the points.
     t = mb.optimize_tetrahedra(points, tets, refs, target_minimum_dihedral_angle=25, target_maximum_dihedral_angle=150)

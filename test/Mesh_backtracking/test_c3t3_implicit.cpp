@@ -282,6 +282,28 @@ void test_relocation_and_raised_rounds()
   MB_CHECK_EQUAL(snf.number_of_multi_face_removals, std::size_t(0));
   MB_CHECK(snf.number_of_edge_removals > 0);
   MB_CHECK(sw.number_of_edge_removals + sw.number_of_multi_face_removals <= sw.number_of_regions_remeshed_without_new_vertex);
+  // Vertex removal, after the passes by default: every invariant (no vertex of the boundary or of
+  // the interface removed); the same passes as without it, then each removal takes one vertex and
+  // at least the 3 cells around the collapsed edge, and the worst cell and the cells left below
+  // the threshold are never worse.
+  {
+    C3t3 kept = input;
+    const MB::Backtracking_statistics sk = run_and_check(kept, MB::Dihedral_and_radius_ratio_3(), dthr,
+                                                         params::do_remove_vertices(false), "two subdomains (no vertex removal)");
+    const std::size_t removals = sw.number_of_vertex_removals;
+    std::cout << "vertex removals " << removals << "; cells " << kept.number_of_cells_in_complex() << " -> "
+              << with.number_of_cells_in_complex() << ", vertices " << kept.triangulation().number_of_vertices()
+              << " -> " << with.triangulation().number_of_vertices() << std::endl;
+    MB_CHECK(removals > 0);
+    MB_CHECK_EQUAL(sk.number_of_vertex_removals, std::size_t(0));
+    MB_CHECK_EQUAL(sw.number_of_regions_remeshed, sk.number_of_regions_remeshed);
+    MB_CHECK_EQUAL(sw.number_of_regions_tried, sk.number_of_regions_tried);
+    MB_CHECK_EQUAL(with.triangulation().number_of_vertices() + removals, kept.triangulation().number_of_vertices());
+    MB_CHECK(with.number_of_cells_in_complex() + 3 * removals <= kept.number_of_cells_in_complex());
+    MB_CHECK_EQUAL(sw.number_of_vertices_removed, sk.number_of_vertices_removed + removals);
+    MB_CHECK(sw.worst_quality_after >= sk.worst_quality_after);
+    MB_CHECK(sw.number_of_ill_shaped_elements_after <= sk.number_of_ill_shaped_elements_after);
+  }
   // Refusals reused while nothing they read changed: the same mesh and the same decisions as
   // growing every refused region again, at a threshold that leaves refusals for the later passes.
   {

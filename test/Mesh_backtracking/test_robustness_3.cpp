@@ -210,14 +210,16 @@ int test_degenerate()
     all_ill.threshold = 0.95;
     all_ill.placement = MB::Vertex_placement::CENTROID;
     all_ill.from_boundary_vertex = false;
-    // The edge and multi-face removals first, at a high threshold.
+    // The edge and multi-face removals first, and the vertex removals after the passes, at a
+    // high threshold.
     mb_test::Run_options edges;
     edges.remove_edges = true;
     edges.remove_faces = true;
+    edges.remove_vertices = true;
     edges.threshold = 0.4;
     const std::vector<std::pair<std::string, mb_test::Run_options>> runs = {
       {"defaults", mb_test::Run_options()}, {"paper", paper_like()}, {"dihedral 0.4", dihedral},
-      {"all ill, centroid", all_ill}, {"edge and face removal 0.4", edges}};
+      {"all ill, centroid", all_ill}, {"edge, face and vertex removal 0.4", edges}};
     std::size_t remeshed = 0, ill = 0;
     for(const auto& run : runs) {
       CGAL::Mesh_backtracking::test::failure_context() = name + ", " + run.first + ": " + run.second.describe();
@@ -1025,6 +1027,8 @@ struct Scripted_engine
   std::size_t number_of_relocations() const { return 0; }
   std::size_t number_of_edge_removals() const { return 0; }
   std::size_t number_of_multi_face_removals() const { return 0; }
+  std::size_t number_of_vertex_removals() const { return 0; }
+  static constexpr bool can_remove_vertices = false;
 };
 
 // Worst first, whatever the memory layout: the region of element 0 (0.01) deletes element 1

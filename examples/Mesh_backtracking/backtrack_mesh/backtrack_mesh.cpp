@@ -95,6 +95,7 @@ struct Settings
   bool relocate_vertices;
   bool remove_edges;
   bool remove_faces;
+  bool remove_vertices;
 };
 
 // The measure of each preset is the measure type the library uses: Dihedral_and_radius_ratio_3 by
@@ -106,7 +107,7 @@ Settings library_defaults()
                   D::vertex_placement, D::initial_region, D::do_requeue_new_elements,
                   D::do_remesh_from_boundary_vertex, D::do_expand_when_not_better,
                   D::do_retry_other_initial_regions, D::do_relocate_vertices, D::do_remove_edges,
-                  D::do_remove_faces};
+                  D::do_remove_faces, D::do_remove_vertices};
 }
 
 Settings paper_settings()
@@ -116,7 +117,7 @@ Settings paper_settings()
                   P::vertex_placement, P::initial_region_3, P::do_requeue_new_elements,
                   P::do_remesh_from_boundary_vertex, P::do_expand_when_not_better,
                   P::do_retry_other_initial_regions, P::do_relocate_vertices, P::do_remove_edges,
-                  P::do_remove_faces};
+                  P::do_remove_faces, P::do_remove_vertices};
 }
 
 // The default threshold of a measure: the library's (the measure's default_threshold()).
@@ -157,7 +158,7 @@ struct Options
   Given<MB::Vertex_placement> placement;
   Given<MB::Initial_region> initial_region;
   Given<bool> requeue, from_boundary_vertex, expand_when_not_better, retry_other_regions, relocate_vertices,
-    remove_edges, remove_faces;
+    remove_edges, remove_faces, remove_vertices;
   bool reorient = false;
   bool quiet = false;
   std::size_t threads = 1; // 1: sequential; otherwise the parallel mode on that many threads (0: all)
@@ -178,7 +179,8 @@ struct Options
                     expand_when_not_better.or_default(base.expand_when_not_better),
                     retry_other_regions.or_default(base.retry_other_regions),
                     relocate_vertices.or_default(base.relocate_vertices),
-                    remove_edges.or_default(base.remove_edges), remove_faces.or_default(base.remove_faces)};
+                    remove_edges.or_default(base.remove_edges), remove_faces.or_default(base.remove_faces),
+                    remove_vertices.or_default(base.remove_vertices)};
   }
   // The measure of the target dihedral angles.
   MB::Dihedral_angle_range_3 range_measure() const
@@ -327,6 +329,10 @@ void print_help(std::ostream& os)
      << "                         ill-shaped tetrahedron: the faces sandwiched between its two\n"
      << "                         apices replaced by the ring of a new edge (the 2-3 flip for one)\n"
      << "                         " << both(on_off(d.remove_faces), on_off(p.remove_faces)) << "\n"
+     << "  --remove-vertices, --no-remove-vertices\n"
+     << "                         after the passes, try removing each interior vertex: its star\n"
+     << "                         re-meshed from a vertex of its boundary, kept when better (fewer\n"
+     << "                         cells, the worst never worse) " << both(on_off(d.remove_vertices), on_off(p.remove_vertices)) << "\n"
      << "  --threads N            1 for the sequential mode (default); N >= 2 for the parallel mode\n"
      << "                         (CGAL::Parallel_tag) on N threads, 0 on every core; the parallel\n"
      << "                         mode gives the same mesh whatever the number of threads"
@@ -403,7 +409,8 @@ Given<bool>* on_off_option(Options& o, const std::string& arg, bool& on)
     {"retry-other-regions", &Options::retry_other_regions},
     {"relocate-vertices", &Options::relocate_vertices},
     {"remove-edges", &Options::remove_edges},
-    {"remove-faces", &Options::remove_faces}};
+    {"remove-faces", &Options::remove_faces},
+    {"remove-vertices", &Options::remove_vertices}};
   for(const auto& option : options) {
     const std::string name = option.first;
     if(arg == "--" + name || arg == "--no-" + name) {
@@ -681,6 +688,7 @@ void write_json(std::ostream& os, const Options& o, const std::string& input_nam
      << ", \"relocate_vertices\": " << boolean(x.relocate_vertices)
      << ", \"remove_edges\": " << boolean(x.remove_edges)
      << ", \"remove_faces\": " << boolean(x.remove_faces)
+     << ", \"remove_vertices\": " << boolean(x.remove_vertices)
      << ", \"threads\": " << o.threads
      << ", \"reorient\": " << boolean(o.reorient) << "},\n"
      << "  \"result\": " << json_string(result) << ",\n"
@@ -1080,6 +1088,7 @@ CGAL::Mesh_optimization_return_code optimize_run(Medit_tr& mt, const Options& o,
       .do_relocate_vertices(passed(o.relocate_vertices, x.relocate_vertices))
       .do_remove_edges(passed(o.remove_edges, x.remove_edges))
       .do_remove_faces(passed(o.remove_faces, x.remove_faces))
+      .do_remove_vertices(passed(o.remove_vertices, x.remove_vertices))
       .visitor(std::ref(visitor))
       .statistics(&st)
       .remaining_ill_shaped_elements(std::back_inserter(remaining))
@@ -1128,7 +1137,8 @@ std::string settings_line(const Options& o)
      << (x.retry_other_regions ? " --retry-other-regions" : " --no-retry-other-regions")
      << (x.relocate_vertices ? " --relocate-vertices" : " --no-relocate-vertices")
      << (x.remove_edges ? " --remove-edges" : " --no-remove-edges")
-     << (x.remove_faces ? " --remove-faces" : " --no-remove-faces") << " --threads " << o.threads;
+     << (x.remove_faces ? " --remove-faces" : " --no-remove-faces")
+     << (x.remove_vertices ? " --remove-vertices" : " --no-remove-vertices") << " --threads " << o.threads;
   return os.str();
 }
 

@@ -127,6 +127,9 @@ struct Backtracking_statistics
   /// of which a multi-face removal through a facet of the ill-shaped element (see
   /// `do_remove_faces`; also counted as without a new vertex)
   std::size_t number_of_multi_face_removals = 0;
+  /// vertices removed after the passes (see `do_remove_vertices`; not counted as regions, their
+  /// cells are counted in the elements deleted and created)
+  std::size_t number_of_vertex_removals = 0;
   /// regions left as they were, by reason
   std::size_t number_of_regions_refused_step_cap = 0;
   std::size_t number_of_regions_refused_constraints = 0;
@@ -185,6 +188,7 @@ struct Backtracking_statistics
        << number_of_regions_remeshed_without_new_vertex << " without a new vertex, "
        << number_of_vertex_relocations << " vertex relocations, " << number_of_edge_removals
        << " edge removals, " << number_of_multi_face_removals << " multi-face removals)\n"
+       << "vertex removals           " << number_of_vertex_removals << "\n"
        << "regions refused           " << number_of_regions_refused()
        << " (step cap " << number_of_regions_refused_step_cap
        << ", constraints " << number_of_regions_refused_constraints
@@ -236,6 +240,7 @@ void for_each_statistic(const Backtracking_statistics& s, F&& f)
   f("number_of_vertex_relocations", s.number_of_vertex_relocations);
   f("number_of_edge_removals", s.number_of_edge_removals);
   f("number_of_multi_face_removals", s.number_of_multi_face_removals);
+  f("number_of_vertex_removals", s.number_of_vertex_removals);
   f("number_of_refusals_reused", s.number_of_refusals_reused);
   f("number_of_regions_refused_step_cap", s.number_of_regions_refused_step_cap);
   f("number_of_regions_refused_constraints", s.number_of_regions_refused_constraints);

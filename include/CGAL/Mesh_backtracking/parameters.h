@@ -73,6 +73,8 @@ struct Default_settings
   static constexpr bool do_relocate_vertices = true;
   static constexpr bool do_remove_edges = true;
   static constexpr bool do_remove_faces = true;
+  /// the vertex removals after the passes (tetrahedra)
+  static constexpr bool do_remove_vertices = true;
   /// the refusals reused while nothing they read changed (the same result, faster)
   static constexpr bool do_reuse_refusals = true;
   /// the step between the thresholds of the raised rounds (`final_quality_threshold`)
@@ -102,6 +104,7 @@ struct Paper_settings
   static constexpr bool do_relocate_vertices = false;
   static constexpr bool do_remove_edges = false;
   static constexpr bool do_remove_faces = false;
+  static constexpr bool do_remove_vertices = false;
 };
 
 namespace internal_np {
@@ -125,6 +128,7 @@ enum do_retry_other_initial_regions_t { do_retry_other_initial_regions };
 enum do_relocate_vertices_t { do_relocate_vertices };
 enum do_remove_edges_t { do_remove_edges };
 enum do_remove_faces_t { do_remove_faces };
+enum do_remove_vertices_t { do_remove_vertices };
 enum do_reuse_refusals_t { do_reuse_refusals };
 
 } // namespace internal_np
@@ -171,6 +175,7 @@ struct Named_function_parameters : CGAL::Named_function_parameters<T, Tag, Base>
   CGAL_MESH_BACKTRACKING_NP_MEMBER(internal_np::do_relocate_vertices_t, do_relocate_vertices)
   CGAL_MESH_BACKTRACKING_NP_MEMBER(internal_np::do_remove_edges_t, do_remove_edges)
   CGAL_MESH_BACKTRACKING_NP_MEMBER(internal_np::do_remove_faces_t, do_remove_faces)
+  CGAL_MESH_BACKTRACKING_NP_MEMBER(internal_np::do_remove_vertices_t, do_remove_vertices)
   CGAL_MESH_BACKTRACKING_NP_MEMBER(internal_np::do_reuse_refusals_t, do_reuse_refusals)
   // CGAL's names that the package reads, so that a chain started with the package's
   // parameters stays a chain of this type.
@@ -232,6 +237,7 @@ CGAL_MESH_BACKTRACKING_NP_FREE(internal_np::do_retry_other_initial_regions_t, do
 CGAL_MESH_BACKTRACKING_NP_FREE(internal_np::do_relocate_vertices_t, do_relocate_vertices)
 CGAL_MESH_BACKTRACKING_NP_FREE(internal_np::do_remove_edges_t, do_remove_edges)
 CGAL_MESH_BACKTRACKING_NP_FREE(internal_np::do_remove_faces_t, do_remove_faces)
+CGAL_MESH_BACKTRACKING_NP_FREE(internal_np::do_remove_vertices_t, do_remove_vertices)
 CGAL_MESH_BACKTRACKING_NP_FREE(internal_np::do_reuse_refusals_t, do_reuse_refusals)
 CGAL_MESH_BACKTRACKING_NP_FREE(CGAL::internal_np::number_of_iterations_t, number_of_iterations)
 CGAL_MESH_BACKTRACKING_NP_FREE(CGAL::internal_np::maximum_running_time_t, maximum_running_time)
@@ -264,6 +270,7 @@ inline auto paper_procedure(Initial_region initial_region)
     .do_relocate_vertices(Paper_settings::do_relocate_vertices)
     .do_remove_edges(Paper_settings::do_remove_edges)
     .do_remove_faces(Paper_settings::do_remove_faces)
+    .do_remove_vertices(Paper_settings::do_remove_vertices)
     .do_remesh_from_boundary_vertex(Paper_settings::do_remesh_from_boundary_vertex);
 }
 

@@ -479,10 +479,10 @@ elseif(CASE STREQUAL "no_relocate_vertices")
   list(APPEND args --threshold 2 --no-relocate-vertices --report-json "${dir}/r.json")
   set(good TRUE)
 elseif(CASE STREQUAL "remove_edges")
-  # Edge and multi-face removal on the listed constraints (written back), then on the built-in
-  # input, where the report counts the removals of both kinds.
+  # Edge, multi-face and vertex removal on the listed constraints (written back), then on the
+  # built-in input, where the report counts the removals of each kind.
   file(WRITE "${in}" "${H}${V}${T}Triangles\n2\n1 3 2 5\n1 2 3 0\nEdges\n1\n1 2 7\nCorners\n1\n4\nEnd\n")
-  list(APPEND args --threshold 2 --remove-edges --remove-faces --report-json "${dir}/r.json")
+  list(APPEND args --threshold 2 --remove-edges --remove-faces --remove-vertices --report-json "${dir}/r.json")
   set(good TRUE)
 elseif(CASE STREQUAL "paper_relocate_vertices")
   # --paper turns the relocation off; the option turns it on again, even when given before it.
@@ -556,12 +556,21 @@ if(good)
     set(echo " --threshold 2 --final-threshold 2 .* --no-relocate-vertices ")
     set(json "\"final_threshold\": 2, .*\"relocate_vertices\": false")
   elseif(CASE STREQUAL "remove_edges")
-    set(echo " --threshold 2 --final-threshold 2 .* --relocate-vertices --remove-edges --remove-faces ")
-    set(json "\"relocate_vertices\": true, \"remove_edges\": true, \"remove_faces\": true")
-    execute_process(COMMAND "${tool}" --demo -o "${dir}/demo.mesh" --remove-edges --remove-faces RESULT_VARIABLE s
-                    OUTPUT_VARIABLE demo ERROR_VARIABLE e)
+    set(echo " --threshold 2 --final-threshold 2 .* --relocate-vertices --remove-edges --remove-faces --remove-vertices ")
+    set(json "\"relocate_vertices\": true, \"remove_edges\": true, \"remove_faces\": true, \"remove_vertices\": true")
+    execute_process(COMMAND "${tool}" --demo -o "${dir}/demo.mesh" --remove-edges --remove-faces --remove-vertices
+                    RESULT_VARIABLE s OUTPUT_VARIABLE demo ERROR_VARIABLE e)
     if(NOT s EQUAL 0 OR NOT demo MATCHES "regions re-meshed +[0-9]+ \\([0-9]+ without a new vertex, [0-9]+ vertex relocations, [1-9][0-9]* edge removals, [1-9][0-9]* multi-face removals\\)")
       message(FATAL_ERROR "${CASE}: no edge or no multi-face removal on the built-in input (${s}): ${e}\n${demo}")
+    endif()
+    if(NOT demo MATCHES "vertex removals +[1-9][0-9]*\n")
+      message(FATAL_ERROR "${CASE}: no vertex removal on the built-in input:\n${demo}")
+    endif()
+    # Without them: no vertex removal.
+    execute_process(COMMAND "${tool}" --demo -o "${dir}/demo.mesh" --no-remove-vertices
+                    RESULT_VARIABLE s OUTPUT_VARIABLE demo ERROR_VARIABLE e)
+    if(NOT s EQUAL 0 OR NOT demo MATCHES "vertex removals +0\n")
+      message(FATAL_ERROR "${CASE}: --no-remove-vertices still removed vertices (${s}): ${e}\n${demo}")
     endif()
   elseif(CASE STREQUAL "paper_relocate_vertices")
     set(echo "options \\(--paper\\): --measure gamma --threshold [0-9.]+ --final-threshold 0\\.1 .* --relocate-vertices ")

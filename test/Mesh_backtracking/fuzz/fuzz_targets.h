@@ -223,6 +223,7 @@ inline int fuzz_optimizer(const std::uint8_t* data, std::size_t size)
   o.threshold = (a / 3) % 2 ? -1. : 0.05 + 0.6 * b / 255.;
   o.remove_edges = (a / 6) % 2 != 0;
   o.remove_faces = (a / 12) % 2 != 0;
+  o.remove_vertices = (a / 24) % 2 != 0;
   o.max_expansions = c % 32;
   o.placement = (c & 32) ? MB::Vertex_placement::CENTROID : MB::Vertex_placement::OPTIMIZED;
   o.region = (c >> 6) == 0 ? MB::Initial_region::ELEMENT_ONLY

@@ -138,6 +138,7 @@ struct Run_options
   bool relocate = true;
   bool remove_edges = false;
   bool remove_faces = false;
+  bool remove_vertices = false;
   bool reuse_refusals = true;
   double final_threshold = -1.; // below 0: the threshold (no raised round)
   std::size_t passes = 2;
@@ -150,7 +151,7 @@ struct Run_options
     os << "measure " << measure << ", threshold " << threshold << ", cap " << max_expansions << ", placement "
        << static_cast<int>(placement) << ", region " << static_cast<int>(region) << ", requeue " << requeue
        << ", boundary vertex " << from_boundary_vertex << ", expand " << expand_when_not_better << ", retry " << retry_other_regions << ", parallel " << parallel
-       << ", relocate " << relocate << ", remove edges " << remove_edges << ", remove faces " << remove_faces << ", reuse refusals " << reuse_refusals << ", final threshold " << final_threshold << ", passes "
+       << ", relocate " << relocate << ", remove edges " << remove_edges << ", remove faces " << remove_faces << ", remove vertices " << remove_vertices << ", reuse refusals " << reuse_refusals << ", final threshold " << final_threshold << ", passes "
        << passes << ", stop after " << stop_after << ", time limit " << time_limit;
     return os.str();
   }
@@ -183,6 +184,7 @@ Run_options random_run_options(Rng& rng)
   o.passes = std::uniform_int_distribution<std::size_t>(1, 3)(rng);
   o.remove_edges = coin(rng) != 0;
   o.remove_faces = coin(rng) != 0;
+  o.remove_vertices = coin(rng) != 0;
   o.reuse_refusals = coin(rng) != 0;
   return o;
 }
@@ -339,6 +341,7 @@ Run_result optimize_and_check_with(Robust_tr& mt, const Measure& m, const Run_op
                     .do_relocate_vertices(o.relocate)
                     .do_remove_edges(o.remove_edges)
                     .do_remove_faces(o.remove_faces)
+                    .do_remove_vertices(o.remove_vertices)
                     .do_reuse_refusals(o.reuse_refusals)
                     .final_quality_threshold(o.final_threshold < 0 ? threshold : o.final_threshold)
                     .number_of_iterations(o.passes)

@@ -23,6 +23,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <limits>
+#include <unordered_set>
 #include <utility>
 #include <vector>
 
@@ -309,6 +310,7 @@ public:
   std::size_t number_of_relocations() const { return m_relocations; }
   std::size_t number_of_edge_removals() const { return m_edge_removals; }
   std::size_t number_of_multi_face_removals() const { return m_face_removals; }
+  std::size_t number_of_vertex_removals() const { return m_vertex_removals; }
 
   // Whether a refused decision depends only on the elements its growth read, their neighbours and
   // the thresholds (tetrahedra; on a surface, a star from a boundary vertex also looks at the edges
@@ -327,6 +329,53 @@ public:
     return res;
   }
 
+  // Vertex removal (tetrahedra), after the passes: a vertex of a cell of `around` whose star is
+  // changeable, in one region and free of constraints is removed when its star, re-meshed from one
+  // of its link vertices (the collapse of one of its edges), is accepted as a region is: every new
+  // cell better than the worst cell of the star, and no more new cells below any threshold of the
+  // run. The vertices go in the lexicographic order of their points; those of the new cells of a
+  // removal are tried next. `stop()` is asked every 256 vertices (the time limit).
+  static constexpr bool can_remove_vertices = (D == 3);
+
+  template <class Stop, class OnRemoved, class OnCreated>
+  void remove_vertices(const std::vector<Element>& around, Stop stop, OnRemoved on_removed, OnCreated on_created)
+  {
+    if constexpr(D == 3) {
+      std::vector<Vertex> todo;
+      for(Element c : around)
+        for(int k = 0; k < N; ++k) todo.push_back(m_ad.vertex(c, k));
+      const auto by_key = [](Vertex x, Vertex y) { return Adaptor::vertex_key(x) < Adaptor::vertex_key(y); };
+      std::sort(todo.begin(), todo.end(), by_key);
+      todo.erase(std::unique(todo.begin(), todo.end()), todo.end());
+      std::sort(todo.begin(), todo.end(), [this](Vertex x, Vertex y) {
+        return m_ad.compare(m_ad.point(x), m_ad.point(y)) == CGAL::SMALLER;
+      });
+      // Keys of the vertices waiting in `todo`, and of those removed (no vertex is created here,
+      // so no key is reused).
+      std::unordered_set<std::uint64_t> queued, removed;
+      for(Vertex v : todo) queued.insert(Adaptor::vertex_key(v));
+      for(std::size_t i = 0; i < todo.size(); ++i) {
+        if(i % 256 == 0 && stop()) break;
+        const Vertex v = todo[i];
+        const std::uint64_t key = Adaptor::vertex_key(v);
+        queued.erase(key);
+        if(removed.count(key) != 0) continue;
+        const Element seed = m_ad.incident_element(v);
+        if(!m_ad.is_changeable(seed)) continue;
+        Region_info info;
+        if(!m_grower.remove_vertex(seed, v, info).first) continue;
+        removed.insert(key);
+        apply(m_grower, info, on_removed, on_created);
+        for(Element c : m_new)
+          for(int k = 0; k < N; ++k) {
+            const Vertex w = m_ad.vertex(c, k);
+            const std::uint64_t wk = Adaptor::vertex_key(w);
+            if(removed.count(wk) == 0 && queued.insert(wk).second) todo.push_back(w);
+          }
+      }
+    }
+  }
+
   // ------------------------------------------------------------------ concurrent interface
   Region_grower make_grower() const { return Region_grower(*this); }
 
@@ -341,7 +390,8 @@ public:
     if(g.m_explicit) ++(g.m_face_removal ? m_face_removals : m_edge_removals);
     m_deleted += g.m_cells.size();
     m_created += m_new.size();
-    if(new_vertex) ++m_vertices_created;
+    if(g.m_vertex_removal) ++m_vertex_removals;
+    else if(new_vertex) ++m_vertices_created;
     else ++m_regions_without_new_vertex;
     if(g.m_relocation) ++m_relocations;
     for(Element c : m_new) on_created(c, quality(c));
@@ -381,6 +431,7 @@ public:
       m_explicit = false;
       m_face_removal = false;
       m_relocation = false;
+      m_vertex_removal = false;
       // A removal whose new cells all reach the current threshold is kept at once; a lesser one
       // only when the relocations and the regions refuse the seed.
       bool removal = false;
@@ -423,6 +474,18 @@ public:
         if(again.first) return again;
       }
       return res;
+    }
+
+    // The removal of the vertex `v` of `seed` (see `Cavity_engine::remove_vertices()`): its star,
+    // re-meshed from one of its link vertices.
+    std::pair<bool, Refusal_reason> remove_vertex(Element seed, Vertex v, Region_info& info)
+    {
+      m_read.clear();
+      m_explicit = false;
+      m_face_removal = false;
+      m_relocation = false;
+      m_vertex_removal = true;
+      return grow_vertex_star(seed, v, info);
     }
 
     // The elements of the last region grown (the one accepted, or the last one refused).
@@ -1511,8 +1574,9 @@ public:
       const Vertex none = m_ad->null_vertex();
       Point p = p0;
       Plane_point pp = pp0;
-      double worst_new = worst_new_quality(p);
-      bool valid = is_star_valid(p, pp, none);
+      // A vertex removal tries the link vertices alone (below).
+      double worst_new = m_vertex_removal ? worst_old : worst_new_quality(p);
+      bool valid = !m_vertex_removal && is_star_valid(p, pp, none);
       bool moved = false;
       const double worst_first = worst_new;
       if(valid && m_e->m_opt.vertex_placement == Vertex_placement::OPTIMIZED) {
@@ -1544,7 +1608,7 @@ public:
         ok = true;
       }
 
-      if(m_e->m_opt.remesh_from_boundary_vertex) {
+      if(m_e->m_opt.remesh_from_boundary_vertex || m_vertex_removal) {
         // A star from an existing boundary vertex that sees every facet not incident to it.
         Vertex best_v = none;
         double best_w = ok ? worst_new : worst_old;
@@ -1612,6 +1676,7 @@ public:
     bool m_relocation = false; // the region accepted is the star of a vertex of the seed
     bool m_explicit = false;   // the region accepted is re-meshed by `m_tets` (an edge or multi-face removal)
     bool m_face_removal = false; // ... a multi-face removal
+    bool m_vertex_removal = false; // the region is the star of a vertex to remove (`remove_vertex()`)
     std::vector<Sandwiched_face> m_sandwich;
     std::uint64_t m_set_hash = 0; // of `m_cells` (see `add()`)
     std::vector<std::pair<std::uint64_t, std::size_t>> m_seen_regions; // (hash, expansions) of the attempts of a seed
@@ -1635,7 +1700,8 @@ private:
   std::vector<Element> m_new;
 
   std::size_t m_deleted = 0, m_created = 0, m_vertices_created = 0, m_vertices_removed = 0,
-              m_regions_without_new_vertex = 0, m_relocations = 0, m_edge_removals = 0, m_face_removals = 0;
+              m_regions_without_new_vertex = 0, m_relocations = 0, m_edge_removals = 0, m_face_removals = 0,
+              m_vertex_removals = 0;
 };
 
 } // namespace internal

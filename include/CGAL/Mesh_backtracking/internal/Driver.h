@@ -51,6 +51,8 @@ struct Driver_options
   // Sequential mode, engines whose decisions are local: a seed refused again while nothing it read
   // changed gets its last refusal without a new growth (see `Driver::m_memo`).
   bool reuse_refusals = Default_settings::do_reuse_refusals;
+  // Engines that can remove vertices: the vertex removals after the passes.
+  bool remove_vertices = Default_settings::do_remove_vertices;
   bool verbose = false;
 };
 
@@ -114,7 +116,11 @@ bool is_stale_region(const Engine& engine, const Grower& grower, bool accepted, 
     void set_threshold(double);                           // between rounds of passes
     the counters number_of_elements_deleted(), ..._created(), number_of_vertices_created(),
     ..._removed(), number_of_regions_without_new_vertex(), number_of_relocations(),
-    number_of_edge_removals(), number_of_multi_face_removals();
+    number_of_edge_removals(), number_of_multi_face_removals(), number_of_vertex_removals();
+    static constexpr bool can_remove_vertices;  // with it, the vertex removals after the passes:
+        // template <class Stop, class OnRemoved, class OnCreated>
+        // void remove_vertices(const std::vector<Element_handle>& around, Stop stop, OnRemoved,
+        //                      OnCreated) (the vertices of `around`; stop() -> bool: the time limit)
     static constexpr bool has_local_decisions;  // with it, const std::vector<Element_handle>&
         // last_cells_read() const (the elements the last try_region() read), for the reuse of
         // refusals in the sequential mode (see `remember_refusal()`);
@@ -188,13 +194,19 @@ public:
     queue.shrink_to_fit();
 
     const bool track_refusals = static_cast<bool>(m_remaining);
+    // The cells the run created and that are still there: the vertex removals look around them.
+    bool track_new = false;
+    if constexpr(Engine::can_remove_vertices) track_new = m_options.remove_vertices;
+    m_new_cells.clear();
     auto on_removed = [&](Element_handle h) {
       m_pending.erase(h);
       if(track_refusals) m_refused.erase(h);
       if(m_reuse) forget_refusals_that_read(h);
+      if(track_new) m_new_cells.erase(h);
     };
     auto on_created = [&](Element_handle h, double q) {
       if constexpr(is_parallel) m_created.insert(h);
+      if(track_new) m_new_cells.insert(h);
       if(track_refusals) m_refused.erase(h); // a handle reused for a new element
       if(m_options.requeue_new_elements && q < m_options.threshold) push(heap, q, seq, h);
     };
@@ -286,6 +298,24 @@ public:
         std::cerr << "[backtracking] threshold raised to " << m_options.threshold << ": " << heap.size()
                   << " elements below\n";
     }
+    // The vertex removals around the cells the run created (none when it created none: a run that
+    // re-meshes nothing leaves the mesh as it was), at the thresholds of the last round.
+    if constexpr(Engine::can_remove_vertices)
+      if(!stop && m_options.remove_vertices) {
+        const std::vector<Element_handle> around(m_new_cells.begin(), m_new_cells.end());
+        m_engine.remove_vertices(
+          around,
+          [&]() {
+            const bool over = m_options.maximum_running_time > 0 && timer.time() > m_options.maximum_running_time;
+            if(over) code = TIME_LIMIT_REACHED;
+            return over;
+          },
+          on_removed, on_created);
+        m_new_cells.clear();
+        if(m_options.verbose)
+          std::cerr << "[backtracking] " << m_engine.number_of_vertex_removals() << " vertices removed, "
+                    << timer.time() << " s\n";
+      }
     set_threshold(base_threshold);
     m_pending.clear();
 
@@ -298,6 +328,7 @@ public:
     stats.number_of_vertex_relocations = m_engine.number_of_relocations();
     stats.number_of_edge_removals = m_engine.number_of_edge_removals();
     stats.number_of_multi_face_removals = m_engine.number_of_multi_face_removals();
+    stats.number_of_vertex_removals = m_engine.number_of_vertex_removals();
     double worst = (std::numeric_limits<double>::max)();
     std::size_t ill = 0, n = 0;
     scan([&](Element_handle h, double q) {
@@ -533,6 +564,7 @@ private:
   std::vector<Region_info> m_infos;
   std::vector<std::pair<bool, Refusal_reason>> m_results;
   std::unordered_set<Element_handle, typename Engine::Element_hash> m_deleted, m_created;
+  std::unordered_set<Element_handle, typename Engine::Element_hash> m_new_cells; // see `track_new`
 };
 
 } // namespace internal

@@ -99,6 +99,7 @@ public:
 
   bool is_changeable(Element c) const { return c != Element() && m_domain.is_changeable(c); }
   Region_index region(Element c) const { return m_domain.region(c); }
+  Element incident_element(Vertex v) const { return v->cell(); }
   Vertex vertex(Element c, int k) const { return c->vertex(k); }
   Element neighbor(Element c, int i) const { return c->neighbor(i); }
   Point point(Vertex v) const { return m_tr.geom_traits().construct_point_3_object()(v->point()); }

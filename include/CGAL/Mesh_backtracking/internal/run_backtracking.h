@@ -137,6 +137,7 @@ Mesh_optimization_return_code run_backtracking(Adaptor& adaptor, const NamedPara
   dopt.maximum_running_time = value_or(get_parameter(np, cnp::maximum_running_time), S::maximum_running_time);
   dopt.requeue_new_elements = value_or(get_parameter(np, mnp::do_requeue_new_elements), S::do_requeue_new_elements);
   dopt.reuse_refusals = value_or(get_parameter(np, mnp::do_reuse_refusals), S::do_reuse_refusals);
+  dopt.remove_vertices = value_or(get_parameter(np, mnp::do_remove_vertices), S::do_remove_vertices);
   dopt.verbose = value_or(get_parameter(np, cnp::verbose), false);
 
   Cavity_options copt;
