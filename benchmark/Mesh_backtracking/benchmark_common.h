@@ -41,6 +41,7 @@
 #include <iomanip>
 #include <iostream>
 #include <map>
+#include <set>
 #include <sstream>
 #include <stdexcept>
 #include <string>
@@ -447,6 +448,44 @@ inline std::vector<Tri_key> boundary_triangles(const Tet_soup& soup)
   for(const auto& f : facets)
     if(f.second.first == 1 || f.second.first < 0) r.push_back(f.first);
   return r; // already sorted (map order)
+}
+
+// The smallest angle (degrees) at which a subdomain of the soup meets itself along an edge of its
+// boundary: at each edge of a boundary triangle, the sum of the dihedral angles at the edge of the
+// subdomain's tetrahedra around it (180 at most is reported; 180 when there is no such edge). A mesh
+// that keeps the boundary keeps the edge, and the cells of the subdomain around it share that
+// angle, so one of them has a dihedral angle of at most this much.
+inline double boundary_wedge_bound(const Tet_soup& soup)
+{
+  const std::vector<Tri_key> boundary = boundary_triangles(soup);
+  typedef std::pair<Coords, Coords> Edge_key;
+  std::set<Edge_key> boundary_edges;
+  for(const Tri_key& t : boundary)
+    for(int i = 0; i < 3; ++i)
+      for(int j = i + 1; j < 3; ++j) boundary_edges.insert(Edge_key((std::min)(t[i], t[j]), (std::max)(t[i], t[j])));
+  std::map<std::pair<int, Edge_key>, double> wedge; // (subdomain, edge) -> angle
+  static const int edges[6][4] = {{0, 1, 2, 3}, {0, 2, 1, 3}, {0, 3, 1, 2}, {1, 2, 0, 3}, {1, 3, 0, 2}, {2, 3, 0, 1}};
+  for(std::size_t t = 0; t < soup.tets.size(); ++t) {
+    const Tet& c = soup.tets[t];
+    const int sd = soup.subdomains.empty() ? 1 : soup.subdomains[t];
+    for(const auto& e : edges) {
+      const Edge_key k((std::min)(c[e[0]], c[e[1]]), (std::max)(c[e[0]], c[e[1]]));
+      if(boundary_edges.count(k) == 0) continue;
+      // The angle at edge (a, b) between the faces towards c and towards d.
+      const Coords &a = c[e[0]], &b = c[e[1]], &p = c[e[2]], &q = c[e[3]];
+      double ab[3], u[3], v[3];
+      for(int i = 0; i < 3; ++i) { ab[i] = b[i] - a[i]; u[i] = p[i] - a[i]; v[i] = q[i] - a[i]; }
+      const double l2 = ab[0] * ab[0] + ab[1] * ab[1] + ab[2] * ab[2];
+      const double du = (u[0] * ab[0] + u[1] * ab[1] + u[2] * ab[2]) / l2, dv = (v[0] * ab[0] + v[1] * ab[1] + v[2] * ab[2]) / l2;
+      for(int i = 0; i < 3; ++i) { u[i] -= du * ab[i]; v[i] -= dv * ab[i]; }
+      const double cx = u[1] * v[2] - u[2] * v[1], cy = u[2] * v[0] - u[0] * v[2], cz = u[0] * v[1] - u[1] * v[0];
+      const double angle = std::atan2(std::sqrt(cx * cx + cy * cy + cz * cz), u[0] * v[0] + u[1] * v[1] + u[2] * v[2]);
+      wedge[std::make_pair(sd, k)] += angle * 180. / CGAL_PI;
+    }
+  }
+  double bound = 180.;
+  for(const auto& w : wedge) bound = (std::min)(bound, w.second);
+  return bound;
 }
 
 // How many triangles of `before` are missing from `after` (both sorted).

@@ -98,6 +98,8 @@ std::string describe_step(const std::string& step, const Optimizer_settings& o)
     os << "backtrack_optimize_mesh_3(quality_measure(Minimum_dihedral_angle_3()))";
   else if(step == "bt_raised")
     os << "backtrack_optimize_mesh_3(final_quality_threshold(0.4))";
+  else if(step == "bt_targets")
+    os << "backtrack_optimize_mesh_3(target_minimum_dihedral_angle(30).target_maximum_dihedral_angle(140))";
   else
     os << step;
   return os.str();
@@ -130,7 +132,8 @@ void run_step(const std::string& step, C3T3& c3t3, const Domain& domain, const O
   else if(step == "exude")
     code = CGAL::exude_mesh_3(c3t3, cp::time_limit = o.exude_time_limit);
 #endif
-  else if(step == "bt" || step == "bt_paper" || step == "bt_dihedral" || step == "bt_parallel" || step == "bt_raised") {
+  else if(step == "bt" || step == "bt_paper" || step == "bt_dihedral" || step == "bt_parallel" || step == "bt_raised" ||
+          step == "bt_targets") {
     MB::Backtracking_statistics st;
     if(step == "bt")
       code = CGAL::backtrack_optimize_mesh_3(c3t3, domain, params::default_values().statistics(&st));
@@ -141,6 +144,9 @@ void run_step(const std::string& step, C3T3& c3t3, const Domain& domain, const O
         c3t3, domain, params::quality_measure(MB::Minimum_dihedral_angle_3()).statistics(&st));
     else if(step == "bt_raised")
       code = CGAL::backtrack_optimize_mesh_3(c3t3, domain, params::final_quality_threshold(0.4).statistics(&st));
+    else if(step == "bt_targets")
+      code = CGAL::backtrack_optimize_mesh_3(
+        c3t3, domain, params::target_minimum_dihedral_angle(30).target_maximum_dihedral_angle(140).statistics(&st));
     else
       code = CGAL::backtrack_optimize_mesh_3(c3t3, domain, params::paper_settings().statistics(&st));
     add_statistics(rec, st);
@@ -176,7 +182,8 @@ std::vector<Node> configuration_tree()
                              Node{"exude", "exude", {}},
                              Node{"backtrack (paper settings)", "bt_paper", {}},
                              Node{"backtrack (defaults)", "bt", {Node{"backtrack+backtrack (dihedral)", "bt_dihedral", {}}}},
-                             Node{"backtrack (final threshold 0.4)", "bt_raised", {}}};
+                             Node{"backtrack (final threshold 0.4)", "bt_raised", {}},
+                             Node{"backtrack (targets 30/140)", "bt_targets", {}}};
   if(benchmark_has_parallel_mode()) nodes.push_back(Node{"backtrack (defaults, parallel)", "bt_parallel", {}});
   return nodes;
 }
@@ -195,6 +202,9 @@ struct Context
   // not computed).
   double boundary_alpha_bound = -1.;
   std::size_t boundary_triangles_below_035 = 0;
+  // The same for the smallest dihedral angle (degrees), and the sharpest wedge of the boundary
+  // (boundary_wedge_bound() in benchmark_common.h).
+  double boundary_dihedral_bound = 180., boundary_wedge_bound = 180.;
 };
 
 template <class C3T3>
@@ -206,13 +216,26 @@ void compute_boundary_alpha_bound(const C3T3& c3t3, Context& ctx)
   for(auto f = c3t3.facets_in_complex_begin(); f != c3t3.facets_in_complex_end(); ++f) {
     const auto cell = f->first;
     const int i = f->second;
-    const double r = best_radius_ratio_on(cp(cell->vertex((i + 1) & 3)->point()), cp(cell->vertex((i + 2) & 3)->point()),
-                                          cp(cell->vertex((i + 3) & 3)->point()));
+    const auto a = cp(cell->vertex((i + 1) & 3)->point()), b = cp(cell->vertex((i + 2) & 3)->point()),
+               c = cp(cell->vertex((i + 3) & 3)->point());
+    const double r = best_radius_ratio_on(a, b, c);
     bound = (std::min)(bound, r);
     if(r < 0.35) ++below;
+    ctx.boundary_dihedral_bound = (std::min)(ctx.boundary_dihedral_bound, best_dihedral_angle_on(a, b, c));
   }
   ctx.boundary_alpha_bound = bound;
   ctx.boundary_triangles_below_035 = below;
+  Tet_soup soup;
+  for(auto cell = c3t3.cells_in_complex_begin(); cell != c3t3.cells_in_complex_end(); ++cell) {
+    Tet t;
+    for(int k = 0; k < 4; ++k) {
+      const auto p = cp(cell->vertex(k)->point());
+      t[k] = {CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z())};
+    }
+    soup.tets.push_back(t);
+    soup.subdomains.push_back(static_cast<int>(c3t3.subdomain_index(cell)));
+  }
+  ctx.boundary_wedge_bound = boundary_wedge_bound(soup);
 }
 
 template <class C3T3>
@@ -248,7 +271,8 @@ void run_tree(C3T3& c3t3, const Domain& domain, const std::vector<Node>& nodes, 
         .add("parameters", parameters).add("criteria", ctx.criteria).add("input_cells", ctx.input_cells)
         .add("generation_time", ctx.generation_time);
       if(ctx.boundary_alpha_bound >= 0.)
-        rec.add("boundary_alpha_bound", ctx.boundary_alpha_bound).add("boundary_triangles_below_035", ctx.boundary_triangles_below_035);
+        rec.add("boundary_alpha_bound", ctx.boundary_alpha_bound).add("boundary_triangles_below_035", ctx.boundary_triangles_below_035)
+          .add("boundary_dihedral_bound", ctx.boundary_dihedral_bound).add("boundary_wedge_bound", ctx.boundary_wedge_bound);
       own_all_pages();
       Memory_probe mem;
       mem.start();
@@ -376,7 +400,9 @@ int run_input(const Domain& domain, const Criteria_values& crit, bool features, 
   if(args.has("write-boundary-off")) write_boundary_off(c3t3, args.get("write-boundary-off"));
   compute_boundary_alpha_bound(c3t3, ctx);
   std::cerr << "  the boundary allows a radius ratio of at most " << ctx.boundary_alpha_bound << " ("
-            << ctx.boundary_triangles_below_035 << " boundary triangles below 0.35)" << std::endl;
+            << ctx.boundary_triangles_below_035 << " boundary triangles below 0.35), a minimum dihedral angle of at most "
+            << ctx.boundary_dihedral_bound << " deg on its triangles; its sharpest wedge " << ctx.boundary_wedge_bound
+            << " deg" << std::endl;
   if(args.has("write-medit")) {
     // The input, for runs of the command-line program on it (compare_versions.sh).
     std::ofstream out(args.get("write-medit"));
@@ -452,7 +478,19 @@ int run_mesh_3_benchmark(const Arguments& args)
     ctx.criteria += ", implicit unit sphere x^2+y^2+z^2-1, bounding sphere of radius 2";
     return run_input<Labeled_c3t3>(domain, crit, false, args, ctx);
   }
-  throw std::runtime_error("unknown input " + ctx.input);
+  // Any other closed surface, given as the path of an .off file (a domain no other row uses):
+  // its inside, with its sharp edges protected when --detect-features is given.
+  if(ctx.input.size() > 4 && ctx.input.compare(ctx.input.size() - 4, 4, ".off") == 0) {
+    Polyhedron poly = read_polyhedron(ctx.input);
+    Poly_domain domain(poly);
+    const bool features = args.has("detect-features");
+    if(features) {
+      domain.detect_features();
+      ctx.criteria += ", detect_features()";
+    }
+    return run_input<Poly_c3t3>(domain, crit, features, args, ctx);
+  }
+  throw std::runtime_error("unknown input " + ctx.input + " (a name of the benchmark, or the path of an .off file)");
 }
 
 // ---------------------------------------------------------------------------------------------

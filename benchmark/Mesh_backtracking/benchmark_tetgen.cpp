@@ -114,6 +114,7 @@ struct Context
   std::vector<Tri_key> boundary;
   // What the boundary triangles allow (best_apex_value() in benchmark_common.h).
   double boundary_alpha_bound = 1., boundary_dihedral_bound = 180.;
+  double boundary_wedge_bound = 180.; // boundary_wedge_bound() in benchmark_common.h
   std::size_t boundary_triangles_alpha_below_01 = 0, boundary_triangles_dihedral_below_15 = 0;
 };
 
@@ -185,6 +186,7 @@ Record base_record(const Context& ctx, const std::string& config, const std::str
     .add("boundary_alpha_bound", ctx.boundary_alpha_bound)
     .add("boundary_triangles_alpha_below_01", ctx.boundary_triangles_alpha_below_01)
     .add("boundary_dihedral_bound", ctx.boundary_dihedral_bound)
+    .add("boundary_wedge_bound", ctx.boundary_wedge_bound)
     .add("boundary_triangles_dihedral_below_15", ctx.boundary_triangles_dihedral_below_15);
   return rec;
 }
@@ -198,12 +200,14 @@ void report_failure(const Context& ctx, const std::string& config, const std::st
 }
 
 // `mode`: 0 the paper's settings, 1 the defaults, 2 the defaults in parallel (CGAL::Parallel_tag),
-// 3 the angle-only recipe (the defaults, then a second run with Minimum_dihedral_angle_3).
+// 3 the angle-only recipe (the defaults, then a second run with Minimum_dihedral_angle_3), 4 the
+// target dihedral angles 30 and 140 degrees.
 void run_backtracking(Medit_tr& mt, const Context& ctx, int mode)
 {
   const bool paper = mode == 0;
   static const char* const configs[] = {"backtrack (paper settings)", "backtrack (defaults)",
-                                        "backtrack (defaults, parallel)", "backtrack+backtrack (dihedral)"};
+                                        "backtrack (defaults, parallel)", "backtrack+backtrack (dihedral)",
+                                        "backtrack (targets 30/140)"};
   const std::string config = configs[mode];
   const std::string constraints = " + the reader's constraint maps)";
   const std::string parameters =
@@ -211,6 +215,8 @@ void run_backtracking(Medit_tr& mt, const Context& ctx, int mode)
     : mode == 1 ? "backtrack_optimize_mesh_3(tr, default_values()" + constraints
     : mode == 2 ? "backtrack_optimize_mesh_3<CGAL::Parallel_tag>(tr, default_values()" + constraints + ", " +
                     std::to_string(benchmark_threads()) + " threads"
+    : mode == 4 ? "backtrack_optimize_mesh_3(tr, target_minimum_dihedral_angle(30).target_maximum_dihedral_angle(140)" +
+                    constraints
                 : "backtrack_optimize_mesh_3(tr, default_values()" + constraints +
                     ", then backtrack_optimize_mesh_3(tr, quality_measure(Minimum_dihedral_angle_3())" + constraints +
                     " (the statistics are the second run's)";
@@ -236,6 +242,9 @@ void run_backtracking(Medit_tr& mt, const Context& ctx, int mode)
       code = CGAL::backtrack_optimize_mesh_3(mt.triangulation(), with_constraints(params::default_values()));
     else if(mode == 2)
       code = backtrack_in_parallel(mt.triangulation(), with_constraints(params::default_values()));
+    else if(mode == 4)
+      code = CGAL::backtrack_optimize_mesh_3(
+        mt.triangulation(), with_constraints(params::target_minimum_dihedral_angle(30).target_maximum_dihedral_angle(140)));
     else {
       CGAL::backtrack_optimize_mesh_3(mt.triangulation(), with_constraints(params::default_values()));
       code = CGAL::backtrack_optimize_mesh_3(mt.triangulation(),
@@ -356,9 +365,11 @@ int run_tetgen_benchmark(const Arguments& args)
   ctx.input_cells = soup.tets.size();
   ctx.boundary = boundary_triangles(soup);
   compute_boundary_bounds(ctx);
+  ctx.boundary_wedge_bound = boundary_wedge_bound(soup);
   std::cerr << ctx.input << ": " << ctx.input_cells << " cells, " << ctx.boundary.size() << " boundary triangles; they allow"
             << " alpha " << ctx.boundary_alpha_bound << " (" << ctx.boundary_triangles_alpha_below_01 << " below 0.1), min dihedral "
-            << ctx.boundary_dihedral_bound << " deg (" << ctx.boundary_triangles_dihedral_below_15 << " below 15)" << std::endl;
+            << ctx.boundary_dihedral_bound << " deg (" << ctx.boundary_triangles_dihedral_below_15 << " below 15); the sharpest"
+            << " wedge of the boundary " << ctx.boundary_wedge_bound << " deg" << std::endl;
 
   Medit_tr mt(input);
   {
@@ -378,5 +389,6 @@ int run_tetgen_benchmark(const Arguments& args)
   run_backtracking(mt, ctx, 1);
   if(benchmark_has_parallel_mode()) run_backtracking(mt, ctx, 2);
   run_backtracking(mt, ctx, 3);
+  run_backtracking(mt, ctx, 4);
   return 0;
 }

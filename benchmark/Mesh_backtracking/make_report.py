@@ -19,14 +19,15 @@ MESH3_ORDER = [
     "none", "lloyd", "odt", "perturb", "exude", "perturb+exude", "odt+perturb+exude",
     "backtrack (paper settings)", "backtrack (defaults)", "perturb+exude+backtrack",
     "odt+perturb+exude+backtrack", "backtrack+backtrack (dihedral)", "backtrack (final threshold 0.4)",
-    "backtrack (defaults, parallel)",
+    "backtrack (targets 30/140)", "backtrack (defaults, parallel)",
 ]
 RECIPE = "backtrack (final threshold 0.4)"  # the user manual's recipe for a minimum radius ratio of 0.35
+TARGETS = "backtrack (targets 30/140)"  # target_minimum_dihedral_angle(30).target_maximum_dihedral_angle(140)
 MESH3_EXTRA = ["odt+perturb"]  # intermediate step of a chain: in the extra figures only
 TETGEN_ORDER = ["none", "tetgen -rYq1000O9/7", "gmsh optimize", "backtrack (paper settings)", "backtrack (defaults)",
-                "backtrack (defaults, parallel)", "backtrack+backtrack (dihedral)"]
+                "backtrack (defaults, parallel)", "backtrack+backtrack (dihedral)", TARGETS]
 BT_CONFIGS = {"backtrack (paper settings)", "backtrack (defaults)", "perturb+exude+backtrack", "odt+perturb+exude+backtrack",
-              "backtrack+backtrack (dihedral)", "backtrack (defaults, parallel)", RECIPE}
+              "backtrack+backtrack (dihedral)", "backtrack (defaults, parallel)", RECIPE, TARGETS}
 
 
 # The statistics of a record are `bt_` and the name of each field of Backtracking_statistics
@@ -313,7 +314,34 @@ def main():
     md.append("The machine is shared with other engineers' builds: wall-clock times can be inflated "
               "when the load average exceeds the 2 cores; the CPU column is less sensitive to that.\n")
 
-    verdicts = []  # (target, met, figure)
+    verdicts = []  # (target, met, figure); met None: not applicable
+    target_rows = []  # the rows of the dihedral targets' table
+
+    def target_row(inp, bt, peer_name, peer_cpu):
+        """The row of `bt` (the targets 30/140) in the targets' table, and its verdicts."""
+        f = flat(bt)
+        tri, wedge = bt.get("boundary_dihedral_bound"), bt.get("boundary_wedge_bound")
+        allows = min(x for x in (tri, wedge, 180.0) if x is not None)
+        growth = 100.0 * (f["cells"] - bt["input_cells"]) / bt["input_cells"]
+        cpu_bt = bt.get("cpu_step") if bt.get("cpu_step") is not None else bt.get("time_step")
+        ratio = cpu_bt / peer_cpu if peer_cpu else None
+        tag = lambda t: f"{t} [targets 30/140]"
+        bound_text = (f"the boundary allows at most {fmt(allows, 2)}° (its triangles {fmt(tri, 2)}°, "
+                      f"its sharpest wedge {fmt(wedge, 2)}°)")
+        verdicts.append((inp, tag("min dihedral ≥ 30° (where the boundary allows)"),
+                         f["min_dihedral_deg"] >= 30.0 if allows >= 30.0 else None,
+                         f"min dihedral {fmt(f['min_dihedral_deg'], 2)}°; {bound_text}"))
+        verdicts.append((inp, tag("max dihedral ≤ 140°"), f["max_dihedral_deg"] <= 140.0,
+                         f"max dihedral {fmt(f['max_dihedral_deg'], 2)}°"))
+        verdicts.append((inp, tag("≤ 5% more cells than the input"), growth <= 5.0,
+                         f"{growth:+.1f}% ({bt['input_cells']} → {f['cells']})"))
+        if ratio is not None:
+            verdicts.append((inp, tag(f"time < {peer_name} (CPU)"), ratio < 1.0,
+                             f"CPU {fmt(cpu_bt, 2)} s vs {fmt(peer_cpu, 2)} s"))
+        left = bt.get("bt_number_of_ill_shaped_elements_after", "-")
+        return [inp, fmt(f["min_dihedral_deg"], 2), fmt(f["max_dihedral_deg"], 2), fmt(f["radius_ratio_min"], 4),
+                f"{growth:+.1f}%", left, fmt(cpu_bt, 2), (fmt(ratio, 2) + f" ({peer_name})") if ratio is not None else "-",
+                fmt(allows, 2)]
     volume_checks = []  # (input, back-tracking configuration, relative change of the subdomain volumes)
 
     # --- Mesh_3 inputs ---------------------------------------------------------------------------
@@ -328,7 +356,9 @@ def main():
               "`backtrack+backtrack (dihedral)` follows the defaults with a second run whose measure is "
               "`Minimum_dihedral_angle_3` (threshold 20 degrees); `backtrack (final threshold 0.4)` is the "
               "defaults with `final_quality_threshold(0.4)` (rounds of passes at thresholds raised from 0.3 "
-              "to 0.4, the user manual's recipe for a minimum radius ratio of 0.35); "
+              "to 0.4, the user manual's recipe for a minimum radius ratio of 0.35); `backtrack (targets 30/140)` is "
+              "`target_minimum_dihedral_angle(30).target_maximum_dihedral_angle(140)` (the measure "
+              "`Dihedral_angle_range_3`, see the section on the dihedral targets); "
               "`backtrack (defaults, parallel)` is the "
               "defaults with `CGAL::Parallel_tag` (see the section on the parallel mode).\n")
     for inp in mesh3_inputs:
@@ -389,7 +419,7 @@ def main():
                 prev = {"backtrack (paper settings)": "none", "backtrack (defaults)": "none",
                         "perturb+exude+backtrack": "perturb+exude", "odt+perturb+exude+backtrack": "odt+perturb+exude",
                         "backtrack+backtrack (dihedral)": "backtrack (defaults)",
-                        "backtrack (defaults, parallel)": "none", RECIPE: "none"}[c]
+                        "backtrack (defaults, parallel)": "none", RECIPE: "none", TARGETS: "none"}[c]
                 if prev in recs and recs[prev].get("ok"):
                     v0 = q(recs[prev], "volume_per_subdomain") or {}
                     v1 = q(r, "volume_per_subdomain") or {}
@@ -443,6 +473,12 @@ def main():
         worst = max(volume_checks, key=lambda x: x[2])
         verdicts.append(("all Mesh_3 inputs", "back-tracking keeps the volume of every subdomain", worst[2] < 1e-9,
                          f"largest relative change {worst[2]:.1e} ({worst[0]}, {worst[1]})"))
+
+        bt = recs.get(TARGETS)
+        if bt and bt.get("ok") and ope and ope.get("ok"):
+            cpu = lambda r: r.get("cpu_step") if r.get("cpu_step") is not None else r.get("time_step")
+            ope_cpu = sum(cpu(recs[c]) or 0 for c in ("odt", "odt+perturb", "odt+perturb+exude") if c in recs)
+            target_rows.append(target_row(inp, bt, "ODT+perturb+exude", ope_cpu))
 
     # --- TetGen meshes ---------------------------------------------------------------------------
     tg_inputs = [k[1] for k in by if k[0] == "tetgen"]
@@ -506,6 +542,13 @@ def main():
                 verdicts.append((inp, "min dihedral ≥ 15° (where the boundary allows)", f["dihedral_below_15"] == 0,
                                  f"min dihedral {fmt(f['min_dihedral_deg'], 2)}°, {f['dihedral_below_15']} cells < 15° "
                                  f"({nf} with a boundary facet, {nb} with 4 boundary vertices){allows_angle}"))
+            bt = recs.get(TARGETS)
+            peer = recs.get("tetgen -rYq1000O9/7")
+            if bt and bt.get("ok"):
+                peer_cpu = (peer.get("cpu_step") or peer.get("time_step")) if peer and peer.get("ok") else None
+                target_rows.append(target_row(inp, bt, "TetGen's optimizer", peer_cpu))
+            bt = recs.get("backtrack (defaults)")
+            if bt and bt.get("ok") and "pY" in inp and "q" not in inp.split("tetgen")[-1]:
                 rc = recs.get("backtrack+backtrack (dihedral)")
                 if rc and rc.get("ok"):
                     fr = flat(rc)
@@ -645,9 +688,22 @@ def main():
         md.append("(The program is built without frame pointers, so inclusive times are not reliable and are not shown.)\n")
 
     # --- Targets ---------------------------------------------------------------------------------
+    if target_rows:
+        md.insert(4, "## The dihedral targets, 30° and 140°, with the boundary kept\n\n"
+                     "`target_minimum_dihedral_angle(30).target_maximum_dihedral_angle(140)` on every Mesh_3 and "
+                     "TetGen input: the smallest and largest dihedral angles, the smallest radius ratio, the change "
+                     "in cells from the input, the cells left outside the targets, the CPU time and its ratio to "
+                     "CGAL's ODT+perturb+exude on the same mesh in the same run (TetGen's optimizer for the TetGen "
+                     "meshes, for which CGAL's optimizers have no domain), and the smallest dihedral angle the kept "
+                     "boundary allows (the smaller of the best minimum dihedral angle of a tetrahedron on each "
+                     "boundary triangle and of the sharpest wedge in which a subdomain meets itself along a "
+                     "boundary edge).\n\n" +
+                  md_table(["input", "min dih (°)", "max dih (°)", "min α", "cells", "left", "CPU (s)", "CPU ratio",
+                            "boundary allows (°)"], target_rows))
     if verdicts:
         md.insert(4, "## Targets\n\n" + md_table(["input", "target", "met", "figure"],
-                                                 [[i, t, "yes" if m else "**no**", f] for i, t, m, f in verdicts]))
+                                                 [[i, t, "n/a" if m is None else ("yes" if m else "**no**"), f]
+                                                  for i, t, m, f in verdicts]))
 
     with open(os.path.join(results, "RESULTS.md"), "w") as f:
         f.write("\n".join(md))
