@@ -196,7 +196,9 @@ too.
                           `target_maximum_dihedral_angle` or alone, it selects the measure
                           `CGAL::Mesh_backtracking::Dihedral_angle_range_3` of the two targets (and
                           cannot be given with `quality_measure`), whose default threshold is met
-                          by the cells that meet both targets}
+                          by the cells that meet both targets. Without `quality_threshold`, the run
+                          then starts with rounds at lower thresholds, as with that measure given
+                          (see `initial_quality_threshold`)}
     \cgalParamType{`double`, in [0, 70.53)}
     \cgalParamDefault{none (0 when only `target_maximum_dihedral_angle` is given)}
   \cgalParamNEnd
@@ -227,6 +229,27 @@ too.
     \cgalParamType{`double`}
     \cgalParamDefault{`quality_threshold` (no raised round); 0.4 with the default measure is the
                       recipe of the user manual for a minimum radius ratio of 0.35}
+  \cgalParamNEnd
+  \cgalParamNBegin{initial_quality_threshold}
+    \cgalParamDescription{when below `quality_threshold`, the run starts with rounds of passes at
+                          this threshold, raised by 0.05 up to `quality_threshold` (then on to
+                          `final_quality_threshold`); every round below `quality_threshold` is run.
+                          A region of these rounds is accepted at their own thresholds (every new
+                          cell better than the worst one replaced, no more new cells below the
+                          initial threshold nor below an earlier round's), so it may leave more
+                          cells below `quality_threshold` than it replaced, for the later rounds to
+                          work down; the worst cell never gets worse. The cells counted as
+                          ill-shaped are those below `quality_threshold`. With the target dihedral
+                          angles 30 and 140 degrees, starting at 0.3 (21.16 degrees, the defaults'
+                          figure) gives a better smallest dihedral angle than a run at the targets
+                          alone on 10 of 13 Mesh_3 and TetGen inputs, and fewer cells left outside
+                          the targets on 8 (Mesh_3 `fandisk.off`: 27.7 degrees instead of 16.4, a
+                          largest angle of 141.9 instead of 150.9; `pinion.off`: 25.7 instead of
+                          17.4 degrees, 22 cells left instead of 59), in about the same time}
+    \cgalParamType{`double`}
+    \cgalParamDefault{0.3 with the measure `Dihedral_angle_range_3` (as the target dihedral angles
+                      select it) and no `quality_threshold`, else `quality_threshold` (no initial
+                      round)}
   \cgalParamNEnd
   \cgalParamNBegin{maximum_number_of_expansions}
     \cgalParamDescription{the step cap: the maximum number of cells added to a cavity after the

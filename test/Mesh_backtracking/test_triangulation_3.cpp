@@ -393,16 +393,23 @@ void test_cgal_medit_output()
   check_round_trip(mt, "two_balls after");
 }
 
-// The target dihedral angles: the named parameters select Dihedral_angle_range_3 (the same mesh as
-// with the measure given), every invariant holds with that measure, and its worst value does not
-// decrease.
+// The target dihedral angles: the named parameters select Dihedral_angle_range_3 and its initial
+// rounds from 0.3 (the same mesh as with the measure, its threshold and the initial threshold
+// given), every invariant holds with that measure, and its worst value does not decrease; without
+// the initial rounds (the initial threshold at the threshold), the mesh is another one, and every
+// invariant holds too.
 void test_dihedral_targets(const MIO::Medit_mesh& m, const std::string& name)
 {
-  Medit_tr a(m), b(m);
+  Medit_tr a(m), b(m), c(m);
   const MB::Dihedral_angle_range_3 range(30., 140.);
   const MB::Backtracking_statistics st =
-    optimize_medit(a, range, range.default_threshold(), params::maximum_number_of_expansions(20),
-                   name + " (dihedral range 30-140)");
+    optimize_medit(a, range, range.default_threshold(),
+                   params::maximum_number_of_expansions(20).initial_quality_threshold(0.3),
+                   name + " (dihedral range 30-140, from 0.3)");
+  const MB::Backtracking_statistics sc =
+    optimize_medit(c, range, range.default_threshold(),
+                   params::maximum_number_of_expansions(20).initial_quality_threshold(range.default_threshold()),
+                   name + " (dihedral range 30-140, at the targets alone)");
   MB::Backtracking_statistics st2;
   CGAL::backtrack_optimize_mesh_3(b.triangulation(), params::target_minimum_dihedral_angle(30.)
                                                         .target_maximum_dihedral_angle(140.)
@@ -415,6 +422,12 @@ void test_dihedral_targets(const MIO::Medit_mesh& m, const std::string& name)
   MIO::write_medit(x, a.to_medit());
   MIO::write_medit(y, b.to_medit());
   MB_CHECK_MSG(x.str() == y.str(), "the target dihedral angles do not select Dihedral_angle_range_3(30, 140)");
+  std::ostringstream z;
+  MIO::write_medit(z, c.to_medit());
+  MB_CHECK_MSG(z.str() != x.str(), "the initial rounds changed nothing");
+  MB_CHECK(st.number_of_passes > sc.number_of_passes);
+  std::cout << name << ": targets 30-140, worst " << sc.worst_quality_after << " at the targets alone, "
+            << st.worst_quality_after << " from 0.3" << std::endl;
   MB_CHECK(st.worst_quality_after >= st.worst_quality_before);
   MB_CHECK(st2.number_of_ill_shaped_elements == st.number_of_ill_shaped_elements);
 }

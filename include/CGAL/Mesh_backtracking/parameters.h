@@ -77,8 +77,13 @@ struct Default_settings
   static constexpr bool do_remove_vertices = true;
   /// the refusals reused while nothing they read changed (the same result, faster)
   static constexpr bool do_reuse_refusals = true;
-  /// the step between the thresholds of the raised rounds (`final_quality_threshold`)
+  /// the step between the thresholds of the raised rounds (`final_quality_threshold`,
+  /// `initial_quality_threshold`)
   static constexpr double threshold_step = 0.05;
+  /// the initial threshold with target dihedral angles: the threshold of the default measure, the
+  /// smallest dihedral angle 0.3 of the regular tetrahedron's (21.16 degrees) where the minimum
+  /// target is the one that binds
+  static constexpr double target_initial_quality_threshold = 0.3;
   /// the threshold of a measure without `default_threshold()`
   static constexpr double quality_threshold = 0.1;
   /// the threshold of a triangle measure without `default_threshold()`
@@ -114,6 +119,7 @@ namespace internal_np {
 enum quality_measure_t { quality_measure };
 enum quality_threshold_t { quality_threshold };
 enum final_quality_threshold_t { final_quality_threshold };
+enum initial_quality_threshold_t { initial_quality_threshold };
 enum maximum_number_of_expansions_t { maximum_number_of_expansions };
 enum initial_region_t { initial_region };
 enum vertex_placement_t { vertex_placement };
@@ -161,6 +167,7 @@ struct Named_function_parameters : CGAL::Named_function_parameters<T, Tag, Base>
   CGAL_MESH_BACKTRACKING_NP_MEMBER(internal_np::quality_measure_t, quality_measure)
   CGAL_MESH_BACKTRACKING_NP_MEMBER(internal_np::quality_threshold_t, quality_threshold)
   CGAL_MESH_BACKTRACKING_NP_MEMBER(internal_np::final_quality_threshold_t, final_quality_threshold)
+  CGAL_MESH_BACKTRACKING_NP_MEMBER(internal_np::initial_quality_threshold_t, initial_quality_threshold)
   CGAL_MESH_BACKTRACKING_NP_MEMBER(internal_np::maximum_number_of_expansions_t, maximum_number_of_expansions)
   CGAL_MESH_BACKTRACKING_NP_MEMBER(internal_np::initial_region_t, initial_region)
   CGAL_MESH_BACKTRACKING_NP_MEMBER(internal_np::vertex_placement_t, vertex_placement)
@@ -223,6 +230,7 @@ extend(const CGAL::Named_function_parameters<T, Tag, Base>& np)
 CGAL_MESH_BACKTRACKING_NP_FREE(internal_np::quality_measure_t, quality_measure)
 CGAL_MESH_BACKTRACKING_NP_FREE(internal_np::quality_threshold_t, quality_threshold)
 CGAL_MESH_BACKTRACKING_NP_FREE(internal_np::final_quality_threshold_t, final_quality_threshold)
+CGAL_MESH_BACKTRACKING_NP_FREE(internal_np::initial_quality_threshold_t, initial_quality_threshold)
 CGAL_MESH_BACKTRACKING_NP_FREE(internal_np::maximum_number_of_expansions_t, maximum_number_of_expansions)
 CGAL_MESH_BACKTRACKING_NP_FREE(internal_np::initial_region_t, initial_region)
 CGAL_MESH_BACKTRACKING_NP_FREE(internal_np::vertex_placement_t, vertex_placement)

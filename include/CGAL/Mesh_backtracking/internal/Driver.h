@@ -44,6 +44,9 @@ struct Driver_options
   // Raised rounds of passes up to this threshold (none when it is not above `threshold`), by
   // steps of `threshold_step`.
   double final_threshold = 0.;
+  // Rounds of passes below the threshold first, from this one up (none when it is not below
+  // `threshold`, or not a number), by the same steps.
+  double initial_threshold = std::numeric_limits<double>::quiet_NaN();
   double threshold_step = Default_settings::threshold_step;
   std::size_t maximum_number_of_passes = Default_settings::number_of_iterations; // in each round
   double maximum_running_time = Default_settings::maximum_running_time; // 0: no limit
@@ -167,20 +170,26 @@ public:
     CGAL::Real_timer timer;
     timer.start();
 
+    // The threshold of the run (its ill-shaped elements, before and after), and of its first
+    // round (an initial threshold below it starts the rounds lower).
+    const double base_threshold = m_options.threshold;
+    const double first_threshold =
+      m_options.initial_threshold < base_threshold ? m_options.initial_threshold : base_threshold;
     stats.worst_quality_before = (std::numeric_limits<double>::max)();
     std::vector<std::pair<double, Element_handle>> queue;
     scan([&](Element_handle h, double q) {
       ++stats.number_of_elements_scanned;
       stats.worst_quality_before = (std::min)(stats.worst_quality_before, q);
-      if(q < m_options.threshold) queue.emplace_back(q, h);
+      if(q < base_threshold) ++stats.number_of_ill_shaped_elements;
+      if(q < first_threshold) queue.emplace_back(q, h);
     });
     if(stats.number_of_elements_scanned == 0) stats.worst_quality_before = 0.;
-    stats.number_of_ill_shaped_elements = queue.size();
     stats.scan_time = timer.time();
     if(m_options.verbose)
       std::cerr << "[backtracking] " << stats.number_of_elements_scanned << " elements, "
-                << queue.size() << " below " << m_options.threshold << ", scan "
-                << stats.scan_time << " s\n";
+                << stats.number_of_ill_shaped_elements << " below " << base_threshold << " (" << queue.size()
+                << " below the first round's " << first_threshold << "), scan " << stats.scan_time << " s\n";
+    if(first_threshold < base_threshold) set_threshold(first_threshold);
 
     Mesh_optimization_return_code code = BOUND_REACHED;
     bool stop = false;
@@ -211,13 +220,14 @@ public:
       if(m_options.requeue_new_elements && q < m_options.threshold) push(heap, q, seq, h);
     };
 
-    // Rounds of passes: the first at the threshold, then, while the final threshold is above it,
-    // at thresholds raised by `threshold_step` up to the final one, as long as each raised round
-    // with elements below its threshold re-meshes something. (Stopping as soon as a round leaves
-    // the worst element as it was stops too early: the worst element is often one that no region
-    // can improve yet, and the rounds at higher thresholds change its neighbourhood until it can.)
+    // Rounds of passes: the first at the initial threshold (the threshold when there is none below
+    // it), then, while the final threshold is above it, at thresholds raised by `threshold_step` up
+    // to the final one, through the threshold itself, as long as each raised round above the
+    // threshold with elements below its threshold re-meshes something. (Stopping as soon as a round
+    // leaves the worst element as it was stops too early: the worst element is often one that no
+    // region can improve yet, and the rounds at higher thresholds change its neighbourhood until
+    // it can.)
     const std::size_t max_passes = (std::max<std::size_t>)(1, m_options.maximum_number_of_passes);
-    const double base_threshold = m_options.threshold;
     const double final_threshold = (std::max)(base_threshold, m_options.final_threshold);
     std::size_t pass = 0;
     for(std::size_t round = 0; !stop; ++round) {
@@ -282,17 +292,20 @@ public:
       }
       if(stop || !(m_options.threshold < final_threshold)) break;
 
-      // A raised round that found elements below its threshold and re-meshed none ends the raise
-      // (a round with none below its threshold goes on to the next one).
-      if(round > 0 && stats.number_of_passes > passes_before_round &&
+      // A raised round above the threshold that found elements below its threshold and re-meshed
+      // none ends the raise (a round with none below its threshold goes on to the next one; the
+      // rounds below the threshold always go on to it).
+      if(round > 0 && m_options.threshold > base_threshold && stats.number_of_passes > passes_before_round &&
          stats.number_of_regions_remeshed == remeshed_before_round)
         break;
 
       // The next round, at a raised threshold (the last step reaches the final threshold exactly,
-      // without a rounding residue).
-      const double next = base_threshold + static_cast<double>(round + 1) * m_options.threshold_step;
-      set_threshold(!(m_options.threshold_step > 0) || next > final_threshold - 1e-6 * m_options.threshold_step
-                      ? final_threshold : next);
+      // without a rounding residue, and a step across the threshold stops at it).
+      const double step = m_options.threshold_step;
+      double next = first_threshold + static_cast<double>(round + 1) * step;
+      if(!(step > 0) || next > final_threshold - 1e-6 * step) next = final_threshold;
+      if(m_options.threshold < base_threshold && next > base_threshold - 1e-6 * step) next = base_threshold;
+      set_threshold(next);
       refill(heap, seq);
       if(m_options.verbose)
         std::cerr << "[backtracking] threshold raised to " << m_options.threshold << ": " << heap.size()

@@ -93,6 +93,19 @@ D value_or(const T& v, const D&)
   return static_cast<D>(v);
 }
 
+// Whether a named parameter is given (an empty `std::optional` is not).
+inline bool is_given(CGAL::internal_np::Param_not_found) { return false; }
+template <class U>
+bool is_given(const std::optional<U>& v)
+{
+  return static_cast<bool>(v);
+}
+template <class T>
+bool is_given(const T&)
+{
+  return true;
+}
+
 /*
   The shared entry of the three entry points: reads the named parameters once (the defaults from
   `Default_settings`), builds the engine on the adaptor of the mesh kind, and runs it with the
@@ -132,6 +145,13 @@ Mesh_optimization_return_code run_backtracking(Adaptor& adaptor, const NamedPara
   Driver_options dopt;
   dopt.threshold = value_or(get_parameter(np, mnp::quality_threshold), default_threshold_of(measure, dimension));
   dopt.final_threshold = value_or(get_parameter(np, mnp::final_quality_threshold), dopt.threshold);
+  // With the target dihedral angles (Dihedral_angle_range_3) at their own threshold, rounds from
+  // the defaults' threshold up to the targets: measured, they reach better angles than a run at
+  // the targets alone.
+  constexpr bool is_range = std::is_same<Measure, Dihedral_angle_range_3>::value;
+  dopt.initial_threshold =
+    value_or(get_parameter(np, mnp::initial_quality_threshold),
+             is_range && !is_given(get_parameter(np, mnp::quality_threshold)) ? (std::min)(S::target_initial_quality_threshold, dopt.threshold) : dopt.threshold);
   dopt.threshold_step = S::threshold_step;
   dopt.maximum_number_of_passes = value_or(get_parameter(np, cnp::number_of_iterations), S::number_of_iterations);
   dopt.maximum_running_time = value_or(get_parameter(np, cnp::maximum_running_time), S::maximum_running_time);
