@@ -469,16 +469,16 @@ def main():
                   verdicts.append((inp, tag("≤ 80 µs per region (1000× faster than the paper's 80 ms)"), per <= 80e-6,
                                    f"{per * 1e6:.0f} µs CPU per region tried ({bt['time_step'] / bt['bt_number_of_regions_tried'] * 1e6:.0f} µs wall)"))
 
-    if volume_checks:
-        worst = max(volume_checks, key=lambda x: x[2])
-        verdicts.append(("all Mesh_3 inputs", "back-tracking keeps the volume of every subdomain", worst[2] < 1e-9,
-                         f"largest relative change {worst[2]:.1e} ({worst[0]}, {worst[1]})"))
-
         bt = recs.get(TARGETS)
         if bt and bt.get("ok") and ope and ope.get("ok"):
             cpu = lambda r: r.get("cpu_step") if r.get("cpu_step") is not None else r.get("time_step")
             ope_cpu = sum(cpu(recs[c]) or 0 for c in ("odt", "odt+perturb", "odt+perturb+exude") if c in recs)
             target_rows.append(target_row(inp, bt, "ODT+perturb+exude", ope_cpu))
+
+    if volume_checks:
+        worst = max(volume_checks, key=lambda x: x[2])
+        verdicts.append(("all Mesh_3 inputs", "back-tracking keeps the volume of every subdomain", worst[2] < 1e-9,
+                         f"largest relative change {worst[2]:.1e} ({worst[0]}, {worst[1]})"))
 
     # --- TetGen meshes ---------------------------------------------------------------------------
     tg_inputs = [k[1] for k in by if k[0] == "tetgen"]

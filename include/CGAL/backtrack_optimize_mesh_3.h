@@ -346,7 +346,7 @@ too.
                           than the worst cell of the star and no more cells below any threshold of
                           the run. The vertices are tried in the lexicographic order of their
                           points, then those of the cells of each removal. The worst cell is never
-                          worse and the cells are fewer: 4% to 11% on Mesh_3 output, 2% to 6% on
+                          worse and the cells are fewer: 4% to 11% on Mesh_3 output, 1.7% to 6% on
                           TetGen meshes. Not for triangles (ignored there)}
     \cgalParamType{`bool`}
     \cgalParamDefault{`true` (`false` in `parameters::paper_settings()`)}
