@@ -149,9 +149,10 @@ Mesh_optimization_return_code run_backtracking(Adaptor& adaptor, const NamedPara
   // the defaults' threshold up to the targets: measured, they reach better angles than a run at
   // the targets alone.
   constexpr bool is_range = std::is_same<Measure, Dihedral_angle_range_3>::value;
+  const bool range_from_initial = is_range && !is_given(get_parameter(np, mnp::quality_threshold));
   dopt.initial_threshold =
     value_or(get_parameter(np, mnp::initial_quality_threshold),
-             is_range && !is_given(get_parameter(np, mnp::quality_threshold)) ? (std::min)(S::target_initial_quality_threshold, dopt.threshold) : dopt.threshold);
+             range_from_initial ? (std::min)(S::target_initial_quality_threshold, dopt.threshold) : dopt.threshold);
   dopt.threshold_step = S::threshold_step;
   dopt.maximum_number_of_passes = value_or(get_parameter(np, cnp::number_of_iterations), S::number_of_iterations);
   dopt.maximum_running_time = value_or(get_parameter(np, cnp::maximum_running_time), S::maximum_running_time);
