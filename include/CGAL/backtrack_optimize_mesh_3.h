@@ -361,6 +361,42 @@ too.
     \cgalParamType{`bool`}
     \cgalParamDefault{`true`}
   \cgalParamNEnd
+  \cgalParamNBegin{boundary_mode}
+    \cgalParamDescription{how much of the boundary may change. `Boundary_mode::KEEP`: nothing, the
+                          facets, edges and vertices of the boundary, of the interfaces and of the
+                          features stay with their points. `Boundary_mode::TOLERANCE`: they stay as
+                          facets, edges and vertices (every cell keeps its subdomain, every facet
+                          its surface patch), and a vertex of a surface patch (of dimension 2 in a
+                          C3T3; in a `Triangulation_3`, one not constrained by
+                          `vertex_is_constrained_map`, on no constrained edge and whose
+                          constrained facets have one patch: the same subdomains on their two
+                          sides and the same surface patch index, when the cells carry one) may
+                          move on its patch of the input boundary (the boundary facets before the
+                          run). A move is tried for each vertex of an ill-shaped cell when every
+                          other way to re-mesh around the cell is refused: a compass search in
+                          the plane of the vertex's facets, each candidate projected to the
+                          closest point of the input patch, kept under the acceptance of a region
+                          (every cell of the domain around the vertex better than the worst of
+                          them, no more of them below any threshold of the run), with every cell
+                          around it, inside and outside the domain, positively oriented (exact
+                          predicates), a convex hull kept convex, and the point, the centroid and
+                          the edge midpoints of each of its facets within `boundary_tolerance` of
+                          the input patch. The volumes of the subdomains change (by at most the
+                          tolerance times their boundary's area). Raised to 0.5
+                          (`final_quality_threshold(0.5)`), with a tolerance of 1e-3, Mesh_3's
+                          fandisk, pinion and elephant reach a smallest dihedral angle above 30
+                          degrees and a radius ratio above 0.43, which the kept boundary does not
+                          allow. Tetrahedra only}
+    \cgalParamType{`CGAL::Mesh_backtracking::Boundary_mode`}
+    \cgalParamDefault{`Boundary_mode::KEEP`}
+  \cgalParamNEnd
+  \cgalParamNBegin{boundary_tolerance}
+    \cgalParamDescription{with `Boundary_mode::TOLERANCE`: the largest distance from a point of a
+                          moved facet (its vertex, edge midpoints and centroid) to the input patch,
+                          as a fraction of the diagonal of the bounding box of the boundary}
+    \cgalParamType{`double`, in (0, 1)}
+    \cgalParamDefault{`1e-3`}
+  \cgalParamNEnd
   \cgalParamNBegin{number_of_iterations}
     \cgalParamDescription{the maximum number of passes at each threshold (see
                           `final_quality_threshold`); after the first, every cell still ill-shaped is
@@ -417,7 +453,8 @@ too.
     \cgalParamDefault{none}
   \cgalParamNEnd
   \cgalParamNBegin{vertex_is_constrained_map}
-    \cgalParamDescription{(`Triangulation_3` only) vertices that must not be removed}
+    \cgalParamDescription{(`Triangulation_3` only) vertices that must not be removed (nor moved,
+                          with `Boundary_mode::TOLERANCE`)}
     \cgalParamType{a model of `ReadablePropertyMap` with `Vertex_handle` as key and `bool` as value}
     \cgalParamDefault{none}
   \cgalParamNEnd

@@ -219,6 +219,133 @@ void test_parallel()
 // cells than new vertices alone leave; the raised rounds start with the run at the threshold and
 // may only lift its worst cell, so their worst cell is never below it (and the parallel mode
 // follows them).
+// Boundary_mode::TOLERANCE on the two balls (an outer boundary and an interface, two surface
+// patches): the facets of the complex are the same vertex triples with the same patches, the
+// vertices of dimension below 3 the same vertices with the same dimensions, and only those of
+// dimension 2 may have moved; each moved vertex, and the centroid and the edge midpoints of every
+// facet of the complex at it, are within the tolerance of the input facets of that patch (the
+// distance computed here by the kernel, triangle by triangle); the volume of each subdomain changes
+// by at most the tolerance times the area of its boundary; the triangulation stays valid with
+// every cell positive and its convex hull convex; the worst cell and the cells below the threshold
+// are never worse. Raised to 0.5, where the boundary binds, the moves make the worst cell better
+// than with the boundary kept.
+void test_boundary_tolerance()
+{
+  typedef Tr::Vertex_handle VH;
+  typedef std::array<const void*, 3> Triple;
+  const double dthr = MB::Dihedral_and_radius_ratio_3::default_threshold();
+  const C3t3 input = mesh_two_balls(0.12);
+  C3t3 kept = input, moved = input;
+  const MB::Backtracking_statistics sk =
+    run_and_check(kept, MB::Dihedral_and_radius_ratio_3(), dthr, params::final_quality_threshold(0.5),
+                  "two subdomains (raised to 0.5, boundary kept)");
+  const Tr& tr = moved.triangulation();
+  auto triple = [](Tr::Cell_handle c, int i) {
+    Triple t;
+    int k = 0;
+    for(int j = 0; j < 4; ++j)
+      if(j != i) t[k++] = &*c->vertex(j);
+    std::sort(t.begin(), t.end());
+    return t;
+  };
+  // Before: the facets of the complex by vertex triple, their triangles by patch, the boundary
+  // vertices with their dimension and point, the volumes, the bounding box of the boundary.
+  std::map<Triple, C3t3::Surface_patch_index> facets;
+  std::map<C3t3::Surface_patch_index, std::vector<K::Triangle_3>> triangles;
+  std::map<const void*, std::pair<int, Point>> boundary_vertices;
+  std::map<int, double> volumes, areas;
+  CGAL::Bbox_3 box;
+  for(auto f = moved.facets_in_complex_begin(); f != moved.facets_in_complex_end(); ++f) {
+    facets[triple(f->first, f->second)] = moved.surface_patch_index(*f);
+    const K::Triangle_3 t = tr.triangle(*f);
+    triangles[moved.surface_patch_index(*f)].push_back(t);
+    box += t.bbox();
+    const double a = std::sqrt(CGAL::to_double(t.squared_area()));
+    for(const Tr::Cell_handle c : {f->first, f->first->neighbor(f->second)})
+      if(moved.is_in_complex(c)) areas[static_cast<int>(moved.subdomain_index(c))] += a;
+  }
+  for(auto v = tr.finite_vertices_begin(); v != tr.finite_vertices_end(); ++v)
+    if(moved.in_dimension(v) < 3) boundary_vertices[&*v] = std::make_pair(moved.in_dimension(v), v->point().point());
+  for(auto c = moved.cells_in_complex_begin(); c != moved.cells_in_complex_end(); ++c)
+    volumes[static_cast<int>(moved.subdomain_index(c))] += mb_test::cell_volume(tr, c);
+  const double fraction = 1e-3;
+  const double tol = fraction * std::sqrt(CGAL::square(box.xmax() - box.xmin()) + CGAL::square(box.ymax() - box.ymin()) +
+                                          CGAL::square(box.zmax() - box.zmin()));
+  mb_test::C3T3_snapshot<C3t3, MB::Dihedral_and_radius_ratio_3> before(moved, MB::Dihedral_and_radius_ratio_3(), dthr);
+  MB::Backtracking_statistics st;
+  CGAL::backtrack_optimize_mesh_3(moved, params::final_quality_threshold(0.5)
+                                           .boundary_mode(MB::Boundary_mode::TOLERANCE)
+                                           .boundary_tolerance(fraction).statistics(&st));
+  mb_test::check_triangulation(tr);
+  mb_test::check_convex_hull(tr);
+  const mb_test::C3T3_snapshot<C3t3, MB::Dihedral_and_radius_ratio_3> after(moved, MB::Dihedral_and_radius_ratio_3(), dthr);
+  MB_CHECK(after.edges == before.edges && after.corners == before.corners);
+  MB_CHECK_MSG(after.worst >= before.worst, "worst quality lower: " << before.worst << " -> " << after.worst);
+  MB_CHECK(after.ill <= before.ill);
+  MB_CHECK(st.number_of_ill_shaped_elements_after == after.ill);
+  MB_CHECK(st.number_of_vertices_created + st.number_of_regions_remeshed_without_new_vertex == st.number_of_regions_remeshed);
+  std::map<Triple, C3t3::Surface_patch_index> facets_after;
+  for(auto f = moved.facets_in_complex_begin(); f != moved.facets_in_complex_end(); ++f)
+    facets_after[triple(f->first, f->second)] = moved.surface_patch_index(*f);
+  MB_CHECK_MSG(facets_after == facets, "the facets of the complex changed (as vertex triples and patches)");
+  auto distance = [&](const C3t3::Surface_patch_index& patch, const Point& p) {
+    double d = (std::numeric_limits<double>::max)();
+    for(const K::Triangle_3& t : triangles.at(patch)) d = (std::min)(d, std::sqrt(CGAL::to_double(CGAL::squared_distance(p, t))));
+    return d;
+  };
+  std::size_t moved_vertices = 0, checked_facets = 0;
+  std::map<const void*, std::pair<int, Point>> boundary_after;
+  for(auto v = tr.finite_vertices_begin(); v != tr.finite_vertices_end(); ++v)
+    if(moved.in_dimension(v) < 3) boundary_after[&*v] = std::make_pair(moved.in_dimension(v), v->point().point());
+  MB_CHECK(boundary_after.size() == boundary_vertices.size());
+  for(const auto& bv : boundary_vertices) {
+    const auto it = boundary_after.find(bv.first);
+    MB_CHECK_MSG(it != boundary_after.end(), "a boundary vertex was removed");
+    MB_CHECK(it->second.first == bv.second.first);
+    if(it->second.second == bv.second.second) continue;
+    ++moved_vertices;
+    MB_CHECK_MSG(bv.second.first == 2, "a vertex of dimension " << bv.second.first << " moved");
+  }
+  for(auto f = moved.facets_in_complex_begin(); f != moved.facets_in_complex_end(); ++f) {
+    bool at_moved = false;
+    for(int j = 0; j < 4; ++j) {
+      if(j == f->second) continue;
+      const VH w = f->first->vertex(j);
+      const auto bv = boundary_vertices.find(&*w);
+      MB_CHECK(bv != boundary_vertices.end());
+      if(bv->second.second != w->point().point()) {
+        at_moved = true;
+        MB_CHECK_MSG(distance(moved.surface_patch_index(*f), w->point().point()) <= tol,
+                     "a moved vertex is " << distance(moved.surface_patch_index(*f), w->point().point()) << " from its patch");
+        for(int k = 0; k < 4; ++k)
+          if(k != f->second && k != j)
+            MB_CHECK(distance(moved.surface_patch_index(*f), CGAL::midpoint(w->point().point(), f->first->vertex(k)->point().point())) <= tol * (1 + 1e-9));
+      }
+    }
+    if(!at_moved) continue;
+    ++checked_facets;
+    const K::Triangle_3 t = tr.triangle(*f);
+    MB_CHECK(distance(moved.surface_patch_index(*f), CGAL::centroid(t[0], t[1], t[2])) <= tol * (1 + 1e-9));
+  }
+  double largest_change = 0;
+  for(const auto& sv : volumes) {
+    const double change = std::abs(after.volumes.at(sv.first) - sv.second);
+    largest_change = (std::max)(largest_change, change / sv.second);
+    MB_CHECK_MSG(change <= tol * areas.at(sv.first), "subdomain " << sv.first << ": volume changed by " << change);
+  }
+  std::cout << "two subdomains (boundary tolerance 1e-3): " << st.number_of_boundary_vertex_moves << " moves of "
+            << moved_vertices << " vertices, " << checked_facets << " facets checked against their patch; worst "
+            << before.worst << " -> " << after.worst << " (boundary kept: " << sk.worst_quality_after << "), ill "
+            << before.ill << " -> " << after.ill << " (kept: " << sk.number_of_ill_shaped_elements_after
+            << "), largest relative volume change " << largest_change << std::endl;
+  MB_CHECK(st.number_of_boundary_vertex_moves > 0 && moved_vertices > 0);
+  MB_CHECK(st.number_of_boundary_vertex_moves <= st.number_of_regions_remeshed_without_new_vertex);
+  MB_CHECK_MSG(after.worst > sk.worst_quality_after, "the moves did not make the worst cell better than the boundary kept");
+  // With the boundary kept (the default) nothing of the boundary moves, and the tolerance alone
+  // changes nothing either.
+  MB_CHECK_EQUAL(sk.number_of_boundary_vertex_moves, std::size_t(0));
+}
+
 void test_relocation_and_raised_rounds()
 {
   const double dthr = MB::Dihedral_and_radius_ratio_3::default_threshold();
@@ -503,6 +630,7 @@ int main()
   }
   centroid_on_facet_plane();
   test_relocation_and_raised_rounds();
+  test_boundary_tolerance();
 #ifdef CGAL_LINKED_WITH_TBB
   test_parallel();
 #else

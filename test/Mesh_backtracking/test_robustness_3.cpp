@@ -1028,6 +1028,7 @@ struct Scripted_engine
   std::size_t number_of_edge_removals() const { return 0; }
   std::size_t number_of_multi_face_removals() const { return 0; }
   std::size_t number_of_vertex_removals() const { return 0; }
+  std::size_t number_of_boundary_vertex_moves() const { return 0; }
   static constexpr bool can_remove_vertices = false;
 };
 

@@ -164,6 +164,8 @@ struct Options
   std::size_t threads = 1; // 1: sequential; otherwise the parallel mode on that many threads (0: all)
   std::string report_json, report_csv, histogram, leftovers;
   Given<double> target_min, target_max; // --target-min-dihedral, --target-max-dihedral (degrees)
+  Given<MB::Boundary_mode> boundary;     // --boundary
+  Given<double> boundary_tolerance;      // --boundary-tolerance (a fraction of the diagonal)
   MIO::Mesh_write_options write_options; // --vtu-encoding, --msh-version
   backtrack_mesh::Triangle_options triangles; // surfaces and 2D meshes (triangle_meshes.h)
 
@@ -274,6 +276,15 @@ void print_help(std::ostream& os)
      << "                         becomes dihedral-range (both ends of the range; instead of\n"
      << "                         --measure) and the default threshold is met by the cells that\n"
      << "                         meet the targets; the report says how far the run got\n"
+     << "  --boundary MODE        how much of the boundary may change: keep (default: its facets,\n"
+     << "                         feature edges and corners, with their points) or tolerance (the\n"
+     << "                         same facets, edges and corners, and a vertex inside one surface\n"
+     << "                         patch may move on that patch of the input boundary, every facet\n"
+     << "                         at it within --boundary-tolerance of the patch; the report gives\n"
+     << "                         the volume of each subdomain before and after)\n"
+     << "  --boundary-tolerance T with --boundary tolerance: the largest distance from a moved facet\n"
+     << "                         to the input boundary, a fraction of the diagonal of the bounding\n"
+     << "                         box of the boundary, 0 < T < 1 (default: " << MB::Default_settings::boundary_tolerance << ")\n"
      << "  --leftovers FILE.vtu   write the cells left below the threshold, with their quality,\n"
      << "                         the reason they are left (cell data 'reason', numbered as in\n"
      << "                         the report) and the bound that proves it ('bound', else -1)\n"
@@ -507,6 +518,18 @@ Options parse_options(int argc, char** argv, bool& help)
     else if(arg == "--report-csv") o.report_csv = need_value();
     else if(arg == "--histogram") o.histogram = need_value();
     else if(arg == "--leftovers") o.leftovers = need_value();
+    else if(arg == "--boundary") {
+      const std::string m = need_value();
+      if(m == "keep") o.boundary.set(MB::Boundary_mode::KEEP);
+      else if(m == "tolerance") o.boundary.set(MB::Boundary_mode::TOLERANCE);
+      else throw Usage_error("--boundary: unknown mode '" + m + "' (keep or tolerance)");
+    }
+    else if(arg == "--boundary-tolerance") {
+      const std::string v = need_value();
+      const double t = parse_number(arg, v);
+      if(!(t > 0. && t < 1.)) throw Usage_error(arg + ": '" + v + "' is not a fraction in (0, 1)");
+      o.boundary_tolerance.set(t);
+    }
     else if(arg == "--target-min-dihedral" || arg == "--target-max-dihedral") {
       const std::string v = need_value();
       const double d = parse_number(arg, v);
@@ -577,6 +600,8 @@ Options parse_options(int argc, char** argv, bool& help)
     throw Usage_error("--target-min-dihedral 0 and --target-max-dihedral 180 are no target");
   if(!o.leftovers.empty() && lower_extension(o.leftovers) != ".vtu")
     throw Usage_error("--leftovers: " + o.leftovers + ": expected a .vtu file name");
+  if(o.boundary_tolerance.given && o.boundary.or_default(MB::Boundary_mode::KEEP) != MB::Boundary_mode::TOLERANCE)
+    throw Usage_error("--boundary-tolerance is for --boundary tolerance");
   return o;
 }
 
@@ -689,6 +714,10 @@ void write_json(std::ostream& os, const Options& o, const std::string& input_nam
      << ", \"remove_edges\": " << boolean(x.remove_edges)
      << ", \"remove_faces\": " << boolean(x.remove_faces)
      << ", \"remove_vertices\": " << boolean(x.remove_vertices)
+     << ", \"boundary\": "
+     << json_string(o.boundary.or_default(MB::Boundary_mode::KEEP) == MB::Boundary_mode::TOLERANCE ? "tolerance" : "keep")
+     << ", \"boundary_tolerance\": "
+     << json_number(o.boundary_tolerance.or_default(MB::Default_settings::boundary_tolerance))
      << ", \"threads\": " << o.threads
      << ", \"reorient\": " << boolean(o.reorient) << "},\n"
      << "  \"result\": " << json_string(result) << ",\n"
@@ -1089,6 +1118,9 @@ CGAL::Mesh_optimization_return_code optimize_run(Medit_tr& mt, const Options& o,
       .do_remove_edges(passed(o.remove_edges, x.remove_edges))
       .do_remove_faces(passed(o.remove_faces, x.remove_faces))
       .do_remove_vertices(passed(o.remove_vertices, x.remove_vertices))
+      .boundary_mode(o.boundary.given ? std::optional<MB::Boundary_mode>(o.boundary.value) : std::optional<MB::Boundary_mode>())
+      .boundary_tolerance(o.boundary_tolerance.given ? std::optional<double>(o.boundary_tolerance.value)
+                                                     : std::optional<double>())
       .visitor(std::ref(visitor))
       .statistics(&st)
       .remaining_ill_shaped_elements(std::back_inserter(remaining))
@@ -1139,6 +1171,9 @@ std::string settings_line(const Options& o)
      << (x.remove_edges ? " --remove-edges" : " --no-remove-edges")
      << (x.remove_faces ? " --remove-faces" : " --no-remove-faces")
      << (x.remove_vertices ? " --remove-vertices" : " --no-remove-vertices") << " --threads " << o.threads;
+  if(o.boundary.or_default(MB::Boundary_mode::KEEP) == MB::Boundary_mode::TOLERANCE)
+    os << " --boundary tolerance --boundary-tolerance "
+       << o.boundary_tolerance.or_default(MB::Default_settings::boundary_tolerance);
   return os.str();
 }
 
@@ -1231,6 +1266,16 @@ int run(const Options& o)
     out << "\nback-tracking (" << MIO::return_code_name(code) << "):\n";
     st.print(out);
     print_leftovers(out, leftovers, o.run_threshold());
+    if(o.boundary.or_default(MB::Boundary_mode::KEEP) == MB::Boundary_mode::TOLERANCE) {
+      out << "\nboundary tolerance " << o.boundary_tolerance.or_default(MB::Default_settings::boundary_tolerance)
+          << " of the diagonal: " << st.number_of_boundary_vertex_moves << " boundary vertex moves; volume change";
+      for(const auto& v : before.volume_per_subdomain) {
+        const auto a = after.volume_per_subdomain.find(v.first);
+        const double change = (a == after.volume_per_subdomain.end() ? 0. : a->second) - v.second;
+        out << ", subdomain " << v.first << " " << change << " (" << (v.second != 0 ? change / v.second : 0.) << ")";
+      }
+      out << "\n";
+    }
     if(o.settings().measure == Measure::DIHEDRAL_RANGE) print_targets(out, o, mt, before, after);
     out << std::flush;
   }

@@ -86,14 +86,27 @@ inline void check_triangle_mesh(Surface& mesh, const std::string& path, bool& pl
 // behaviour), and fails an assertion (a null pointer dereference where assertions are off) on a
 // coordinate or normal of a vertex that is not a floating-point property. The header must start
 // with `ply`, give its `format`, declare each property after an element, give the coordinates and
-// normals of the vertices as float or double and end with `end_header`.
+// normals of the vertices as float or double and end with `end_header`. That reader also takes the
+// count of an element as it is (a count of 4e10 in a file of 600 bytes is an allocation of 3 GiB):
+// the elements must fit in the rest of the file, each element of a binary file in at least the
+// bytes of its scalar properties and of the counts of its lists (one at least), each of an ASCII
+// file in at least one byte; the types of the properties must be PLY's.
 inline void check_ply_header(const std::string& path)
 {
   std::ifstream in(path, std::ios::binary);
   std::string line;
   std::size_t n = 0;
-  bool format = false, element = false;
+  bool format = false, element = false, binary = false;
   std::string element_name;
+  // The count of each element and the fewest bytes one of it takes in a binary file.
+  std::vector<std::pair<double, double>> elements;
+  auto type_size = [](const std::string& t) -> double {
+    if(t == "char" || t == "uchar" || t == "int8" || t == "uint8") return 1;
+    if(t == "short" || t == "ushort" || t == "int16" || t == "uint16") return 2;
+    if(t == "int" || t == "uint" || t == "int32" || t == "uint32" || t == "float" || t == "float32") return 4;
+    if(t == "double" || t == "float64") return 8;
+    return 0;
+  };
   auto fail = [&](const std::string& why) {
     throw Input_error(path + ": line " + std::to_string(n) + " of the PLY header: " + why);
   };
@@ -109,6 +122,14 @@ inline void check_ply_header(const std::string& path)
     }
     if(w == "end_header") {
       if(!format) fail("no 'format' line before 'end_header'");
+      const std::streamoff here = in.tellg();
+      in.seekg(0, std::ios::end);
+      const double rest = here < 0 ? 0. : static_cast<double>(in.tellg() - here);
+      double needed = 0;
+      for(const auto& e : elements) needed += e.first * (binary ? (std::max)(1., e.second) : 1.);
+      if(needed > rest)
+        fail("its elements take at least " + std::to_string(static_cast<long long>((std::min)(needed, 9e18))) +
+             " bytes, and the file has " + std::to_string(static_cast<long long>(rest)) + " after the header");
       return;
     }
     if(w == "format") {
@@ -117,14 +138,28 @@ inline void check_ply_header(const std::string& path)
       if(kind != "ascii" && kind != "binary_little_endian" && kind != "binary_big_endian")
         fail("unknown format '" + kind + "'");
       format = true;
+      binary = kind != "ascii";
     } else if(w == "element") {
       long long count = -1;
       if(!(words >> element_name >> count) || count < 0) fail("'element' takes a name and a count");
       element = true;
+      elements.emplace_back(static_cast<double>(count), 0.);
     } else if(w == "property") {
       if(!element) fail("a property before any element");
       std::string type, name;
       words >> type >> name;
+      if(type == "list") {
+        // property list COUNT_TYPE ITEM_TYPE NAME: at least the count.
+        const std::string count_type = name;
+        std::string item;
+        words >> item >> name;
+        if(type_size(count_type) == 0 || type_size(item) == 0)
+          fail("the list property '" + name + "' has an unknown type ('" + count_type + "', '" + item + "')");
+        elements.back().second += type_size(count_type);
+      } else {
+        if(type_size(type) == 0) fail("unknown property type '" + type + "'");
+        elements.back().second += type_size(type);
+      }
       if(element_name == "vertex" && (name == "x" || name == "y" || name == "z" || name == "nx" || name == "ny" ||
                                       name == "nz") &&
          type != "float" && type != "double" && type != "float32" && type != "float64")

@@ -501,6 +501,8 @@ int run_triangle_mesh(const Options& o, Visitor& visitor, volatile std::sig_atom
   if(o.remove_edges.given) usage_error("--remove-edges and --no-remove-edges are for tetrahedral meshes");
   if(o.remove_faces.given) usage_error("--remove-faces and --no-remove-faces are for tetrahedral meshes");
   if(o.remove_vertices.given) usage_error("--remove-vertices and --no-remove-vertices are for tetrahedral meshes");
+  if(o.boundary.given || o.boundary_tolerance.given)
+    usage_error("--boundary and --boundary-tolerance are for tetrahedral meshes");
   if(!o.histogram.empty()) usage_error("--histogram is for tetrahedral meshes");
   if(!o.leftovers.empty()) usage_error("--leftovers is for tetrahedral meshes");
   if(o.target_min.given || o.target_max.given)

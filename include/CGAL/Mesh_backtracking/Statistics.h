@@ -127,6 +127,9 @@ struct Backtracking_statistics
   /// of which a multi-face removal through a facet of the ill-shaped element (see
   /// `do_remove_faces`; also counted as without a new vertex)
   std::size_t number_of_multi_face_removals = 0;
+  /// of which a move of a boundary vertex on its surface patch (`Boundary_mode::TOLERANCE`; also
+  /// counted as without a new vertex)
+  std::size_t number_of_boundary_vertex_moves = 0;
   /// vertices removed after the passes (see `do_remove_vertices`; not counted as regions, their
   /// cells are counted in the elements deleted and created)
   std::size_t number_of_vertex_removals = 0;
@@ -187,7 +190,8 @@ struct Backtracking_statistics
        << "regions re-meshed         " << number_of_regions_remeshed << " ("
        << number_of_regions_remeshed_without_new_vertex << " without a new vertex, "
        << number_of_vertex_relocations << " vertex relocations, " << number_of_edge_removals
-       << " edge removals, " << number_of_multi_face_removals << " multi-face removals)\n"
+       << " edge removals, " << number_of_multi_face_removals << " multi-face removals, "
+       << number_of_boundary_vertex_moves << " boundary vertex moves)\n"
        << "vertex removals           " << number_of_vertex_removals << "\n"
        << "regions refused           " << number_of_regions_refused()
        << " (step cap " << number_of_regions_refused_step_cap
@@ -240,6 +244,7 @@ void for_each_statistic(const Backtracking_statistics& s, F&& f)
   f("number_of_vertex_relocations", s.number_of_vertex_relocations);
   f("number_of_edge_removals", s.number_of_edge_removals);
   f("number_of_multi_face_removals", s.number_of_multi_face_removals);
+  f("number_of_boundary_vertex_moves", s.number_of_boundary_vertex_moves);
   f("number_of_vertex_removals", s.number_of_vertex_removals);
   f("number_of_refusals_reused", s.number_of_refusals_reused);
   f("number_of_regions_refused_step_cap", s.number_of_regions_refused_step_cap);

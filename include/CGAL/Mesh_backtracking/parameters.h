@@ -45,6 +45,23 @@ enum class Vertex_placement
   OPTIMIZED
 };
 
+/// \ingroup PkgMeshBacktrackingRef
+/// How much of the boundary of the domain a run of `CGAL::backtrack_optimize_mesh_3()` may change
+/// (named parameter `boundary_mode`).
+enum class Boundary_mode
+{
+  /// the boundary is kept exactly (the default): boundary and interface facets, feature edges and
+  /// corners, with their points
+  KEEP,
+  /// the boundary facets, feature edges and corners are kept as facets, edges and vertices, and a
+  /// vertex inside one surface patch (no feature edge or corner on it) may move on that patch of
+  /// the input boundary: to the closest point of the input patch, with every facet around it
+  /// within the tolerance (`boundary_tolerance`) of the input patch; each move is decided as a
+  /// region is (exact orientation of every cell around the vertex, inside and outside the domain,
+  /// the convex hull kept convex, every new cell better than the worst cell it replaces)
+  TOLERANCE
+};
+
 /*!
 \ingroup PkgMeshBacktrackingRef
 
@@ -90,6 +107,11 @@ struct Default_settings
   static constexpr double triangle_quality_threshold = 0.3;
   /// no time limit
   static constexpr double maximum_running_time = 0.;
+  /// the boundary kept exactly
+  static constexpr Boundary_mode boundary_mode = Boundary_mode::KEEP;
+  /// with `Boundary_mode::TOLERANCE`: how far a facet on the boundary may be from the input
+  /// boundary, as a fraction of the diagonal of the bounding box of the boundary's points
+  static constexpr double boundary_tolerance = 1e-3;
 };
 
 /// \ingroup PkgMeshBacktrackingRef
@@ -136,6 +158,8 @@ enum do_remove_edges_t { do_remove_edges };
 enum do_remove_faces_t { do_remove_faces };
 enum do_remove_vertices_t { do_remove_vertices };
 enum do_reuse_refusals_t { do_reuse_refusals };
+enum boundary_mode_t { boundary_mode };
+enum boundary_tolerance_t { boundary_tolerance };
 
 } // namespace internal_np
 
@@ -184,6 +208,8 @@ struct Named_function_parameters : CGAL::Named_function_parameters<T, Tag, Base>
   CGAL_MESH_BACKTRACKING_NP_MEMBER(internal_np::do_remove_faces_t, do_remove_faces)
   CGAL_MESH_BACKTRACKING_NP_MEMBER(internal_np::do_remove_vertices_t, do_remove_vertices)
   CGAL_MESH_BACKTRACKING_NP_MEMBER(internal_np::do_reuse_refusals_t, do_reuse_refusals)
+  CGAL_MESH_BACKTRACKING_NP_MEMBER(internal_np::boundary_mode_t, boundary_mode)
+  CGAL_MESH_BACKTRACKING_NP_MEMBER(internal_np::boundary_tolerance_t, boundary_tolerance)
   // CGAL's names that the package reads, so that a chain started with the package's
   // parameters stays a chain of this type.
   CGAL_MESH_BACKTRACKING_NP_MEMBER(CGAL::internal_np::number_of_iterations_t, number_of_iterations)
@@ -247,6 +273,8 @@ CGAL_MESH_BACKTRACKING_NP_FREE(internal_np::do_remove_edges_t, do_remove_edges)
 CGAL_MESH_BACKTRACKING_NP_FREE(internal_np::do_remove_faces_t, do_remove_faces)
 CGAL_MESH_BACKTRACKING_NP_FREE(internal_np::do_remove_vertices_t, do_remove_vertices)
 CGAL_MESH_BACKTRACKING_NP_FREE(internal_np::do_reuse_refusals_t, do_reuse_refusals)
+CGAL_MESH_BACKTRACKING_NP_FREE(internal_np::boundary_mode_t, boundary_mode)
+CGAL_MESH_BACKTRACKING_NP_FREE(internal_np::boundary_tolerance_t, boundary_tolerance)
 CGAL_MESH_BACKTRACKING_NP_FREE(CGAL::internal_np::number_of_iterations_t, number_of_iterations)
 CGAL_MESH_BACKTRACKING_NP_FREE(CGAL::internal_np::maximum_running_time_t, maximum_running_time)
 CGAL_MESH_BACKTRACKING_NP_FREE(CGAL::internal_np::visitor_t, visitor)

@@ -24,6 +24,7 @@ set(MB_CLI_BAD_INPUT_CASES
   no_gnuplot output_directory_missing
   final_threshold_negative final_threshold_not_a_number final_threshold_nan final_threshold_below_threshold
   target_min_out_of_range target_none target_with_measure unknown_vtu_encoding unknown_msh_version leftovers_not_vtu
+  unknown_boundary_mode boundary_tolerance_out_of_range boundary_tolerance_without_mode
   # other formats: .vtu, Gmsh .msh, TetGen
   vtu_truncated vtu_bad_number vtu_nan vtu_index_out_of_range vtu_wrong_count vtu_lying_count vtu_hexahedron
   vtu_big_endian vtu_bad_base64 vtu_zlib_error
@@ -32,7 +33,7 @@ set(MB_CLI_BAD_INPUT_CASES
 # Runs that must succeed.
 set(MB_CLI_GOOD_CASES valid_cube control_characters reorient gmsh_style cgal_style help
   final_threshold final_threshold_demo no_relocate_vertices remove_edges paper_relocate_vertices write_formats tetgen_zero_based
-  vtu_triangles_only dihedral_targets)
+  vtu_triangles_only dihedral_targets boundary_tolerance)
 # The parallel mode, when the program is built with TBB (without it, --threads 2 is refused).
 if(TARGET CGAL::TBB_support)
   list(APPEND MB_CLI_GOOD_CASES threads)

@@ -104,6 +104,28 @@ void check_triangulation(const Tr& tr)
     MB_CHECK(v->cell()->has_vertex(v));
 }
 
+// The convex hull is convex: no finite vertex beyond the plane of any hull facet (each infinite
+// cell with a finite vertex in the place of its infinite vertex is not positively oriented).
+template <class Tr>
+void check_convex_hull(const Tr& tr)
+{
+  auto cp = tr.geom_traits().construct_point_3_object();
+  auto orientation = tr.geom_traits().orientation_3_object();
+  std::size_t beyond = 0;
+  for(auto c = tr.all_cells_begin(); c != tr.all_cells_end(); ++c) {
+    if(!tr.is_infinite(c)) continue;
+    const int inf = c->index(tr.infinite_vertex());
+    std::array<typename Tr::Geom_traits::Point_3, 4> p;
+    for(int k = 0; k < 4; ++k)
+      if(k != inf) p[k] = cp(c->vertex(k)->point());
+    for(auto v = tr.finite_vertices_begin(); v != tr.finite_vertices_end(); ++v) {
+      p[inf] = cp(v->point());
+      if(orientation(p[0], p[1], p[2], p[3]) == CGAL::POSITIVE) ++beyond;
+    }
+  }
+  MB_CHECK_MSG(beyond == 0, beyond << " (hull facet, vertex) pairs with the vertex beyond the facet: the hull is not convex");
+}
+
 template <class C3T3, class Measure>
 struct C3T3_snapshot
 {

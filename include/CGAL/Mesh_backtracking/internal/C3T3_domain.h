@@ -32,6 +32,7 @@ class C3T3_domain
 public:
   typedef typename C3T3::Triangulation Triangulation;
   typedef typename C3T3::Subdomain_index Region_index;
+  typedef typename C3T3::Surface_patch_index Patch_key;
   typedef typename Triangulation::Cell_handle Cell_handle;
   typedef typename Triangulation::Vertex_handle Vertex_handle;
   typedef typename Triangulation::Facet Facet;
@@ -46,6 +47,10 @@ public:
   bool has_edge_constraints() const { return m_c3t3.number_of_edges_in_complex() > 0; }
   bool is_edge_constrained(Vertex_handle a, Vertex_handle b) const { return m_c3t3.is_in_complex(a, b); }
   bool has_vertex_constraints() const { return true; }
+  bool is_inside(Cell_handle c) const { return m_c3t3.is_in_complex(c); }
+  Patch_key patch(Cell_handle c, int i) const { return m_c3t3.surface_patch_index(c, i); }
+  // A vertex of a surface patch (dimension 2), not a corner.
+  bool is_vertex_movable(Vertex_handle v) const { return m_c3t3.in_dimension(v) == 2 && !m_c3t3.is_in_complex(v); }
   bool is_vertex_removable(Vertex_handle v) const
   {
     return m_c3t3.in_dimension(v) == 3 && !m_c3t3.is_in_complex(v);

@@ -11,6 +11,7 @@
 #define CGAL_MESH_BACKTRACKING_INTERNAL_CAVITY_ENGINE_H
 
 #include <CGAL/Mesh_backtracking/Statistics.h>
+#include <CGAL/Mesh_backtracking/internal/Boundary_surface.h>
 #include <CGAL/Mesh_backtracking/internal/Element_set.h>
 #include <CGAL/Mesh_backtracking/parameters.h>
 #include <CGAL/Mesh_backtracking/quality_measures.h>
@@ -23,6 +24,8 @@
 #include <cstddef>
 #include <cstdint>
 #include <limits>
+#include <map>
+#include <unordered_map>
 #include <unordered_set>
 #include <utility>
 #include <vector>
@@ -96,6 +99,10 @@ struct Cavity_options
   // With them, the multi-face removals through each facet of the ill-shaped element (the 2-3 flip
   // for one face).
   bool remove_faces = Default_settings::do_remove_faces;
+  // Tetrahedra: with `Boundary_mode::TOLERANCE`, the moves of boundary vertices on their patch,
+  // when every other way to re-mesh around an ill-shaped element is refused.
+  Boundary_mode boundary_mode = Default_settings::boundary_mode;
+  double boundary_tolerance = Default_settings::boundary_tolerance;
   double threshold = 0.;
 };
 
@@ -241,7 +248,10 @@ public:
 
   Cavity_engine(Adaptor& adaptor, const QualityMeasure& measure, const Cavity_options& options)
     : m_ad(adaptor), m_q(measure), m_opt(options), m_thresholds(options.threshold), m_grower(*this)
-  {}
+  {
+    if constexpr(D == 3)
+      if(m_opt.boundary_mode == Boundary_mode::TOLERANCE) build_boundary_surface();
+  }
   // The growers point to their engine.
   Cavity_engine(const Cavity_engine&) = delete;
   Cavity_engine& operator=(const Cavity_engine&) = delete;
@@ -311,6 +321,9 @@ public:
   std::size_t number_of_edge_removals() const { return m_edge_removals; }
   std::size_t number_of_multi_face_removals() const { return m_face_removals; }
   std::size_t number_of_vertex_removals() const { return m_vertex_removals; }
+  std::size_t number_of_boundary_vertex_moves() const { return m_boundary_moves; }
+  // With `Boundary_mode::TOLERANCE`: the input boundary the moves stay near (empty otherwise).
+  const Boundary_surface& boundary_surface() const { return m_surface; }
 
   // Whether a refused decision depends only on the elements its growth read, their neighbours and
   // the thresholds (tetrahedra; on a surface, a star from a boundary vertex also looks at the edges
@@ -385,6 +398,16 @@ public:
   {
     for(Element c : g.m_cells) on_removed(c);
     m_new.clear();
+    if constexpr(D == 3)
+      if(g.m_boundary_move) {
+        // The same cells, their vertex moved: the cells of the domain are reported as new.
+        m_ad.move_vertex(g.m_apex, g.m_point);
+        ++m_boundary_moves;
+        ++m_regions_without_new_vertex;
+        m_new.assign(g.m_cells.begin(), g.m_cells.begin() + static_cast<std::ptrdiff_t>(g.m_star_inside));
+        for(Element c : m_new) on_created(c, quality(c));
+        return;
+      }
     const bool new_vertex = g.m_apex == m_ad.null_vertex() && !g.m_explicit;
     m_vertices_removed += commit(g);
     if(g.m_explicit) ++(g.m_face_removal ? m_face_removals : m_edge_removals);
@@ -432,6 +455,7 @@ public:
       m_face_removal = false;
       m_relocation = false;
       m_vertex_removal = false;
+      m_boundary_move = false;
       // A removal whose new cells all reach the current threshold is kept at once; a lesser one
       // only when the relocations and the regions refuse the seed.
       bool removal = false;
@@ -466,13 +490,26 @@ public:
       const Cavity_options& o = m_e->m_opt;
       m_seen_regions.clear();
       const std::pair<bool, Refusal_reason> res = attempt(seed, info, o.initial_region);
-      if(res.first || !o.retry_other_initial_regions) return res;
-      for(Initial_region other : {Initial_region::ELEMENT_ONLY, Initial_region::FACET_NEIGHBORS,
-                                  Initial_region::FACET_AND_EDGE_NEIGHBORS}) {
-        if(other == o.initial_region) continue;
-        const std::pair<bool, Refusal_reason> again = attempt(seed, info, other);
-        if(again.first) return again;
-      }
+      if(res.first) return res;
+      if(o.retry_other_initial_regions)
+        for(Initial_region other : {Initial_region::ELEMENT_ONLY, Initial_region::FACET_NEIGHBORS,
+                                    Initial_region::FACET_AND_EDGE_NEIGHBORS}) {
+          if(other == o.initial_region) continue;
+          const std::pair<bool, Refusal_reason> again = attempt(seed, info, other);
+          if(again.first) return again;
+        }
+      // The boundary moves last: a region that keeps the boundary's points is preferred.
+      if constexpr(D == 3)
+        if(m_e->m_moves) {
+          const Region_info first = info;
+          for(int k = 0; k < N; ++k) {
+            const std::pair<bool, Refusal_reason> moved = move_boundary_vertex(seed, m_ad->vertex(seed, k), info);
+            m_read.insert(m_read.end(), m_cells.begin(), m_cells.end());
+            if(moved.first) return moved;
+          }
+          m_boundary_move = false;
+          info = first;
+        }
       return res;
     }
 
@@ -485,6 +522,7 @@ public:
       m_face_removal = false;
       m_relocation = false;
       m_vertex_removal = true;
+      m_boundary_move = false;
       return grow_vertex_star(seed, v, info);
     }
 
@@ -725,20 +763,29 @@ public:
           if(finite) return make_plane_point(x);
         }
       }
-      // Degenerate cavity: average of the vertices of the boundary facets (relative to `o`).
+      // Degenerate cavity (or coordinates so far apart that their differences overflow): the
+      // average of the vertices of the boundary facets, summed as q / n so that it stays finite.
       double n = 0;
-      std::array<double, D> s;
-      s.fill(0.);
+      for(const Facet& f : m_boundary)
+        for(int k = 0; k < N; ++k)
+          if(k != f.second) n += 1;
+      std::array<double, D> x;
+      x.fill(0.);
       for(const Facet& f : m_boundary)
         for(int k = 0; k < N; ++k)
           if(k != f.second) {
             const std::array<double, D> q = coordinates(plane(m_ad->point(m_ad->vertex(f.first, k))));
-            for(int d = 0; d < D; ++d) s[d] += q[d] - o[d];
-            n += 1;
+            for(int d = 0; d < D; ++d) x[d] += q[d] / n;
           }
-      std::array<double, D> x;
-      for(int d = 0; d < D; ++d) x[d] = o[d] + s[d] / n;
       return make_plane_point(x);
+    }
+
+    // Whether every coordinate of `p` is finite (the exact predicates need it).
+    bool is_finite(const Plane_point& p) const
+    {
+      for(double x : coordinates(p))
+        if(!std::isfinite(x)) return false;
+      return true;
     }
 
     // Every boundary facet strictly visible from `p` (positive orientation of the new element).
@@ -940,7 +987,12 @@ public:
         for(int t = 0; t < ndirs; ++t) {
           const int d = (last + t) % ndirs;
           std::array<double, D> y;
-          for(int k = 0; k < D; ++k) y[k] = x[k] + h * (D == 3 ? dirs3[d][k] : dirs2[d][k % 2]);
+          bool finite = true;
+          for(int k = 0; k < D; ++k) {
+            y[k] = x[k] + h * (D == 3 ? dirs3[d][k] : dirs2[d][k % 2]);
+            finite = finite && std::isfinite(y[k]);
+          }
+          if(!finite) continue;
           Point cp;
           Plane_point cpp;
           if constexpr(Adaptor::has_plane_map) {
@@ -1433,6 +1485,7 @@ public:
         if constexpr(Adaptor::has_plane_map)
           if(!m_ad->set_frame(m_cells, m_frame)) return std::make_pair(false, Refusal_reason::NOT_BETTER);
         const Plane_point c0 = centroid();
+        if(!is_finite(c0)) return std::make_pair(false, Refusal_reason::NOT_BETTER);
         Point p;
         Plane_point pp;
         if constexpr(Adaptor::has_plane_map) {
@@ -1547,6 +1600,211 @@ public:
       if(m_ad->check_topology(m_cells, m_boundary, m_topology) != Cavity_topology::BALL)
         return std::make_pair(false, Refusal_reason::NOT_A_BALL);
       return decide(p, pp, info);
+    }
+
+    // ---------------------------------------------------------------- boundary vertex moves
+    // With `Boundary_mode::TOLERANCE`, the move of the vertex `v` of `seed` on the input boundary.
+    // `v` must be movable (the domain says: on a surface, not on a feature or a corner), with no
+    // constrained edge at it and its constrained facets on one patch of the input boundary; its star
+    // is every cell around it (inside and outside the domain), the cells of the domain first
+    // (`m_star_inside` of them, all changeable). The candidates are points of a compass search in
+    // the plane of its facets, each projected to the closest point of its patch; a candidate is
+    // kept when every cell of the star stays positively oriented (exact predicates; the convex hull
+    // convex), every facet around it stays within the tolerance of the patch, and the worst cell of
+    // the domain around it gets better, with no more cells below any threshold of the run.
+    std::pair<bool, Refusal_reason> move_boundary_vertex(Element seed, Vertex v, Region_info& info)
+    {
+      m_cells.clear();
+      m_marks.clear();
+      m_relocation = false;
+      m_boundary_move = false;
+      const std::pair<bool, Refusal_reason> blocked(false, Refusal_reason::BLOCKED_BY_CONSTRAINTS);
+      if(!m_ad->is_vertex_movable(v)) return blocked;
+      // The star, by facets around `v`.
+      m_walk.clear();
+      m_walk.push_back(seed);
+      m_marks.insert(Adaptor::element_key(seed));
+      for(std::size_t k = 0; k < m_walk.size(); ++k) {
+        const Element c = m_walk[k];
+        const int iv = index_of(*m_ad, c, v);
+        for(int j = 0; j < N; ++j) {
+          if(j == iv) continue;
+          const Element n = m_ad->neighbor(c, j);
+          if(!m_marks.contains(Adaptor::element_key(n))) {
+            m_marks.insert(Adaptor::element_key(n));
+            m_walk.push_back(n);
+          }
+        }
+      }
+      for(Element c : m_walk)
+        if(m_ad->is_inside(c)) {
+          if(!m_ad->is_changeable(c)) return blocked;
+          m_cells.push_back(c);
+        }
+      m_star_inside = m_cells.size();
+      for(Element c : m_walk)
+        if(!m_ad->is_inside(c)) m_cells.push_back(c);
+      info.size = m_cells.size();
+      info.expansions = 0;
+      // The constrained facets at `v`, their patch (one), and no constrained edge at `v`.
+      m_move_facets.clear();
+      m_move_patch = -1;
+      for(std::size_t k = 0; k < m_star_inside; ++k) {
+        const Element c = m_cells[k];
+        const int iv = index_of(*m_ad, c, v);
+        if(m_ad->has_ridge_constraints())
+          for(int r = 0; r < Adaptor::number_of_ridges; ++r) {
+            const auto& rv = Adaptor::ridge_vertices(r);
+            if((rv[0] == iv || rv[1] == iv) && m_ad->is_ridge_constrained(c, r)) return blocked;
+          }
+        for(int i = 0; i < N; ++i) {
+          if(i == iv || !m_ad->is_facet_constrained(c, i)) continue;
+          std::array<std::uint64_t, 3> key;
+          std::array<Vertex, 2> others;
+          int a = 0, o = 0;
+          for(int j = 0; j < N; ++j)
+            if(j != i) {
+              key[a++] = Adaptor::vertex_key(m_ad->vertex(c, j));
+              if(j != iv) others[o++] = m_ad->vertex(c, j);
+            }
+          std::sort(key.begin(), key.end());
+          const auto it = m_e->m_facet_patch.find(key);
+          if(it == m_e->m_facet_patch.end()) return blocked;
+          if(m_move_patch >= 0 && it->second != m_move_patch) return blocked;
+          m_move_patch = it->second;
+          const Move_facet f{key, m_ad->point(others[0]), m_ad->point(others[1])};
+          if(std::find_if(m_move_facets.begin(), m_move_facets.end(),
+                          [&](const Move_facet& g) { return g.key == key; }) == m_move_facets.end())
+            m_move_facets.push_back(f);
+        }
+      }
+      if(m_move_patch < 0 || m_star_inside == 0) return blocked;
+
+      const Run_thresholds& th = m_e->m_thresholds;
+      double worst_old = (std::numeric_limits<double>::max)();
+      th.reset(m_ill_old);
+      for(std::size_t k = 0; k < m_star_inside; ++k) {
+        const double q = m_e->quality(m_cells[k]);
+        worst_old = (std::min)(worst_old, q);
+        th.count(q, m_ill_old);
+      }
+      info.worst_old_quality = worst_old;
+      info.worst_new_quality = worst_old;
+
+      // The plane of the search: the mean normal of the facets at `v` (each oriented like the first).
+      const Point pv = m_ad->point(v);
+      const Xyz x0 = to_vec(pv);
+      Xyz normal = {0., 0., 0.}, first = {0., 0., 0.};
+      double h = (std::numeric_limits<double>::max)();
+      for(const Move_facet& f : m_move_facets) {
+        const Xyz a = to_vec(f.a), b = to_vec(f.b);
+        Xyz nf = cross(a - x0, b - x0);
+        if(dot(first, first) == 0.) first = nf;
+        if(dot(nf, first) < 0) nf = -1. * nf;
+        normal = normal + nf;
+        for(const Xyz& w : {a, b}) {
+          const Xyz e = w - x0;
+          h = (std::min)(h, std::sqrt(dot(e, e)));
+        }
+      }
+      const double nn = std::sqrt(dot(normal, normal));
+      if(!(nn > 0) || !(h > 0) || !std::isfinite(h)) return std::make_pair(false, Refusal_reason::NOT_BETTER);
+      normal = (1. / nn) * normal;
+      const Xyz axis = std::abs(normal[0]) < 0.6 ? Xyz{1., 0., 0.} : Xyz{0., 1., 0.};
+      Xyz t1 = cross(normal, axis);
+      t1 = (1. / std::sqrt(dot(t1, t1))) * t1;
+      const Xyz t2 = cross(normal, t1);
+
+      double best = worst_old;
+      bool found = false;
+      Point best_p = pv;
+      Xyz x = x0;
+      h *= 0.25;
+      const double h_min = h / 16;
+      const double tol = m_e->m_surface.tolerance();
+      static const double c8[8][2] = {{1, 0}, {-1, 0}, {0, 1}, {0, -1}, {0.70710678118654752, 0.70710678118654752},
+                                      {-0.70710678118654752, -0.70710678118654752}, {0.70710678118654752, -0.70710678118654752},
+                                      {-0.70710678118654752, 0.70710678118654752}};
+      int last = 0;
+      for(int iter = 0; iter < 16 && h >= h_min; ++iter) {
+        bool improved = false;
+        for(int t = 0; t < 8; ++t) {
+          const int d = (last + t) % 8;
+          const Xyz y = x + (h * c8[d][0]) * t1 + (h * c8[d][1]) * t2;
+          if(!std::isfinite(y[0]) || !std::isfinite(y[1]) || !std::isfinite(y[2])) continue;
+          Xyz z;
+          double d2;
+          if(!m_e->m_surface.closest(m_move_patch, y, 2 * h + tol, z, d2)) continue;
+          const Point p(z[0], z[1], z[2]);
+          if(m_ad->compare(p, pv) == CGAL::EQUAL) continue;
+          const double w = moved_quality(v, p, best);
+          if(w > best && is_move_near(p)) {
+            th.reset(m_ill_new);
+            moved_quality(v, p, -(std::numeric_limits<double>::max)(), &m_ill_new);
+            if(!Run_thresholds::not_more(m_ill_new, m_ill_old)) continue;
+            best = w;
+            best_p = p;
+            x = z;
+            found = true;
+            improved = true;
+            last = d;
+            break;
+          }
+        }
+        if(!improved) h *= 0.5;
+      }
+      if(!found) return std::make_pair(false, Refusal_reason::NOT_BETTER);
+      info.worst_new_quality = best;
+      m_apex = v;
+      m_point = best_p;
+      m_boundary_move = true;
+      return std::make_pair(true, Refusal_reason::NOT_BETTER);
+    }
+
+    static Xyz to_vec(const Point& p) { return {CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z())}; }
+
+    // The worst cell of the domain around `v` moved to `p` (only known to be not above `bar` when it
+    // is not), or the lowest double when a cell of the star is not positively oriented (or the hull
+    // not convex); with `counts`, the counts of those cells below each threshold of the run.
+    double moved_quality(Vertex v, const Point& p, double bar, std::vector<std::size_t>* counts = nullptr) const
+    {
+      constexpr double invalid = -(std::numeric_limits<double>::max)();
+      double w = (std::numeric_limits<double>::max)();
+      for(std::size_t k = 0; k < m_cells.size(); ++k) {
+        const Element c = m_cells[k];
+        if(k >= m_star_inside && m_ad->is_infinite(c)) {
+          if(m_e->m_hull_convex && !m_ad->keeps_hull_convex(c, v, p)) return invalid;
+          continue;
+        }
+        Points q;
+        for(int j = 0; j < N; ++j) {
+          const Vertex u = m_ad->vertex(c, j);
+          q[j] = u == v ? p : m_ad->point(u);
+        }
+        if(m_ad->orientation(q) != CGAL::POSITIVE) return invalid;
+        if(k >= m_star_inside) continue;
+        const double e = m_e->evaluate(q, bar);
+        if(e <= bar) return invalid;
+        if(counts != nullptr) m_e->m_thresholds.count(e, *counts);
+        w = (std::min)(w, e);
+      }
+      return w;
+    }
+
+    // Whether the facets at the moved vertex, at `p`, are within the tolerance of its patch: the
+    // point, the midpoints of the edges at it and the centroids of the facets.
+    bool is_move_near(const Point& p) const
+    {
+      const Boundary_surface& s = m_e->m_surface;
+      const Xyz x = to_vec(p);
+      if(!s.is_near(m_move_patch, x)) return false;
+      for(const Move_facet& f : m_move_facets) {
+        const Xyz a = to_vec(f.a), b = to_vec(f.b);
+        if(!s.is_near(m_move_patch, 0.5 * (x + a)) || !s.is_near(m_move_patch, 0.5 * (x + b)) ||
+           !s.is_near(m_move_patch, (1. / 3.) * (x + a + b)))
+          return false;
+      }
+      return true;
     }
 
     // The worst quality of the cells of the cavity; their counts below each threshold of the run
@@ -1677,6 +1935,15 @@ public:
     bool m_explicit = false;   // the region accepted is re-meshed by `m_tets` (an edge or multi-face removal)
     bool m_face_removal = false; // ... a multi-face removal
     bool m_vertex_removal = false; // the region is the star of a vertex to remove (`remove_vertex()`)
+    bool m_boundary_move = false;  // the region is the star of `m_apex`, moved to `m_point`
+    std::size_t m_star_inside = 0; // ... whose first `m_star_inside` cells are in the domain
+    struct Move_facet
+    {
+      std::array<std::uint64_t, 3> key;
+      Point a, b; // its vertices other than the moved one
+    };
+    std::vector<Move_facet> m_move_facets;
+    int m_move_patch = -1;
     std::vector<Sandwiched_face> m_sandwich;
     std::uint64_t m_set_hash = 0; // of `m_cells` (see `add()`)
     std::vector<std::pair<std::uint64_t, std::size_t>> m_seen_regions; // (hash, expansions) of the attempts of a seed
@@ -1692,6 +1959,42 @@ public:
   };
 
 private:
+  // The input boundary of `Boundary_mode::TOLERANCE`: the constrained facets of the domain, each
+  // once, with the patch of each (its vertex keys: the facets on the boundary never change as
+  // vertex triples, and their vertices stay).
+  void build_boundary_surface()
+  {
+    if constexpr(D == 3) {
+      std::map<typename Adaptor::Patch_key, int> ids;
+      m_ad.for_each_constrained_facet([&](Element c, int i) {
+        const int id = ids.emplace(m_ad.patch(c, i), static_cast<int>(ids.size())).first->second;
+        std::array<Xyz, 3> t;
+        std::array<std::uint64_t, 3> key;
+        int k = 0;
+        for(int j = 0; j < N; ++j)
+          if(j != i) {
+            const Vertex w = m_ad.vertex(c, j);
+            t[k] = Region_grower::to_vec(m_ad.point(w));
+            key[k++] = Adaptor::vertex_key(w);
+          }
+        std::sort(key.begin(), key.end());
+        m_facet_patch.emplace(key, id);
+        m_surface.add(id, t);
+      });
+      m_surface.build(m_opt.boundary_tolerance);
+      m_moves = !m_surface.empty() && m_opt.boundary_tolerance > 0;
+      m_hull_convex = m_ad.is_hull_convex();
+    }
+  }
+
+  struct Triple_hash
+  {
+    std::size_t operator()(const std::array<std::uint64_t, 3>& k) const
+    {
+      return static_cast<std::size_t>(k[0] * 0x9e3779b97f4a7c15ULL ^ (k[1] * 0xbf58476d1ce4e5b9ULL) ^ (k[2] >> 3));
+    }
+  };
+
   Adaptor& m_ad;
   QualityMeasure m_q;
   Cavity_options m_opt;
@@ -1701,7 +2004,11 @@ private:
 
   std::size_t m_deleted = 0, m_created = 0, m_vertices_created = 0, m_vertices_removed = 0,
               m_regions_without_new_vertex = 0, m_relocations = 0, m_edge_removals = 0, m_face_removals = 0,
-              m_vertex_removals = 0;
+              m_vertex_removals = 0, m_boundary_moves = 0;
+  Boundary_surface m_surface;
+  std::unordered_map<std::array<std::uint64_t, 3>, int, Triple_hash> m_facet_patch;
+  bool m_moves = false;
+  bool m_hull_convex = true; // the infinite cells bound a convex hull, which the moves keep convex
 };
 
 } // namespace internal

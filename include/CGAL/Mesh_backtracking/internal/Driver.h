@@ -119,7 +119,8 @@ bool is_stale_region(const Engine& engine, const Grower& grower, bool accepted, 
     void set_threshold(double);                           // between rounds of passes
     the counters number_of_elements_deleted(), ..._created(), number_of_vertices_created(),
     ..._removed(), number_of_regions_without_new_vertex(), number_of_relocations(),
-    number_of_edge_removals(), number_of_multi_face_removals(), number_of_vertex_removals();
+    number_of_edge_removals(), number_of_multi_face_removals(), number_of_vertex_removals(),
+    number_of_boundary_vertex_moves();
     static constexpr bool can_remove_vertices;  // with it, the vertex removals after the passes:
         // template <class Stop, class OnRemoved, class OnCreated>
         // void remove_vertices(const std::vector<Element_handle>& around, Stop stop, OnRemoved,
@@ -342,6 +343,7 @@ public:
     stats.number_of_edge_removals = m_engine.number_of_edge_removals();
     stats.number_of_multi_face_removals = m_engine.number_of_multi_face_removals();
     stats.number_of_vertex_removals = m_engine.number_of_vertex_removals();
+    stats.number_of_boundary_vertex_moves = m_engine.number_of_boundary_vertex_moves();
     double worst = (std::numeric_limits<double>::max)();
     std::size_t ill = 0, n = 0;
     scan([&](Element_handle h, double q) {

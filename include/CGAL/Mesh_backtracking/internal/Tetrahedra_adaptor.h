@@ -19,6 +19,7 @@
 #include <array>
 #include <cstdint>
 #include <iterator>
+#include <type_traits>
 #include <utility>
 #include <vector>
 
@@ -41,6 +42,11 @@ namespace internal {
     bool is_edge_constrained(Vertex_handle, Vertex_handle) const;
     bool has_vertex_constraints() const;
     bool is_vertex_removable(Vertex_handle) const;   // may disappear inside a cavity
+    bool is_inside(Cell_handle) const;               // in the domain (changeable or not)
+    typedef Patch_key;                               // with operator<
+    Patch_key patch(Cell_handle, int) const;         // the surface patch of a constrained facet
+    bool is_vertex_movable(Vertex_handle) const;     // may move on its surface patch (not on a
+                                                     // feature, not a corner; Boundary_mode::TOLERANCE)
     void before_remove(const std::vector<Cell_handle>& cavity);
     void after_insert(Vertex_handle new_vertex_or_null, const std::vector<Cell_handle>& cells,
                       const std::vector<Facet>& facets_on_boundary, const Region_index&);
@@ -53,6 +59,7 @@ class Tetrahedra_adaptor
 public:
   typedef typename Domain::Triangulation Tr;
   typedef typename Domain::Region_index Region_index;
+  typedef typename Domain::Patch_key Patch_key;
   typedef typename Tr::Cell_handle Element;
   typedef typename Tr::Vertex_handle Vertex;
   typedef typename Tr::Facet Facet;
@@ -113,6 +120,67 @@ public:
   }
 
   bool is_facet_constrained(Element c, int i) const { return m_domain.is_facet_constrained(c, i); }
+
+  // ---------------------------------------------------------------- boundary moves
+  bool is_inside(Element c) const { return c != Element() && !m_tr.is_infinite(c) && m_domain.is_inside(c); }
+  bool is_infinite(Element c) const { return m_tr.is_infinite(c); }
+  bool is_vertex_movable(Vertex v) const { return !m_tr.is_infinite(v) && m_domain.is_vertex_movable(v); }
+  Patch_key patch(Element c, int i) const { return m_domain.patch(c, i); }
+
+  // `f(c, i)` for every constrained facet of the domain, once (seen from a cell of the domain).
+  template <class F>
+  void for_each_constrained_facet(F f) const
+  {
+    for(auto cit = m_tr.finite_cells_begin(), end = m_tr.finite_cells_end(); cit != end; ++cit) {
+      const Element c = cit;
+      if(!is_inside(c)) continue;
+      for(int i = 0; i < 4; ++i) {
+        if(!m_domain.is_facet_constrained(c, i)) continue;
+        const Element n = c->neighbor(i);
+        if(is_inside(n) && address_key(n) < address_key(c)) continue;
+        f(c, i);
+      }
+    }
+  }
+
+  // Whether the infinite cells bound a convex hull (a Delaunay or regular triangulation, a C3T3):
+  // locally convex at every hull edge. A mesh read from a file may instead put an infinite cell on
+  // every boundary facet of a domain that is not convex: its infinite cells carry no geometry.
+  bool is_hull_convex() const
+  {
+    for(auto cit = m_tr.all_cells_begin(), end = m_tr.all_cells_end(); cit != end; ++cit)
+      if(m_tr.is_infinite(cit) && !keeps_hull_convex(cit, Vertex(), Point())) return false;
+    return true;
+  }
+
+  // Moves `v` to `p` (its weight kept, on a weighted triangulation).
+  void move_vertex(Vertex v, const Point& p)
+  {
+    if constexpr(std::is_same<Tr_point, Point>::value) v->set_point(p);
+    else v->set_point(Tr_point(p, v->point().weight()));
+  }
+
+  // Whether the convex hull stays convex around the infinite cell `c` when its vertex `v` moves
+  // to `p`: across each edge of its hull facet, the far vertex of the next hull facet is not
+  // beyond the moved facet, and the moved vertex not beyond the next facet (a point beyond a hull
+  // facet makes the infinite cell, with the point in the place of the infinite vertex, positive).
+  bool keeps_hull_convex(Element c, Vertex v, const Point& p) const
+  {
+    const int inf = c->index(m_tr.infinite_vertex());
+    auto at = [&](Element x, int k) { return x->vertex(k) == v ? p : point(x->vertex(k)); };
+    for(int j = 0; j < 4; ++j) {
+      if(j == inf) continue;
+      const Element n = c->neighbor(j);
+      const int nj = n->index(c);
+      const int ninf = n->index(m_tr.infinite_vertex());
+      std::array<Point, 4> q;
+      for(int k = 0; k < 4; ++k) q[k] = k == inf ? at(n, nj) : at(c, k);
+      if(orientation(q) == CGAL::POSITIVE) return false;
+      for(int k = 0; k < 4; ++k) q[k] = k == ninf ? at(c, j) : at(n, k);
+      if(orientation(q) == CGAL::POSITIVE) return false;
+    }
+    return true;
+  }
   bool has_vertex_constraints() const { return m_domain.has_vertex_constraints(); }
   bool is_vertex_removable(Vertex v) const { return m_domain.is_vertex_removable(v); }
   bool has_ridge_constraints() const { return m_domain.has_edge_constraints(); }

@@ -116,6 +116,10 @@ public:
   }
   bool has_vertex_constraints() const { return m_has_vertices; }
   bool is_vertex_removable(Vertex_handle v) const { return !get(m_vertices, v); }
+  bool is_inside(Cell_handle c) const { return !m_tr.is_infinite(c) && !(c->subdomain_index() == Region_index()); }
+  // A vertex the user's map does not constrain (the engine also keeps the vertices of constrained
+  // edges and those where facets of several patches meet).
+  bool is_vertex_movable(Vertex_handle v) const { return !get(m_vertices, v); }
 
   // The surface patch indices of the cavity's cells on its boundary, each recorded as the facet
   // seen from the outside cell (which stays) with the index of the inside side.
@@ -178,6 +182,22 @@ private:
   template <class C>
   struct Patch_of<C, true> { typedef std::decay_t<decltype(std::declval<const C&>().surface_patch_index(0))> type; };
   typedef typename Patch_of<Cell>::type Surface_patch_index;
+
+public:
+  // The patch of a constrained facet: the subdomains on its two sides (in order), and its surface
+  // patch index when the cells carry one.
+  typedef std::pair<std::pair<Region_index, Region_index>, Surface_patch_index> Patch_key;
+  Patch_key patch(Cell_handle c, int i) const
+  {
+    const Cell_handle n = c->neighbor(i);
+    Region_index a = c->subdomain_index(), b = n->subdomain_index();
+    if(b < a) std::swap(a, b);
+    Surface_patch_index s{};
+    if constexpr(Has_surface_patch_index<Cell>::value) s = c->surface_patch_index(i);
+    return Patch_key(std::make_pair(a, b), s);
+  }
+
+private:
   struct Patch_entry
   {
     Cell_handle outside;

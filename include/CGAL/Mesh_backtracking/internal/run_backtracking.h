@@ -177,6 +177,11 @@ Mesh_optimization_return_code run_backtracking(Adaptor& adaptor, const NamedPara
   copt.relocate_vertices = value_or(get_parameter(np, mnp::do_relocate_vertices), S::do_relocate_vertices);
   copt.remove_edges = value_or(get_parameter(np, mnp::do_remove_edges), S::do_remove_edges);
   copt.remove_faces = value_or(get_parameter(np, mnp::do_remove_faces), S::do_remove_faces);
+  copt.boundary_mode = value_or(get_parameter(np, mnp::boundary_mode), S::boundary_mode);
+  copt.boundary_tolerance = value_or(get_parameter(np, mnp::boundary_tolerance), S::boundary_tolerance);
+  static_assert(dimension == 3 || std::is_same<decltype(get_parameter(np, mnp::boundary_mode)),
+                                               CGAL::internal_np::Param_not_found>::value,
+                "boundary_mode is for tetrahedra (backtrack_optimize_mesh_3())");
 
   typedef typename CGAL::internal_np::Lookup_named_param_def<cnp::visitor_t, NamedParameters, Default_visitor>::type
     Visitor_param;
