@@ -153,6 +153,9 @@ struct Stopping_visitor : MB::Default_visitor
 // invariant; the same mesh on one thread as on the machine's threads (the outcome depends on the
 // mesh and the options only); no more cells left ill-shaped than the sequential run leaves, give or
 // take 1% of the ill-shaped cells of the input, and a worst cell within 10% of the sequential run's.
+template <class ConcurrencyTag = CGAL::Sequential_tag>
+MB::Backtracking_statistics run_with_tolerance(C3t3& moved, const std::string& name);
+
 template <class Measure, class NP>
 void check_parallel(const C3t3& input, const Measure& m, double threshold, const NP& np, const std::string& name)
 {
@@ -211,6 +214,22 @@ void test_parallel()
     const C3t3 liver = mesh_liver();
     check_parallel(liver, MB::Dihedral_and_radius_ratio_3(), dthr, params::default_values(), "liver (defaults)");
   }
+  {
+    // The boundary moves in the parallel mode: every check of run_with_tolerance(), the same mesh
+    // on one thread as on two, and on a copy of the input made elsewhere in memory.
+    const C3t3 two_balls = mesh_two_balls(0.12);
+    C3t3 parallel = two_balls, one_thread = two_balls;
+    run_with_tolerance<CGAL::Parallel_tag>(parallel, "two subdomains (boundary tolerance), parallel");
+    {
+      tbb::global_control one(tbb::global_control::max_allowed_parallelism, 1);
+      run_with_tolerance<CGAL::Parallel_tag>(one_thread, "two subdomains (boundary tolerance), parallel on one thread");
+    }
+    MB_CHECK_MSG(dump(one_thread) == dump(parallel),
+                 "boundary tolerance: the parallel mode's mesh depends on the number of threads");
+    std::vector<C3t3> copies(3, two_balls); // other addresses
+    run_with_tolerance<CGAL::Parallel_tag>(copies.back(), "two subdomains (boundary tolerance), parallel, a copy");
+    MB_CHECK_MSG(dump(copies.back()) == dump(parallel), "boundary tolerance: the mesh depends on the memory layout");
+  }
 }
 #endif
 
@@ -219,26 +238,21 @@ void test_parallel()
 // cells than new vertices alone leave; the raised rounds start with the run at the threshold and
 // may only lift its worst cell, so their worst cell is never below it (and the parallel mode
 // follows them).
-// Boundary_mode::TOLERANCE on the two balls (an outer boundary and an interface, two surface
-// patches): the facets of the complex are the same vertex triples with the same patches, the
+// A run with Boundary_mode::TOLERANCE (raised to 0.5, tolerance 1e-3 of the diagonal) on `moved`,
+// checked: the facets of the complex are the same vertex triples with the same patches, the
 // vertices of dimension below 3 the same vertices with the same dimensions, and only those of
 // dimension 2 may have moved; each moved vertex, and the centroid and the edge midpoints of every
 // facet of the complex at it, are within the tolerance of the input facets of that patch (the
 // distance computed here by the kernel, triangle by triangle); the volume of each subdomain changes
 // by at most the tolerance times the area of its boundary; the triangulation stays valid with
 // every cell positive and its convex hull convex; the worst cell and the cells below the threshold
-// are never worse. Raised to 0.5, where the boundary binds, the moves make the worst cell better
-// than with the boundary kept.
-void test_boundary_tolerance()
+// are never worse; some vertices moved.
+template <class ConcurrencyTag>
+MB::Backtracking_statistics run_with_tolerance(C3t3& moved, const std::string& name)
 {
   typedef Tr::Vertex_handle VH;
   typedef std::array<const void*, 3> Triple;
   const double dthr = MB::Dihedral_and_radius_ratio_3::default_threshold();
-  const C3t3 input = mesh_two_balls(0.12);
-  C3t3 kept = input, moved = input;
-  const MB::Backtracking_statistics sk =
-    run_and_check(kept, MB::Dihedral_and_radius_ratio_3(), dthr, params::final_quality_threshold(0.5),
-                  "two subdomains (raised to 0.5, boundary kept)");
   const Tr& tr = moved.triangulation();
   auto triple = [](Tr::Cell_handle c, int i) {
     Triple t;
@@ -273,9 +287,9 @@ void test_boundary_tolerance()
                                           CGAL::square(box.zmax() - box.zmin()));
   mb_test::C3T3_snapshot<C3t3, MB::Dihedral_and_radius_ratio_3> before(moved, MB::Dihedral_and_radius_ratio_3(), dthr);
   MB::Backtracking_statistics st;
-  CGAL::backtrack_optimize_mesh_3(moved, params::final_quality_threshold(0.5)
-                                           .boundary_mode(MB::Boundary_mode::TOLERANCE)
-                                           .boundary_tolerance(fraction).statistics(&st));
+  CGAL::backtrack_optimize_mesh_3<ConcurrencyTag>(moved, params::final_quality_threshold(0.5)
+                                                           .boundary_mode(MB::Boundary_mode::TOLERANCE)
+                                                           .boundary_tolerance(fraction).statistics(&st));
   mb_test::check_triangulation(tr);
   mb_test::check_convex_hull(tr);
   const mb_test::C3T3_snapshot<C3t3, MB::Dihedral_and_radius_ratio_3> after(moved, MB::Dihedral_and_radius_ratio_3(), dthr);
@@ -333,16 +347,30 @@ void test_boundary_tolerance()
     largest_change = (std::max)(largest_change, change / sv.second);
     MB_CHECK_MSG(change <= tol * areas.at(sv.first), "subdomain " << sv.first << ": volume changed by " << change);
   }
-  std::cout << "two subdomains (boundary tolerance 1e-3): " << st.number_of_boundary_vertex_moves << " moves of "
-            << moved_vertices << " vertices, " << checked_facets << " facets checked against their patch; worst "
-            << before.worst << " -> " << after.worst << " (boundary kept: " << sk.worst_quality_after << "), ill "
-            << before.ill << " -> " << after.ill << " (kept: " << sk.number_of_ill_shaped_elements_after
-            << "), largest relative volume change " << largest_change << std::endl;
-  MB_CHECK(st.number_of_boundary_vertex_moves > 0 && moved_vertices > 0);
   MB_CHECK(st.number_of_boundary_vertex_moves <= st.number_of_regions_remeshed_without_new_vertex);
-  MB_CHECK_MSG(after.worst > sk.worst_quality_after, "the moves did not make the worst cell better than the boundary kept");
-  // With the boundary kept (the default) nothing of the boundary moves, and the tolerance alone
-  // changes nothing either.
+  std::cout << name << ": " << st.number_of_boundary_vertex_moves << " moves of " << moved_vertices << " vertices, "
+            << checked_facets << " facets checked against their patch; worst " << before.worst << " -> " << after.worst
+            << ", ill " << before.ill << " -> " << after.ill << ", largest relative volume change " << largest_change
+            << std::endl;
+  MB_CHECK(st.number_of_boundary_vertex_moves > 0 && moved_vertices > 0);
+  return st;
+}
+
+// Boundary_mode::TOLERANCE on the two balls (an outer boundary and an interface, two surface
+// patches), checked by run_with_tolerance(). Raised to 0.5, where the kept boundary binds, the
+// moves make the worst cell better than with the boundary kept, which moves nothing.
+void test_boundary_tolerance()
+{
+  const double dthr = MB::Dihedral_and_radius_ratio_3::default_threshold();
+  const C3t3 input = mesh_two_balls(0.12);
+  C3t3 kept = input, moved = input;
+  const MB::Backtracking_statistics sk =
+    run_and_check(kept, MB::Dihedral_and_radius_ratio_3(), dthr, params::final_quality_threshold(0.5),
+                  "two subdomains (raised to 0.5, boundary kept)");
+  const MB::Backtracking_statistics st = run_with_tolerance(moved, "two subdomains (raised to 0.5, boundary tolerance)");
+  MB_CHECK_MSG(st.worst_quality_after > sk.worst_quality_after,
+               "the moves did not make the worst cell better than the boundary kept: " << st.worst_quality_after
+                                                                                     << " against " << sk.worst_quality_after);
   MB_CHECK_EQUAL(sk.number_of_boundary_vertex_moves, std::size_t(0));
 }
 

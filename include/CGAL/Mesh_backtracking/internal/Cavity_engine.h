@@ -1979,6 +1979,9 @@ private:
           }
         std::sort(key.begin(), key.end());
         m_facet_patch.emplace(key, id);
+        // The vertices in the order of their points, so that a facet gives the same triangle (and
+        // the same closest points, to the last bit) from either side, whatever the memory layout.
+        std::sort(t.begin(), t.end());
         m_surface.add(id, t);
       });
       m_surface.build(m_opt.boundary_tolerance);
