@@ -162,35 +162,7 @@ py::array_t<std::int32_t> references_array(const std::vector<int>& r)
 py::dict statistics_dict(const MB::Backtracking_statistics& s)
 {
   py::dict d;
-#define MB_FIELD(F) d[#F] = s.F;
-  MB_FIELD(number_of_elements_scanned)
-  MB_FIELD(number_of_ill_shaped_elements)
-  MB_FIELD(number_of_ill_shaped_elements_after)
-  MB_FIELD(number_of_elements_already_removed)
-  MB_FIELD(number_of_regions_postponed)
-  MB_FIELD(number_of_regions_tried)
-  MB_FIELD(number_of_regions_remeshed)
-  MB_FIELD(number_of_regions_remeshed_without_new_vertex)
-  MB_FIELD(number_of_vertex_relocations)
-  MB_FIELD(number_of_edge_removals)
-  MB_FIELD(number_of_multi_face_removals)
-  MB_FIELD(number_of_vertex_removals)
-  MB_FIELD(number_of_refusals_reused)
-  MB_FIELD(number_of_regions_refused_step_cap)
-  MB_FIELD(number_of_regions_refused_constraints)
-  MB_FIELD(number_of_regions_refused_not_a_ball)
-  MB_FIELD(number_of_regions_refused_not_better)
-  MB_FIELD(number_of_regions_refused_faces_not_paired)
-  MB_FIELD(number_of_elements_deleted)
-  MB_FIELD(number_of_elements_created)
-  MB_FIELD(number_of_vertices_created)
-  MB_FIELD(number_of_vertices_removed)
-  MB_FIELD(number_of_passes)
-  MB_FIELD(largest_cavity)
-  MB_FIELD(worst_quality_before)
-  MB_FIELD(worst_quality_after)
-  MB_FIELD(time)
-#undef MB_FIELD
+  MB::for_each_statistic(s, [&d](const char* name, auto value) { d[name] = value; });
   return d;
 }
 
@@ -237,6 +209,8 @@ struct Options
   std::optional<bool> do_requeue_new_elements, do_remesh_from_boundary_vertex, do_expand_when_not_better,
     do_retry_other_initial_regions, do_relocate_vertices, do_remove_edges, do_remove_faces,
     do_remove_vertices;
+  std::optional<MB::Boundary_mode> boundary_mode; // tetrahedra
+  std::optional<double> boundary_tolerance;
 };
 
 Options read_options(const py::dict& o)
@@ -259,6 +233,15 @@ Options read_options(const py::dict& o)
   get("do_remove_edges", x.do_remove_edges);
   get("do_remove_faces", x.do_remove_faces);
   get("do_remove_vertices", x.do_remove_vertices);
+  if(o.contains("boundary_mode") && !o["boundary_mode"].is_none()) {
+    const std::string m = o["boundary_mode"].cast<std::string>();
+    if(m == "keep") x.boundary_mode = MB::Boundary_mode::KEEP;
+    else if(m == "tolerance") x.boundary_mode = MB::Boundary_mode::TOLERANCE;
+    else throw py::value_error("boundary_mode: 'keep' or 'tolerance', not '" + m + "'");
+  }
+  get("boundary_tolerance", x.boundary_tolerance);
+  if(x.boundary_tolerance && !(*x.boundary_tolerance > 0. && *x.boundary_tolerance < 1.))
+    throw py::value_error("boundary_tolerance: expected a fraction in (0, 1), got " + std::to_string(*x.boundary_tolerance));
   if(o.contains("vertex_placement") && !o["vertex_placement"].is_none()) {
     const std::string p = o["vertex_placement"].cast<std::string>();
     if(p == "centroid") x.vertex_placement = MB::Vertex_placement::CENTROID;
@@ -375,6 +358,8 @@ CGAL::Mesh_optimization_return_code optimize_3(Medit_tr& mt, const Options& o, c
 {
   return CGAL::backtrack_optimize_mesh_3(mt.triangulation(),
                                          named_parameters(o, measure, &st, visitor)
+                                           .boundary_mode(o.boundary_mode)
+                                           .boundary_tolerance(o.boundary_tolerance)
                                            .facet_is_constrained_map(mt.facet_is_constrained_map())
                                            .edge_is_constrained_map(mt.edge_is_constrained_map())
                                            .vertex_is_constrained_map(mt.vertex_is_constrained_map()));

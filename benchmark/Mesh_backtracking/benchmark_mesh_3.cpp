@@ -100,6 +100,9 @@ std::string describe_step(const std::string& step, const Optimizer_settings& o)
     os << "backtrack_optimize_mesh_3(final_quality_threshold(0.4))";
   else if(step == "bt_targets")
     os << "backtrack_optimize_mesh_3(target_minimum_dihedral_angle(30).target_maximum_dihedral_angle(140))";
+  else if(step == "bt_tolerance")
+    os << "backtrack_optimize_mesh_3(final_quality_threshold(0.5).boundary_mode(Boundary_mode::TOLERANCE)"
+          ".boundary_tolerance(1e-3))";
   else
     os << step;
   return os.str();
@@ -133,7 +136,7 @@ void run_step(const std::string& step, C3T3& c3t3, const Domain& domain, const O
     code = CGAL::exude_mesh_3(c3t3, cp::time_limit = o.exude_time_limit);
 #endif
   else if(step == "bt" || step == "bt_paper" || step == "bt_dihedral" || step == "bt_parallel" || step == "bt_raised" ||
-          step == "bt_targets") {
+          step == "bt_targets" || step == "bt_tolerance") {
     MB::Backtracking_statistics st;
     if(step == "bt")
       code = CGAL::backtrack_optimize_mesh_3(c3t3, domain, params::default_values().statistics(&st));
@@ -147,6 +150,12 @@ void run_step(const std::string& step, C3T3& c3t3, const Domain& domain, const O
     else if(step == "bt_targets")
       code = CGAL::backtrack_optimize_mesh_3(
         c3t3, domain, params::target_minimum_dihedral_angle(30).target_maximum_dihedral_angle(140).statistics(&st));
+    else if(step == "bt_tolerance")
+      code = CGAL::backtrack_optimize_mesh_3(c3t3, domain,
+                                             params::final_quality_threshold(0.5)
+                                               .boundary_mode(MB::Boundary_mode::TOLERANCE)
+                                               .boundary_tolerance(1e-3)
+                                               .statistics(&st));
     else
       code = CGAL::backtrack_optimize_mesh_3(c3t3, domain, params::paper_settings().statistics(&st));
     add_statistics(rec, st);
@@ -183,7 +192,8 @@ std::vector<Node> configuration_tree()
                              Node{"backtrack (paper settings)", "bt_paper", {}},
                              Node{"backtrack (defaults)", "bt", {Node{"backtrack+backtrack (dihedral)", "bt_dihedral", {}}}},
                              Node{"backtrack (final threshold 0.4)", "bt_raised", {}},
-                             Node{"backtrack (targets 30/140)", "bt_targets", {}}};
+                             Node{"backtrack (targets 30/140)", "bt_targets", {}},
+                             Node{"backtrack (final threshold 0.5, boundary tolerance 1e-3)", "bt_tolerance", {}}};
   if(benchmark_has_parallel_mode()) nodes.push_back(Node{"backtrack (defaults, parallel)", "bt_parallel", {}});
   return nodes;
 }

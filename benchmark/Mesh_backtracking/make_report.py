@@ -19,10 +19,13 @@ MESH3_ORDER = [
     "none", "lloyd", "odt", "perturb", "exude", "perturb+exude", "odt+perturb+exude",
     "backtrack (paper settings)", "backtrack (defaults)", "perturb+exude+backtrack",
     "odt+perturb+exude+backtrack", "backtrack+backtrack (dihedral)", "backtrack (final threshold 0.4)",
-    "backtrack (targets 30/140)", "backtrack (defaults, parallel)",
+    "backtrack (targets 30/140)", "backtrack (final threshold 0.5, boundary tolerance 1e-3)",
+    "backtrack (defaults, parallel)",
 ]
 RECIPE = "backtrack (final threshold 0.4)"  # the user manual's recipe for a minimum radius ratio of 0.35
 TARGETS = "backtrack (targets 30/140)"  # target_minimum_dihedral_angle(30).target_maximum_dihedral_angle(140)
+# final_quality_threshold(0.5).boundary_mode(Boundary_mode::TOLERANCE).boundary_tolerance(1e-3)
+TOLERANCE = "backtrack (final threshold 0.5, boundary tolerance 1e-3)"
 MESH3_EXTRA = ["odt+perturb"]  # intermediate step of a chain: in the extra figures only
 TETGEN_ORDER = ["none", "tetgen -rYq1000O9/7", "gmsh optimize", "backtrack (paper settings)", "backtrack (defaults)",
                 "backtrack (defaults, parallel)", "backtrack+backtrack (dihedral)", TARGETS]
@@ -315,6 +318,7 @@ def main():
               "when the load average exceeds the 2 cores; the CPU column is less sensitive to that.\n")
 
     verdicts = []  # (target, met, figure); met None: not applicable
+    tolerance_rows = []  # the rows of the boundary tolerance's table
     target_rows = []  # the rows of the dihedral targets' table
 
     def target_row(inp, bt, peer_name, peer_cpu):
@@ -468,6 +472,27 @@ def main():
                   per = cpu(bt) / bt["bt_number_of_regions_tried"]
                   verdicts.append((inp, tag("≤ 80 µs per region (1000× faster than the paper's 80 ms)"), per <= 80e-6,
                                    f"{per * 1e6:.0f} µs CPU per region tried ({bt['time_step'] / bt['bt_number_of_regions_tried'] * 1e6:.0f} µs wall)"))
+
+        tol = recs.get(TOLERANCE)
+        if tol and tol.get("ok"):
+            f = flat(tol)
+            cpu_t = tol.get("cpu_step") if tol.get("cpu_step") is not None else tol.get("time_step")
+            growth = 100.0 * (f["cells"] - tol["input_cells"]) / tol["input_cells"]
+            v0 = q(recs["none"], "volume_per_subdomain") or {} if "none" in recs else {}
+            v1 = q(tol, "volume_per_subdomain") or {}
+            dv = max((abs(v1.get(k, 0.0) - v0.get(k, 0.0)) / (abs(v0.get(k, 0.0)) or 1.0) for k in set(v0) | set(v1)),
+                     default=0.0)
+            kept = recs.get(RECIPE)
+            kept_text = (f"{fmt(flat(kept)['min_dihedral_deg'], 2)}° / {fmt(flat(kept)['radius_ratio_min'], 3)}"
+                         if kept and kept.get("ok") else "-")
+            tag = lambda t: f"{t} [boundary tolerance 1e-3, raised to 0.5]"
+            verdicts.append((inp, tag("min dihedral ≥ 30° and min radius ratio ≥ 0.40"),
+                             f["min_dihedral_deg"] >= 30.0 and f["radius_ratio_min"] >= 0.40,
+                             f"min dihedral {fmt(f['min_dihedral_deg'], 2)}°, min radius ratio {fmt(f['radius_ratio_min'], 3)}"))
+            tolerance_rows.append([inp, fmt(f["min_dihedral_deg"], 2), fmt(f["max_dihedral_deg"], 2),
+                                   fmt(f["radius_ratio_min"], 3), f"{growth:+.1f}%",
+                                   tol.get("bt_number_of_boundary_vertex_moves", "-"), f"{dv:.1e}", fmt(cpu_t, 2),
+                                   kept_text])
 
         bt = recs.get(TARGETS)
         if bt and bt.get("ok") and ope and ope.get("ok"):
@@ -688,6 +713,17 @@ def main():
         md.append("(The program is built without frame pointers, so inclusive times are not reliable and are not shown.)\n")
 
     # --- Targets ---------------------------------------------------------------------------------
+    if tolerance_rows:
+        md.insert(4, "## The boundary within a tolerance\n\n"
+                     "`final_quality_threshold(0.5).boundary_mode(Boundary_mode::TOLERANCE).boundary_tolerance(1e-3)` "
+                     "on every Mesh_3 input: the vertices inside a surface patch may move on the input patch, every "
+                     "facet at a moved vertex within 1e-3 of the diagonal of the input patch (features and corners "
+                     "stay). The smallest and largest dihedral angles, the smallest radius ratio, the change in "
+                     "cells, the boundary vertex moves, the largest relative change of a subdomain's volume, the "
+                     "CPU time, and, for comparison, the smallest dihedral angle and radius ratio of the recipe "
+                     "with the boundary kept (`final_quality_threshold(0.4)`).\n\n" +
+                  md_table(["input", "min dih (°)", "max dih (°)", "min α", "cells", "moves", "volume change",
+                            "CPU (s)", "kept, raised to 0.4"], tolerance_rows))
     if target_rows:
         md.insert(4, "## The dihedral targets, 30° and 140°, with the boundary kept\n\n"
                      "`target_minimum_dihedral_angle(30).target_maximum_dihedral_angle(140)` on every Mesh_3 and "

@@ -40,7 +40,10 @@ the radius ratio),
 ``do_remove_edges``, ``do_remove_faces``, ``do_remove_vertices``, ``reorient`` (reorient inverted input cells instead of refusing them),
 ``target_minimum_dihedral_angle`` and ``target_maximum_dihedral_angle`` (degrees, either or both:
 the measure becomes ``Dihedral_angle_range_3``, whose default threshold is met exactly by the cells
-whose dihedral angles all lie between the targets; not with ``measure``).
+whose dihedral angles all lie between the targets; not with ``measure``), ``boundary_mode``
+(``"keep"``, the default, or ``"tolerance"``: a vertex inside one surface patch may move on that
+patch of the input boundary) and ``boundary_tolerance`` (with ``"tolerance"``, a fraction of the
+diagonal of the boundary's bounding box in (0, 1), 1e-3 by default).
 """
 
 import numbers as _numbers
@@ -76,7 +79,8 @@ OPTIONS = {
 }
 _TETRAHEDRA_OPTIONS = dict(OPTIONS, measure=MEASURES, do_remove_edges=_BOOL, do_remove_faces=_BOOL,
                            do_remove_vertices=_BOOL, reorient=_BOOL, target_minimum_dihedral_angle=_REAL,
-                           target_maximum_dihedral_angle=_REAL)
+                           target_maximum_dihedral_angle=_REAL, boundary_mode=("keep", "tolerance"),
+                           boundary_tolerance=_REAL)
 # The triangle measures: Triangle_radius_ratio (the default), Triangle_minimum_angle,
 # Triangle_mean_ratio.
 TRIANGLE_MEASURES = ("radius_ratio", "min_angle", "mean_ratio")

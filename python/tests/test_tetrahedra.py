@@ -128,6 +128,23 @@ def run(path):
           and len(r1["cells"]) + 3 * v1 <= len(r2["cells"]),
           "%s: do_remove_vertices reaches the library (%d vertex removals, %d points and %d cells against %d and %d)"
           % (name, v1, len(r1["points"]), len(r1["cells"]), len(r2["points"]), len(r2["cells"])))
+    # The boundary within a tolerance: raised to 0.5, boundary vertices move (the option reaches the
+    # library), every cell stays positive and the volumes change by little; bad values are refused.
+    m = mb.optimize_tetrahedra(points, tets, refs, final_quality_threshold=0.5, boundary_mode="tolerance",
+                               boundary_tolerance=1e-3)
+    moves = m["statistics"]["number_of_boundary_vertex_moves"]
+    mv = mb.quality_report(m["points"], m["cells"], m["cell_references"])["volume_per_reference"]
+    check(moves > 0 and np.all(signed_volumes(m["points"], m["cells"]) > 0) and
+          all(abs(mv[ref] - before["volume_per_reference"][ref]) <= 1e-2 * abs(before["volume_per_reference"][ref])
+              for ref in (3, 7)),
+          "%s: boundary_mode='tolerance' moves boundary vertices (%d moves)" % (name, moves))
+    for bad in (dict(boundary_mode="geometry"), dict(boundary_mode="tolerance", boundary_tolerance=2.0)):
+        try:
+            mb.optimize_tetrahedra(points, tets, refs, **bad)
+            refused = False
+        except ValueError:
+            refused = True
+        check(refused, "%s: %r refused with ValueError" % (name, bad))
     # The target dihedral angles: the cells counted ill-shaped before and after are those with a
     # dihedral angle outside [25, 150], computed here from the points.
     t = mb.optimize_tetrahedra(points, tets, refs, target_minimum_dihedral_angle=25, target_maximum_dihedral_angle=150)
