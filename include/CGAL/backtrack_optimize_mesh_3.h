@@ -384,9 +384,9 @@ too.
                           the input patch. The volumes of the subdomains change (by at most the
                           tolerance times their boundary's area). Raised to 0.5
                           (`final_quality_threshold(0.5)`), with a tolerance of 1e-3, Mesh_3's
-                          fandisk, pinion and elephant reach a smallest dihedral angle above 30
-                          degrees and a radius ratio above 0.43, which the kept boundary does not
-                          allow. Tetrahedra only}
+                          pinion and elephant reach a smallest dihedral angle of 32 and 34 degrees
+                          and a radius ratio of 0.46 and 0.48, which the kept boundary does not
+                          allow (25 degrees). Vertices on features do not move. Tetrahedra only}
     \cgalParamType{`CGAL::Mesh_backtracking::Boundary_mode`}
     \cgalParamDefault{`Boundary_mode::KEEP`}
   \cgalParamNEnd

@@ -129,7 +129,7 @@ def run(path):
           "%s: do_remove_vertices reaches the library (%d vertex removals, %d points and %d cells against %d and %d)"
           % (name, v1, len(r1["points"]), len(r1["cells"]), len(r2["points"]), len(r2["cells"])))
     # The boundary within a tolerance: raised to 0.5, boundary vertices move (the option reaches the
-    # library), every cell stays positive and the volumes change by little; bad values are refused.
+    # library), every cell stays positive and the volumes change by little (bad values: below).
     m = mb.optimize_tetrahedra(points, tets, refs, final_quality_threshold=0.5, boundary_mode="tolerance",
                                boundary_tolerance=1e-3)
     moves = m["statistics"]["number_of_boundary_vertex_moves"]
@@ -138,13 +138,6 @@ def run(path):
           all(abs(mv[ref] - before["volume_per_reference"][ref]) <= 1e-2 * abs(before["volume_per_reference"][ref])
               for ref in (3, 7)),
           "%s: boundary_mode='tolerance' moves boundary vertices (%d moves)" % (name, moves))
-    for bad in (dict(boundary_mode="geometry"), dict(boundary_mode="tolerance", boundary_tolerance=2.0)):
-        try:
-            mb.optimize_tetrahedra(points, tets, refs, **bad)
-            refused = False
-        except ValueError:
-            refused = True
-        check(refused, "%s: %r refused with ValueError" % (name, bad))
     # The target dihedral angles: the cells counted ill-shaped before and after are those with a
     # dihedral angle outside [25, 150], computed here from the points.
     t = mb.optimize_tetrahedra(points, tets, refs, target_minimum_dihedral_angle=25, target_maximum_dihedral_angle=150)
@@ -159,14 +152,16 @@ def run(path):
     check(ts["number_of_ill_shaped_elements_after"] < ts["number_of_ill_shaped_elements"],
           "%s: targets 25-150 degrees: %d -> %d cells outside them" % (name, ts["number_of_ill_shaped_elements"],
                                                                         ts["number_of_ill_shaped_elements_after"]))
-    for bad, why in (({"target_minimum_dihedral_angle": 25, "measure": "gamma"}, "with measure"),
-                     ({"target_minimum_dihedral_angle": 80}, "above the regular tetrahedron's angle")):
+    for bad, why in (({"target_minimum_dihedral_angle": 25, "measure": "gamma"}, "targets with measure"),
+                     ({"target_minimum_dihedral_angle": 80}, "targets above the regular tetrahedron's angle"),
+                     ({"boundary_mode": "geometry"}, "an unknown boundary mode"),
+                     ({"boundary_mode": "tolerance", "boundary_tolerance": 2.0}, "a tolerance above 1")):
         try:
             mb.optimize_tetrahedra(points, tets, refs, **bad)
             refused = False
         except ValueError:
             refused = True
-        check(refused, "%s: targets %s refused with ValueError" % (name, why))
+        check(refused, "%s: %s refused with ValueError" % (name, why))
     g0 = before["measures"]["normalized_gamma"]["min"]
     g1 = mb.quality_report(q["points"], q["cells"])["measures"]["normalized_gamma"]["min"]
     check(g1 >= g0, "%s: measure='gamma': worst gamma not worse (%.4f -> %.4f)" % (name, g0, g1))
