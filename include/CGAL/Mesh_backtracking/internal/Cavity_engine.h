@@ -1644,8 +1644,24 @@ public:
       m_star_inside = m_cells.size();
       for(Element c : m_walk)
         if(!m_ad->is_inside(c)) m_cells.push_back(c);
-      info.size = m_cells.size();
+      m_star_size = m_cells.size();
+      info.size = m_star_size;
       info.expansions = 0;
+      // The convexity of the hull at the edges of the hull facets at `v` also depends on the far
+      // vertex of the next hull facet: its infinite cell is read too (listed after the star), so
+      // that a move of that vertex in the same batch of the parallel mode, or since a refusal was
+      // remembered, is seen as a change of what this move read.
+      if(m_e->m_hull_convex)
+        for(std::size_t k = m_star_inside; k < m_star_size; ++k) {
+          const Element c = m_cells[k];
+          if(!m_ad->is_infinite(c)) continue;
+          for(int j = 0; j < N; ++j) {
+            const Element n = m_ad->neighbor(c, j);
+            if(!m_ad->is_infinite(n) || m_marks.contains(Adaptor::element_key(n))) continue;
+            m_marks.insert(Adaptor::element_key(n));
+            m_cells.push_back(n);
+          }
+        }
       // The constrained facets at `v`, their patch (one), and no constrained edge at `v`.
       m_move_facets.clear();
       m_move_patch = -1;
@@ -1770,7 +1786,7 @@ public:
     {
       constexpr double invalid = -(std::numeric_limits<double>::max)();
       double w = (std::numeric_limits<double>::max)();
-      for(std::size_t k = 0; k < m_cells.size(); ++k) {
+      for(std::size_t k = 0; k < m_star_size; ++k) {
         const Element c = m_cells[k];
         if(k >= m_star_inside && m_ad->is_infinite(c)) {
           if(m_e->m_hull_convex && !m_ad->keeps_hull_convex(c, v, p)) return invalid;
@@ -1936,7 +1952,8 @@ public:
     bool m_face_removal = false; // ... a multi-face removal
     bool m_vertex_removal = false; // the region is the star of a vertex to remove (`remove_vertex()`)
     bool m_boundary_move = false;  // the region is the star of `m_apex`, moved to `m_point`
-    std::size_t m_star_inside = 0; // ... whose first `m_star_inside` cells are in the domain
+    std::size_t m_star_inside = 0; // ... whose first `m_star_inside` cells are in the domain,
+    std::size_t m_star_size = 0;   // the first `m_star_size` around the vertex (then cells read)
     struct Move_facet
     {
       std::array<std::uint64_t, 3> key;
