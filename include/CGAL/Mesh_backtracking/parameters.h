@@ -109,8 +109,9 @@ struct Default_settings
   static constexpr double maximum_running_time = 0.;
   /// the boundary kept exactly
   static constexpr Boundary_mode boundary_mode = Boundary_mode::KEEP;
-  /// with `Boundary_mode::TOLERANCE`: how far a facet on the boundary may be from the input
-  /// boundary, as a fraction of the diagonal of the bounding box of the boundary's points
+  /// with `Boundary_mode::TOLERANCE`: how far the moved vertex, the edge midpoints and the
+  /// centroid of each boundary facet at it may be from the input patch, as a fraction of the
+  /// diagonal of the bounding box of the boundary's points
   static constexpr double boundary_tolerance = 1e-3;
 };
 
