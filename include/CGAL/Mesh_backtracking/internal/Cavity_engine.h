@@ -974,11 +974,10 @@ public:
       // cost of a new vertex's search (down to h/64, 48 moves), and as good a mesh.
       const double h_min = m_relocation ? h / 16 : h / 64;
       const int iters = m_relocation ? 16 : 48;
-      static const double a = 0.57735026918962573, b = 0.70710678118654752;
+      static const double a = 0.57735026918962573;
       static const double dirs3[14][3] = {{1, 0, 0}, {-1, 0, 0}, {0, 1, 0}, {0, -1, 0}, {0, 0, 1},
                                           {0, 0, -1}, {a, a, a}, {-a, -a, -a}, {a, -a, a}, {-a, a, -a},
                                           {a, a, -a}, {-a, -a, a}, {-a, a, a}, {a, -a, -a}};
-      static const double dirs2[8][2] = {{1, 0}, {-1, 0}, {0, 1}, {0, -1}, {b, b}, {-b, -b}, {b, -b}, {-b, b}};
       constexpr int ndirs = D == 3 ? 14 : 8;
       int last = 0;
       for(int iter = 0; iter < iters && h >= h_min; ++iter) {
@@ -989,7 +988,7 @@ public:
           std::array<double, D> y;
           bool finite = true;
           for(int k = 0; k < D; ++k) {
-            y[k] = x[k] + h * (D == 3 ? dirs3[d][k] : dirs2[d][k % 2]);
+            y[k] = x[k] + h * (D == 3 ? dirs3[d][k] : compass_2[d][k % 2]);
             finite = finite && std::isfinite(y[k]);
           }
           if(!finite) continue;
@@ -1738,25 +1737,22 @@ public:
       h *= 0.25;
       const double h_min = h / 16;
       const double tol = m_e->m_surface.tolerance();
-      static const double c8[8][2] = {{1, 0}, {-1, 0}, {0, 1}, {0, -1}, {0.70710678118654752, 0.70710678118654752},
-                                      {-0.70710678118654752, -0.70710678118654752}, {0.70710678118654752, -0.70710678118654752},
-                                      {-0.70710678118654752, 0.70710678118654752}};
       int last = 0;
       for(int iter = 0; iter < 16 && h >= h_min; ++iter) {
         bool improved = false;
         for(int t = 0; t < 8; ++t) {
           const int d = (last + t) % 8;
-          const Xyz y = x + (h * c8[d][0]) * t1 + (h * c8[d][1]) * t2;
+          const Xyz y = x + (h * compass_2[d][0]) * t1 + (h * compass_2[d][1]) * t2;
           if(!std::isfinite(y[0]) || !std::isfinite(y[1]) || !std::isfinite(y[2])) continue;
           Xyz z;
           double d2;
           if(!m_e->m_surface.closest(m_move_patch, y, 2 * h + tol, z, d2)) continue;
           const Point p(z[0], z[1], z[2]);
           if(m_ad->compare(p, pv) == CGAL::EQUAL) continue;
-          const double w = moved_quality(v, p, best);
+          // Above `best`, every cell was evaluated exactly: the counts are those of the move.
+          th.reset(m_ill_new);
+          const double w = moved_quality(v, p, best, &m_ill_new);
           if(w > best && is_move_near(p)) {
-            th.reset(m_ill_new);
-            moved_quality(v, p, -(std::numeric_limits<double>::max)(), &m_ill_new);
             if(!Run_thresholds::not_more(m_ill_new, m_ill_old)) continue;
             best = w;
             best_p = p;
@@ -1776,6 +1772,14 @@ public:
       m_boundary_move = true;
       return std::make_pair(true, Refusal_reason::NOT_BETTER);
     }
+
+    // The 8 directions of the compass searches in a plane (optimize_point() in 2D and on surfaces,
+    // the boundary moves in the plane of the moved vertex's facets).
+    static constexpr double compass_2[8][2] = {{1, 0}, {-1, 0}, {0, 1}, {0, -1},
+                                               {0.70710678118654752, 0.70710678118654752},
+                                               {-0.70710678118654752, -0.70710678118654752},
+                                               {0.70710678118654752, -0.70710678118654752},
+                                               {-0.70710678118654752, 0.70710678118654752}};
 
     static Xyz to_vec(const Point& p) { return {CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z())}; }
 
